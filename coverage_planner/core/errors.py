@@ -1,0 +1,52 @@
+"""Errors of the planning core.
+
+Every message is written for the person planning the job: it names the layer or
+sub-area, says what is wrong in field units (m, m², min) and what would fix it.
+The QGIS floor turns these into ``QgsProcessingException`` unchanged.
+"""
+
+from __future__ import annotations
+
+
+class PlanningError(ValueError):
+    """Base class: the inputs cannot give a plan, and the message says why."""
+
+
+class InputError(PlanningError):
+    """An input (layer, feature or parameter) is unusable as given."""
+
+
+class GeometryError(InputError):
+    """A feature's geometry is empty, of the wrong type, or cannot be repaired."""
+
+
+class FleetError(InputError):
+    """A fleet or car parameter is out of range (K < 1, a speed or time <= 0, ...)."""
+
+
+class InfeasibleError(PlanningError):
+    """The inputs are valid, but no plan can meet the battery, tank or radio limits."""
+
+
+class RoadError(PlanningError):
+    """The road network cannot serve the plan (no drivable road, pieces, too far)."""
+
+
+class PlanCheckError(PlanningError):
+    """The plan checker found a violation: the plan is not returned."""
+
+
+class Canceled(PlanningError):
+    """The user canceled the run."""
+
+
+class MissingDependency(PlanningError):
+    """A Python package the algorithm needs is not installed."""
+
+    def __init__(self, package: str, hint: str | None = None) -> None:
+        self.package = package
+        cmd = hint or "make setup   (or: .venv/bin/pip install -r requirements.txt)"
+        super().__init__(
+            f"The Python package '{package}' is not installed in the Python that runs QGIS. "
+            f"Install it with: {cmd}"
+        )

@@ -1,0 +1,177 @@
+"""Geometry preparation: local metric frame, polygon cleaning, sprayable area.
+
+The planner works in metres. Geographic input (or any CRS whose unit is not the metre)
+is projected to the UTM zone of the data's centre with pyproj; results go back to the
+input CRS with the inverse transform.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterable, Sequence
+
+import numpy as np
+import shapely
+from pyproj import CRS, Transformer
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
+
+from .errors import GeometryError, InputError
+
+#: Polygon parts smaller than this (m²) are dropped while cleaning (repair debris).
+MIN_PART_AREA = 1e-3
+
+
+def utm_crs_for(lon: float, lat: float) -> CRS:
+    """The WGS 84 / UTM zone CRS that contains (lon, lat)."""
+    zone = int(np.floor((lon + 180.0) / 6.0)) % 60 + 1
+    south = lat < 0
+    return CRS.from_epsg((32700 if south else 32600) + zone)
+
+
+def _is_metric(crs: CRS) -> bool:
+    if not crs.is_projected:
+        return False
+    units = {ax.unit_name.lower() for ax in crs.axis_info}
+    return bool(units) and all(u in ("metre", "meter", "m") for u in units)
+
+
+@dataclass(frozen=True)
+class LocalFrame:
+    """A pair of transforms between the input CRS and the local metric CRS."""
+
+    input_crs: CRS
+    local_crs: CRS
+
+    @property
+    def identity(self) -> bool:
+        return self.input_crs == self.local_crs
+
+    def _transform(self, geom: BaseGeometry, forward: bool) -> BaseGeometry:
+        if self.identity:
+            return geom
+        src, dst = (self.input_crs, self.local_crs) if forward else (self.local_crs, self.input_crs)
+        tr = Transformer.from_crs(src, dst, always_xy=True)
+
+        def fn(xy: np.ndarray) -> np.ndarray:
+            x, y = tr.transform(xy[:, 0], xy[:, 1])
+            return np.column_stack([x, y])
+
+        return shapely.transform(geom, fn)
+
+    def to_local(self, geom: BaseGeometry) -> BaseGeometry:
+        return self._transform(geom, True)
+
+    def to_input(self, geom: BaseGeometry) -> BaseGeometry:
+        return self._transform(geom, False)
+
+    def points_to_input(self, xy: Sequence[tuple[float, float]]) -> list[tuple[float, float]]:
+        if self.identity:
+            return [(float(x), float(y)) for x, y in xy]
+        tr = Transformer.from_crs(self.local_crs, self.input_crs, always_xy=True)
+        arr = np.asarray(xy, dtype=float).reshape(-1, 2)
+        x, y = tr.transform(arr[:, 0], arr[:, 1])
+        return list(zip(map(float, x), map(float, y)))
+
+
+def local_frame(crs: str | CRS | None, geoms: Iterable[BaseGeometry]) -> LocalFrame:
+    """Choose the metric frame for geometries given in ``crs``.
+
+    ``crs`` is anything pyproj accepts (an authority string, WKT). A projected CRS in
+    metres is kept as it is; anything else (geographic, feet, ...) is planned in the
+    UTM zone of the data's centre.
+    """
+    if crs is None or (isinstance(crs, str) and not crs.strip()):
+        raise InputError("The layer has no CRS: set the layer's CRS (Layer Properties > Source) and run again.")
+    in_crs = crs if isinstance(crs, CRS) else CRS.from_user_input(crs)
+    if _is_metric(in_crs):
+        return LocalFrame(in_crs, in_crs)
+    geoms = [g for g in geoms if g is not None and not g.is_empty]
+    if not geoms:
+        raise InputError("No geometry to choose a local projection from.")
+    minx, miny, maxx, maxy = shapely.total_bounds(np.array(geoms, dtype=object))
+    cx, cy = (minx + maxx) / 2.0, (miny + maxy) / 2.0
+    if not in_crs.is_geographic:
+        to_ll = Transformer.from_crs(in_crs, CRS.from_epsg(4326), always_xy=True)
+        cx, cy = to_ll.transform(cx, cy)
+    return LocalFrame(in_crs, utm_crs_for(cx, cy))
+
+
+def polygon_parts(geom: BaseGeometry | None) -> list[Polygon]:
+    """The polygons in any geometry (collections walked), empty ones dropped."""
+    if geom is None or geom.is_empty:
+        return []
+    if isinstance(geom, Polygon):
+        return [geom]
+    if isinstance(geom, MultiPolygon):
+        return [p for p in geom.geoms if not p.is_empty]
+    if hasattr(geom, "geoms"):
+        out: list[Polygon] = []
+        for g in geom.geoms:
+            out.extend(polygon_parts(g))
+        return out
+    return []
+
+
+def as_multipolygon(geom: BaseGeometry | None) -> MultiPolygon:
+    parts = [p for p in polygon_parts(geom) if p.area > MIN_PART_AREA]
+    return MultiPolygon(parts)
+
+
+@dataclass(frozen=True)
+class CleanResult:
+    geometry: MultiPolygon
+    repaired: bool
+    note: str = ""
+
+
+def clean_polygon(geom: BaseGeometry | None, label: str) -> CleanResult:
+    """A valid (multi)polygon from a feature geometry, or a :class:`GeometryError`.
+
+    ``label`` names the feature in messages (e.g. "FIELDS feature 12"). Z/M values are
+    dropped; invalid rings are repaired with ``make_valid`` and the repair is reported;
+    a geometry with no area left after repair is rejected.
+    """
+    if geom is None or geom.is_empty:
+        raise GeometryError(f"{label} has no geometry: delete the feature or draw its polygon.")
+    if geom.has_z:
+        geom = shapely.force_2d(geom)
+    if not polygon_parts(geom) and geom.geom_type not in ("Polygon", "MultiPolygon"):
+        raise GeometryError(
+            f"{label} is a {geom.geom_type}, not a polygon: use a polygon layer for fields and obstacles."
+        )
+    repaired = False
+    note = ""
+    if not geom.is_valid:
+        reason = shapely.is_valid_reason(geom)
+        fixed = shapely.make_valid(geom)
+        repaired = True
+        before = sum(p.area for p in polygon_parts(geom))
+        out = as_multipolygon(fixed)
+        note = (
+            f"{label}: invalid geometry ({reason}) repaired; area "
+            f"{before:,.1f} -> {out.area:,.1f} in layer units"
+        )
+    else:
+        out = as_multipolygon(geom)
+    if out.is_empty or out.area <= MIN_PART_AREA:
+        raise GeometryError(
+            f"{label} has no area left after repair (self-intersecting or collapsed ring): "
+            "redraw it (Vertex tool / Check Geometries) and run again."
+        )
+    return CleanResult(out, repaired, note)
+
+
+def sprayable(fields: BaseGeometry, obstacles: BaseGeometry | None = None) -> MultiPolygon:
+    """Fields minus obstacles (holes of the fields stay holes)."""
+    area = fields
+    if obstacles is not None and not obstacles.is_empty:
+        area = area.difference(obstacles)
+    return as_multipolygon(area)
+
+
+def coverable(area: BaseGeometry, swath_width: float) -> BaseGeometry:
+    """What a swath can reach without spraying outside: the opening of ``area`` by a
+    disc of half a swath (buffer -w/2, then +w/2)."""
+    r = swath_width / 2.0
+    return area.buffer(-r, quad_segs=16).buffer(r, quad_segs=16)

@@ -1,0 +1,238 @@
+"""Plain, frozen data shared by every stage of the planner.
+
+All coordinates here are in the local metric frame (metres) chosen by
+:mod:`coverage_planner.core.geometry`; the QGIS floor converts to and from layer CRSs.
+
+One fleet model serves every stage: :class:`Fleet` holds the limits, and
+:meth:`Fleet.sortie_violations` is the one rule that says whether a sortie is feasible.
+Stages that decide something earlier (partition, assignment, MIQP) must check a rule
+that is at least as strict as this one.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+
+from .errors import FleetError
+
+Point = tuple[float, float]
+
+#: Lengths are compared with this absolute tolerance (m): a plan within a micrometre
+#: of a limit is within it. Stages that round (OR-Tools works in integers) round up.
+LENGTH_TOL = 1e-6
+
+
+def _positive(name: str, value: float) -> None:
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+        raise FleetError(f"{name} must be a number greater than 0 (got {value!r}).")
+
+
+@dataclass(frozen=True)
+class Fleet:
+    """The UAV fleet. Defaults are the paper's DJI T16 figures.
+
+    Parameters
+    ----------
+    num_uavs : K, UAVs flying at once from the car.
+    speed : cruise and spray speed, m/s.
+    swath_width : spray width, m.
+    spray_time : minutes of spraying one tank allows.
+    flight_time : minutes of flight one battery allows, transit to and from the car included.
+    comm_radius : m; every UAV stays within this distance of the car at every moment.
+    """
+
+    num_uavs: int = 4
+    speed: float = 6.0
+    swath_width: float = 6.5
+    spray_time: float = 10.0
+    flight_time: float = 15.0
+    comm_radius: float = 500.0
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.num_uavs, int) or isinstance(self.num_uavs, bool) or self.num_uavs < 1:
+            raise FleetError(f"NUM_UAVS must be a whole number of at least 1 (got {self.num_uavs!r}).")
+        _positive("SPEED", self.speed)
+        _positive("SWATH_WIDTH", self.swath_width)
+        _positive("SPRAY_TIME", self.spray_time)
+        _positive("FLIGHT_TIME", self.flight_time)
+        _positive("COMM_RADIUS", self.comm_radius)
+        if self.spray_time > self.flight_time:
+            raise FleetError(
+                f"SPRAY_TIME ({self.spray_time:g} min) cannot exceed FLIGHT_TIME "
+                f"({self.flight_time:g} min): spraying is part of the flight."
+            )
+
+    @property
+    def spray_length(self) -> float:
+        """Metres of spraying one tank allows: SPRAY_TIME·60·SPEED."""
+        return self.spray_time * 60.0 * self.speed
+
+    @property
+    def flight_length(self) -> float:
+        """Metres of flight one battery allows: FLIGHT_TIME·60·SPEED."""
+        return self.flight_time * 60.0 * self.speed
+
+    @property
+    def max_area_per_uav(self) -> float:
+        """A_max of the paper: m² one tank sprays, spray_length · swath_width."""
+        return self.spray_length * self.swath_width
+
+    def sortie_violations(self, spray_m: float, flight_m: float) -> list[str]:
+        """The one feasibility rule for a sortie; empty list when feasible."""
+        out = []
+        if spray_m > self.spray_length + LENGTH_TOL:
+            out.append(
+                f"sprays {spray_m:,.0f} m but one tank sprays {self.spray_length:,.0f} m"
+            )
+        if flight_m > self.flight_length + LENGTH_TOL:
+            out.append(
+                f"flies {flight_m:,.0f} m but one battery flies {self.flight_length:,.0f} m"
+            )
+        return out
+
+    def sortie_ok(self, spray_m: float, flight_m: float) -> bool:
+        return not self.sortie_violations(spray_m, flight_m)
+
+
+@dataclass(frozen=True)
+class CarSpec:
+    """The ground vehicle: drives at car_speed (m/s); service_time (min) per stop."""
+
+    car_speed: float = 8.0
+    service_time: float = 5.0
+
+    def __post_init__(self) -> None:
+        _positive("CAR_SPEED", self.car_speed)
+        if not (math.isfinite(self.service_time) and self.service_time >= 0):
+            raise FleetError(f"SERVICE_TIME must be 0 or more minutes (got {self.service_time!r}).")
+
+
+def polyline_length(coords: Sequence[Point]) -> float:
+    return float(
+        sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in zip(coords[:-1], coords[1:]))
+    )
+
+
+@dataclass(frozen=True)
+class Trail:
+    """A spray path.
+
+    ``closed`` trails are loops: ``coords`` repeats the first point at the end, and a UAV
+    enters and leaves at the same access point after flying the whole loop. Open trails
+    (centre lines of strips narrower than a swath, zigzag passes, arcs of a loop too long
+    for one tank) are flown from one end to the other, in either direction.
+    """
+
+    trail_id: int
+    coords: tuple[Point, ...]
+    closed: bool
+    field_id: int | str = 0
+    kind: str = "loop"  # loop | centre | zigzag | arc
+    length: float = field(default=-1.0, compare=False)
+
+    def __post_init__(self) -> None:
+        if len(self.coords) < 2:
+            raise ValueError(f"trail {self.trail_id}: needs at least two points")
+        if self.length < 0:
+            object.__setattr__(self, "length", polyline_length(self.coords))
+
+
+@dataclass(frozen=True)
+class SubArea:
+    """What one battery cycle of the fleet covers (a polygon, possibly multipart)."""
+
+    subarea_id: int
+    geometry: object  # shapely Polygon | MultiPolygon, local frame
+    area: float
+    perimeter: float
+    trails: tuple[Trail, ...] = ()
+    max_radius: float = 0.0  # radius of the smallest radio disc found for it, m
+
+    @property
+    def spray_length(self) -> float:
+        return float(sum(t.length for t in self.trails))
+
+
+@dataclass(frozen=True)
+class Visit:
+    """One trail flown in a sortie: enter at ``entry``, spray ``path``, leave at ``exit``."""
+
+    trail_id: int
+    entry: Point
+    exit: Point
+    path: tuple[Point, ...]  # the spray line flown, entry ... exit
+    key: float = 0.0  # the access point's normalised arc position (RKGA key)
+
+    @property
+    def spray_length(self) -> float:
+        return polyline_length(self.path)
+
+
+@dataclass(frozen=True)
+class Sortie:
+    """One take-off-to-landing flight of one UAV."""
+
+    subarea_id: int
+    uav: int  # 1..K
+    takeoff: Point
+    landing: Point
+    visits: tuple[Visit, ...]
+
+    @property
+    def spray_length(self) -> float:
+        return float(sum(v.spray_length for v in self.visits))
+
+    def waypoints(self) -> list[tuple[Point, bool]]:
+        """The flown polyline as (point, spraying-from-here) pairs, take-off to landing."""
+        pts: list[tuple[Point, bool]] = [(self.takeoff, False)]
+        for v in self.visits:
+            for p in v.path[:-1]:
+                pts.append((p, True))
+            pts.append((v.path[-1], False))
+        pts.append((self.landing, False))
+        return pts
+
+    @property
+    def transit_length(self) -> float:
+        prev = self.takeoff
+        total = 0.0
+        for v in self.visits:
+            total += math.hypot(v.entry[0] - prev[0], v.entry[1] - prev[1])
+            prev = v.exit
+        total += math.hypot(self.landing[0] - prev[0], self.landing[1] - prev[1])
+        return total
+
+    @property
+    def length(self) -> float:
+        return self.spray_length + self.transit_length
+
+    @property
+    def inter_trail_length(self) -> float:
+        """Transit between trails only (the paper's Table II figure), car legs excluded."""
+        total = 0.0
+        for a, b in zip(self.visits[:-1], self.visits[1:]):
+            total += math.hypot(b.entry[0] - a.exit[0], b.entry[1] - a.exit[1])
+        return total
+
+
+@dataclass(frozen=True)
+class UavPlan:
+    """The sorties of one sub-area and how they were found."""
+
+    subarea_id: int
+    sorties: tuple[Sortie, ...]
+    stats: dict = field(default_factory=dict, compare=False)  # ga_s, miqp_s, transit_ga_m, ...
+
+
+@dataclass(frozen=True)
+class Stop:
+    """Where the car parks for a sub-area: a road node."""
+
+    subarea_id: int
+    kind: str  # takeoff | landing
+    point: Point
+    node: int = -1
+    arrive_s: float = 0.0
+    depart_s: float = 0.0

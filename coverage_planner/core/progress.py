@@ -1,0 +1,72 @@
+"""A small progress protocol, so the core can report and be canceled without QGIS."""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+from .errors import Canceled
+
+
+class Progress(Protocol):
+    """What a long stage needs from its caller (the QGIS feedback adapts to this)."""
+
+    def set_fraction(self, fraction: float) -> None:
+        """Report overall progress in [0, 1]."""
+
+    def info(self, message: str) -> None:
+        """Report a step or a figure."""
+
+    def warn(self, message: str) -> None:
+        """Report something the user should look at; the run goes on."""
+
+    def canceled(self) -> bool:
+        """True once the user asked to stop."""
+
+
+class NullProgress:
+    """Progress that records warnings and never cancels (library and test use)."""
+
+    def __init__(self) -> None:
+        self.warnings: list[str] = []
+        self.messages: list[str] = []
+        self.fraction = 0.0
+
+    def set_fraction(self, fraction: float) -> None:
+        self.fraction = fraction
+
+    def info(self, message: str) -> None:
+        self.messages.append(message)
+
+    def warn(self, message: str) -> None:
+        self.warnings.append(message)
+
+    def canceled(self) -> bool:
+        return False
+
+
+class SubProgress:
+    """Maps [0, 1] of a sub-step onto [start, end] of its parent."""
+
+    def __init__(self, parent: Progress, start: float, end: float) -> None:
+        self.parent = parent
+        self.start = start
+        self.end = end
+
+    def set_fraction(self, fraction: float) -> None:
+        f = min(max(fraction, 0.0), 1.0)
+        self.parent.set_fraction(self.start + (self.end - self.start) * f)
+
+    def info(self, message: str) -> None:
+        self.parent.info(message)
+
+    def warn(self, message: str) -> None:
+        self.parent.warn(message)
+
+    def canceled(self) -> bool:
+        return self.parent.canceled()
+
+
+def check_canceled(progress: Progress | None) -> None:
+    """Raise :class:`Canceled` if the user asked to stop."""
+    if progress is not None and progress.canceled():
+        raise Canceled("Canceled by the user; nothing was written.")
