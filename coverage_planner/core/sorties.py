@@ -1,0 +1,438 @@
+"""Sorties: how a UAV flies its trails, the greedy baseline, and the plan checker.
+
+This module is the shared vocabulary of the UAV-PLAN stage (paper Section VI):
+
+* :func:`decode_key` / :func:`encode_point` map an access point to and from its random
+  key, the normalised arc position along a closed trail (paper eq. 17-18). For an open
+  trail the key only chooses the direction: ``key < 0.5`` flies it from its first point
+  to its last, ``key >= 0.5`` the other way.
+* :func:`visit_for` / :func:`build_sortie` turn (trail, key) pairs into :class:`Visit` and
+  :class:`Sortie` objects whose spray path is exactly the trail geometry (a loop is flown
+  whole, from the access point round to the access point).
+* :func:`split_long_trails` cuts trails longer than one tank into open arcs.
+* :func:`greedy_sorties` is the plain baseline and the cheap feasibility witness the
+  partition stage calls many times.
+* :func:`check_sorties` is the one checker every stage's output goes through.
+
+Sortie feasibility is always :meth:`Fleet.sortie_violations` on the built sortie (car legs
+included): nothing here checks a looser rule.
+"""
+
+from __future__ import annotations
+
+import math
+from bisect import bisect_right
+from typing import Sequence
+
+import numpy as np
+
+from .model import LENGTH_TOL, Fleet, Point, Sortie, Trail, Visit, polyline_length
+
+#: Default fraction of one tank an arc of a split trail may fill. 0.9 leaves 10 % of the
+#: tank (360 m with the T16 figures) so an arc can share a sortie with a short trail, and
+#: keeps the arc's own sortie (arc + car legs) clear of the battery limit in most layouts.
+ARC_TANK_FILL = 0.9
+
+#: Two points closer than this (m) are the same point (paths and geometry checks).
+POINT_TOL = 1e-6
+
+
+# --------------------------------------------------------------------------- arc geometry
+
+
+def _cumulative(coords: Sequence[Point]) -> list[float]:
+    cum = [0.0]
+    for a, b in zip(coords[:-1], coords[1:]):
+        cum.append(cum[-1] + math.hypot(b[0] - a[0], b[1] - a[1]))
+    return cum
+
+
+def _point_at(coords: Sequence[Point], cum: Sequence[float], s: float) -> tuple[Point, int, float]:
+    """Point at arc length ``s`` (clamped), the index of its segment and the fraction along it."""
+    total = cum[-1]
+    s = min(max(s, 0.0), total)
+    i = bisect_right(cum, s) - 1
+    i = min(max(i, 0), len(coords) - 2)
+    # Skip zero-length segments so that the fraction is well defined.
+    while i < len(coords) - 2 and cum[i + 1] - cum[i] <= 0.0:
+        i += 1
+    seg = cum[i + 1] - cum[i]
+    if seg <= 0.0:
+        return coords[i], i, 0.0
+    t = (s - cum[i]) / seg
+    if t <= 0.0:
+        return coords[i], i, 0.0
+    if t >= 1.0:
+        return coords[i + 1], i, 1.0
+    a, b = coords[i], coords[i + 1]
+    return (a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])), i, t
+
+
+def _same(p: Point, q: Point) -> bool:
+    return abs(p[0] - q[0]) <= POINT_TOL and abs(p[1] - q[1]) <= POINT_TOL
+
+
+def decode_key(trail: Trail, key: float) -> Point:
+    """The entry point a key stands for (paper eq. 18).
+
+    Parameters
+    ----------
+    trail : the trail.
+    key : for a closed trail, the access point's arc position from ``coords[0]`` divided by
+        the perimeter (taken modulo 1); for an open trail, ``< 0.5`` enters at the first
+        point and ``>= 0.5`` at the last.
+    """
+    if not trail.closed:
+        return trail.coords[0] if (key % 1.0) < 0.5 else trail.coords[-1]
+    cum = _cumulative(trail.coords)
+    p, _, _ = _point_at(trail.coords, cum, (key % 1.0) * cum[-1])
+    return p
+
+
+def _project(coords: Sequence[Point], cum: Sequence[float], point: Point) -> tuple[float, float]:
+    """Arc position of the point of the polyline nearest to ``point`` and the distance to it."""
+    xy = np.asarray(coords, dtype=float)
+    a, b = xy[:-1], xy[1:]
+    d = b - a
+    L2 = np.einsum("ij,ij->i", d, d)
+    p = np.asarray(point, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t = np.where(L2 > 0, np.einsum("ij,ij->i", p - a, d) / np.where(L2 > 0, L2, 1.0), 0.0)
+    t = np.clip(t, 0.0, 1.0)
+    foot = a + t[:, None] * d
+    dist = np.hypot(foot[:, 0] - p[0], foot[:, 1] - p[1])
+    i = int(np.argmin(dist))
+    return float(cum[i] + t[i] * math.sqrt(L2[i])), float(dist[i])
+
+
+def encode_point(trail: Trail, point: Point) -> float:
+    """The key of an access point (paper eq. 17), the inverse of :func:`decode_key`.
+
+    A point off a closed trail is first moved to the nearest point of the trail. For an open
+    trail the key is 0.0 when ``point`` is nearer its first point (fly forward), else 0.5.
+    """
+    if not trail.closed:
+        a, b = trail.coords[0], trail.coords[-1]
+        da = math.hypot(point[0] - a[0], point[1] - a[1])
+        db = math.hypot(point[0] - b[0], point[1] - b[1])
+        return 0.0 if da <= db else 0.5
+    cum = _cumulative(trail.coords)
+    s, _ = _project(trail.coords, cum, point)
+    k = s / cum[-1] if cum[-1] > 0 else 0.0
+    return 0.0 if k >= 1.0 else k
+
+
+def loop_path_from(trail: Trail, point: Point, seg: int) -> tuple[Point, ...]:
+    """The whole loop flown from ``point`` (lying on segment ``seg``) back to ``point``."""
+    coords = trail.coords
+    n = len(coords)  # coords[n-1] == coords[0]
+    path: list[Point] = [point]
+    # Vertices after the access point round to the closing vertex, then from coords[1]...
+    for j in range(seg + 1, n):
+        q = coords[j]
+        if not _same(q, path[-1]):
+            path.append(q)
+    for j in range(1, seg + 1):
+        q = coords[j]
+        if not _same(q, path[-1]):
+            path.append(q)
+    if _same(path[-1], point):
+        path[-1] = point
+    else:
+        path.append(point)
+    return tuple(path)
+
+
+def visit_for(trail: Trail, key: float) -> Visit:
+    """The visit of ``trail`` entered at the access point ``key`` stands for."""
+    key = float(key) % 1.0
+    if not trail.closed:
+        path = trail.coords if key < 0.5 else tuple(reversed(trail.coords))
+        return Visit(trail.trail_id, path[0], path[-1], tuple(path), key)
+    cum = _cumulative(trail.coords)
+    p, i, t = _point_at(trail.coords, cum, key * cum[-1])
+    if t >= 1.0:  # the access point is the segment's end vertex: start the path there
+        i += 1
+        p = trail.coords[i]
+        if i >= len(trail.coords) - 1:
+            i = 0
+            p = trail.coords[0]
+    path = loop_path_from(trail, p, i)
+    return Visit(trail.trail_id, p, p, path, key)
+
+
+def build_sortie(
+    subarea_id: int,
+    uav: int,
+    takeoff: Point,
+    landing: Point,
+    visits_spec: Sequence[tuple[Trail, float]],
+) -> Sortie:
+    """A sortie flying ``visits_spec`` in order: (trail, key) pairs, see :func:`decode_key`."""
+    visits = tuple(visit_for(t, k) for t, k in visits_spec)
+    return Sortie(subarea_id, uav, tuple(takeoff), tuple(landing), visits)
+
+
+# --------------------------------------------------------------------------- long trails
+
+
+def split_long_trails(
+    trails: Sequence[Trail],
+    fleet: Fleet,
+    *,
+    first_id: int | None = None,
+    fill: float = ARC_TANK_FILL,
+) -> tuple[Trail, ...]:
+    """Split every trail longer than one tank into open arcs of about equal length.
+
+    A trail of length ``L > fleet.spray_length`` becomes ``n = ceil(L / (fill · spray_length))``
+    open arcs of length ``L / n`` each (cut at equal arc-length steps from ``coords[0]``), so
+    every arc fits one tank with ``(1 - fill)`` of it to spare. Arcs take new ids from
+    ``first_id`` (default: one more than the largest id in ``trails``), keep the parent's
+    ``field_id`` and have ``kind="arc"``; their union is the parent's geometry. Other trails
+    are returned unchanged and in order; arcs replace their parent in place.
+    """
+    if not 0.0 < fill <= 1.0:
+        raise ValueError(f"fill must be in (0, 1] (got {fill!r})")
+    cap = fleet.spray_length
+    if not any(t.length > cap + LENGTH_TOL for t in trails):
+        return tuple(trails)
+    next_id = first_id if first_id is not None else max(int(t.trail_id) for t in trails) + 1
+    out: list[Trail] = []
+    for t in trails:
+        if t.length <= cap + LENGTH_TOL:
+            out.append(t)
+            continue
+        n = max(math.ceil(t.length / (fill * cap) - 1e-12), math.ceil(t.length / cap))
+        cum = _cumulative(t.coords)
+        step = cum[-1] / n
+        for k in range(n):
+            s0, s1 = k * step, (k + 1) * step if k < n - 1 else cum[-1]
+            p0, _, _ = _point_at(t.coords, cum, s0)
+            p1, _, _ = _point_at(t.coords, cum, s1)
+            pts: list[Point] = [p0]
+            for j in range(1, len(t.coords) - 1):
+                if s0 < cum[j] < s1 and not _same(t.coords[j], pts[-1]):
+                    pts.append(t.coords[j])
+            if not _same(p1, pts[-1]) or len(pts) == 1:
+                pts.append(p1)
+            out.append(Trail(next_id, tuple(pts), False, field_id=t.field_id, kind="arc"))
+            next_id += 1
+    return tuple(out)
+
+
+# --------------------------------------------------------------------------- greedy baseline
+
+
+def _d(p: Point, q: Point) -> float:
+    return math.hypot(p[0] - q[0], p[1] - q[1])
+
+
+def _ends(t: Trail) -> tuple[tuple[Point, Point, float], ...]:
+    """(entry, exit, key) choices of the greedy: loops at their start vertex, open trails either way."""
+    if t.closed:
+        return ((t.coords[0], t.coords[0], 0.0),)
+    return ((t.coords[0], t.coords[-1], 0.0), (t.coords[-1], t.coords[0], 0.5))
+
+
+def _pack(
+    order_pool: list[int],
+    trails: Sequence[Trail],
+    ends: list[tuple[tuple[Point, Point, float], ...]],
+    takeoff: Point,
+    landing: Point,
+    fleet: Fleet,
+    spray_cap: float,
+    flight_cap: float,
+) -> list[list[tuple[int, float]]] | None:
+    """Fill sorties one after the other with the nearest trail that still fits."""
+    left = list(order_pool)
+    sorties: list[list[tuple[int, float]]] = []
+    K = fleet.num_uavs
+    while left:
+        if len(sorties) == K:
+            return None
+        cur = takeoff
+        spray = 0.0
+        flown = 0.0
+        seq: list[tuple[int, float]] = []
+        while True:
+            best = None
+            for idx in left:
+                L = trails[idx].length
+                if spray + L > spray_cap:
+                    continue
+                for entry, exit_, key in ends[idx]:
+                    leg = _d(cur, entry)
+                    if flown + leg + L + _d(exit_, landing) > flight_cap:
+                        continue
+                    if best is None or leg < best[0]:
+                        best = (leg, idx, exit_, key)
+            if best is None:
+                break
+            leg, idx, exit_, key = best
+            seq.append((idx, key))
+            spray += trails[idx].length
+            flown += leg + trails[idx].length
+            cur = exit_
+            left.remove(idx)
+        if not seq:
+            return None  # some trail cannot be flown even alone
+        sorties.append(seq)
+    return sorties
+
+
+def _balanced_pack(
+    trails: Sequence[Trail],
+    ends: list[tuple[tuple[Point, Point, float], ...]],
+    takeoff: Point,
+    landing: Point,
+    fleet: Fleet,
+    spray_cap: float,
+    flight_cap: float,
+) -> list[list[tuple[int, float]]] | None:
+    """Fallback: longest trail first into the emptiest sortie it fits, then NN order per sortie."""
+    K = fleet.num_uavs
+    bins: list[list[int]] = [[] for _ in range(K)]
+    load = [0.0] * K
+    for idx in sorted(range(len(trails)), key=lambda i: -trails[i].length):
+        for b in sorted(range(K), key=lambda b: load[b]):
+            if load[b] + trails[idx].length <= spray_cap:
+                bins[b].append(idx)
+                load[b] += trails[idx].length
+                break
+        else:
+            return None
+    out = []
+    for members in bins:
+        if not members:
+            continue
+        one = _pack(members, trails, ends, takeoff, landing, fleet, spray_cap, flight_cap)
+        if one is None or len(one) != 1:
+            return None
+        out.append(one[0])
+    return out
+
+
+def greedy_sorties(
+    trails: Sequence[Trail],
+    takeoff: Point,
+    landing: Point,
+    fleet: Fleet,
+    *,
+    subarea_id: int = 0,
+) -> tuple[Sortie, ...] | None:
+    """The plain baseline: nearest-neighbour sorties, access points at trail start vertices.
+
+    Sortie after sortie (at most ``fleet.num_uavs``), the UAV flies from its position to the
+    nearest unflown trail that still fits its tank and lets it reach the landing point within
+    its battery; loops are entered at ``coords[0]``, open trails at whichever end is nearer.
+    If that fails, a longest-trail-first packing into the emptiest sortie is tried. Every
+    returned sortie meets :meth:`Fleet.sortie_violations` exactly (car legs included).
+
+    Returns
+    -------
+    The sorties (UAVs numbered 1..), or ``None`` when neither packing covers every trail.
+    """
+    takeoff = (float(takeoff[0]), float(takeoff[1]))
+    landing = (float(landing[0]), float(landing[1]))
+    if not trails:
+        return ()
+    # A hair under the limits so that float sums of the built sorties stay within the rule.
+    spray_cap = fleet.spray_length - 1e-7
+    flight_cap = fleet.flight_length - 1e-7
+    ends = [_ends(t) for t in trails]
+    plan = _pack(list(range(len(trails))), trails, ends, takeoff, landing, fleet, spray_cap, flight_cap)
+    if plan is None:
+        plan = _balanced_pack(trails, ends, takeoff, landing, fleet, spray_cap, flight_cap)
+    if plan is None:
+        return None
+    sorties = tuple(
+        build_sortie(subarea_id, k + 1, takeoff, landing, [(trails[i], key) for i, key in seq])
+        for k, seq in enumerate(plan)
+    )
+    for s in sorties:
+        if fleet.sortie_violations(s.spray_length, s.length):
+            return None
+    return sorties
+
+
+# --------------------------------------------------------------------------- checker
+
+
+def _path_follows_trail(trail: Trail, v: Visit) -> str | None:
+    """None when the visit's path is the trail geometry flown as the model says, else why not."""
+    path = v.path
+    if len(path) < 2:
+        return "its path has fewer than two points"
+    if not _same(path[0], v.entry) or not _same(path[-1], v.exit):
+        return "its path does not start at its entry and end at its exit"
+    if not trail.closed:
+        fwd, rev = trail.coords, tuple(reversed(trail.coords))
+        for cand in (fwd, rev):
+            if len(cand) == len(path) and all(_same(p, q) for p, q in zip(cand, path)):
+                return None
+        return "its path is not the open trail flown end to end"
+    if not _same(v.entry, v.exit):
+        return "a loop must be left where it was entered"
+    plen = polyline_length(path)
+    if abs(plen - trail.length) > 1e-6 * max(1.0, trail.length):
+        return f"its path is {plen:,.1f} m long but the loop is {trail.length:,.1f} m (not flown whole)"
+    cum = _cumulative(trail.coords)
+    for p in path:
+        _, dist = _project(trail.coords, cum, p)
+        if dist > 1e-6:
+            return f"its path leaves the trail (a point is {dist:.3g} m off it)"
+    pxy = np.asarray(path, dtype=float)
+    for q in trail.coords[:-1]:
+        if not np.any(np.hypot(pxy[:, 0] - q[0], pxy[:, 1] - q[1]) <= 1e-6):
+            return "its path skips a corner of the loop"
+    return None
+
+
+def check_sorties(sorties: Sequence[Sortie], trails: Sequence[Trail], fleet: Fleet) -> list[str]:
+    """Every violation of the plan rules, as messages; empty when the sorties are a valid plan.
+
+    Checks: every trail flown exactly once, by one UAV; at most ``fleet.num_uavs`` sorties,
+    one per UAV (numbered 1..K); every sortie within tank and battery
+    (:meth:`Fleet.sortie_violations`, car legs included); every visit's path is its trail's
+    geometry (loops flown whole from the access point back to it, open trails end to end).
+    """
+    out: list[str] = []
+    by_id = {t.trail_id: t for t in trails}
+    if len(by_id) != len(trails):
+        out.append("two trails share an id")
+    K = fleet.num_uavs
+    if len(sorties) > K:
+        out.append(f"{len(sorties)} sorties but the fleet has {K} UAVs (one sortie each per cycle)")
+    seen_uav: dict[int, int] = {}
+    flown_by: dict[object, list[int]] = {}
+    for s in sorties:
+        label = f"sub-area {s.subarea_id}, UAV {s.uav}"
+        if not (isinstance(s.uav, int) and 1 <= s.uav <= K):
+            out.append(f"{label}: UAV number must be 1..{K}")
+        seen_uav[s.uav] = seen_uav.get(s.uav, 0) + 1
+        for msg in fleet.sortie_violations(s.spray_length, s.length):
+            out.append(f"{label}: the sortie {msg}")
+        for v in s.visits:
+            flown_by.setdefault(v.trail_id, []).append(s.uav)
+            t = by_id.get(v.trail_id)
+            if t is None:
+                out.append(f"{label}: flies trail {v.trail_id}, which is not one of the sub-area's trails")
+                continue
+            why = _path_follows_trail(t, v)
+            if why:
+                out.append(f"{label}: trail {v.trail_id}: {why}")
+    for uav, n in seen_uav.items():
+        if n > 1:
+            out.append(f"UAV {uav} flies {n} sorties in one battery cycle")
+    for t in trails:
+        uavs = flown_by.get(t.trail_id, [])
+        if not uavs:
+            out.append(f"trail {t.trail_id} ({t.length:,.0f} m) is not flown")
+        elif len(uavs) > 1:
+            if len(set(uavs)) > 1:
+                out.append(f"trail {t.trail_id} is flown by {len(set(uavs))} UAVs ({sorted(set(uavs))})")
+            else:
+                out.append(f"trail {t.trail_id} is flown {len(uavs)} times")
+    return out
