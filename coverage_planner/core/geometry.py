@@ -175,3 +175,77 @@ def coverable(area: BaseGeometry, swath_width: float) -> BaseGeometry:
     disc of half a swath (buffer -w/2, then +w/2)."""
     r = swath_width / 2.0
     return area.buffer(-r, quad_segs=16).buffer(r, quad_segs=16)
+
+
+@dataclass(frozen=True)
+class FieldArea:
+    """One field feature, ready to plan: local frame, obstacles and holes subtracted."""
+
+    fid: int | str
+    outline: MultiPolygon  # the field as drawn (holes kept), local frame
+    sprayable: MultiPolygon  # outline minus obstacles; may be empty
+
+
+@dataclass(frozen=True)
+class Farm:
+    frame: LocalFrame
+    fields: tuple[FieldArea, ...]
+    obstacles: MultiPolygon  # local frame
+    notes: tuple[str, ...] = ()  # repairs and other remarks for the user
+
+    @property
+    def sprayable(self) -> MultiPolygon:
+        return as_multipolygon(shapely.union_all([f.sprayable for f in self.fields if not f.sprayable.is_empty]))
+
+    @property
+    def area(self) -> float:
+        return float(sum(f.sprayable.area for f in self.fields))
+
+
+def prepare_farm(
+    fields: Sequence[tuple[int | str, BaseGeometry | None]],
+    obstacles: Sequence[tuple[int | str, BaseGeometry | None]] = (),
+    *,
+    crs: str | CRS | None,
+    fields_name: str = "FIELDS",
+    obstacles_name: str = "OBSTACLES",
+) -> Farm:
+    """Clean, project and subtract: the common first step of every stage.
+
+    ``fields`` and ``obstacles`` are (feature id, geometry in ``crs``) pairs. Invalid rings
+    are repaired and reported in ``notes``; unrepairable ones raise :class:`GeometryError`
+    naming the layer and feature. Multipart fields stay one field.
+    """
+    if not fields:
+        raise InputError(f"The {fields_name} layer has no features: add at least one field polygon.")
+    cleaned: list[tuple[int | str, MultiPolygon]] = []
+    notes: list[str] = []
+    for fid, g in fields:
+        res = clean_polygon(g, f"{fields_name} feature {fid}")
+        if res.note:
+            notes.append(res.note)
+        cleaned.append((fid, res.geometry))
+    obs: list[MultiPolygon] = []
+    for fid, g in obstacles:
+        res = clean_polygon(g, f"{obstacles_name} feature {fid}")
+        if res.note:
+            notes.append(res.note)
+        obs.append(res.geometry)
+    frame = local_frame(crs, [g for _, g in cleaned])
+
+    def local(g: MultiPolygon) -> MultiPolygon:
+        out = frame.to_local(g)
+        return out if out.is_valid else as_multipolygon(shapely.make_valid(out))
+
+    obs_local = as_multipolygon(shapely.union_all([local(o) for o in obs])) if obs else MultiPolygon()
+    tree = shapely.STRtree(list(obs_local.geoms)) if obs else None
+    areas: list[FieldArea] = []
+    for fid, g in cleaned:
+        gl = as_multipolygon(local(g))
+        spray = gl
+        if tree is not None:
+            hits = tree.query(gl, predicate="intersects")
+            if len(hits):
+                spray = as_multipolygon(gl.difference(shapely.union_all(tree.geometries.take(hits))))
+        areas.append(FieldArea(fid, gl, spray))
+    return Farm(frame, tuple(areas), obs_local, tuple(notes))

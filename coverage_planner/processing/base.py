@@ -1,0 +1,213 @@
+"""What every coverage_planner algorithm shares: parameters, tr(), help, errors, progress."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+from typing import Any, Callable
+
+from qgis.core import (
+    QgsFeatureRequest,
+    QgsProcessing,
+    QgsProcessingAlgorithm,
+    QgsProcessingException,
+    QgsProcessingFeedback,
+    QgsProcessingParameterDefinition,
+    QgsProcessingParameterNumber,
+    QgsWkbTypes,
+)
+from qgis.PyQt.QtCore import QCoreApplication
+from qgis.PyQt.QtGui import QIcon
+
+from ..__about__ import RESOURCES_DIR
+
+#: Python packages the planning core needs, with what to tell the user when one is missing.
+REQUIRED = ("numpy", "shapely", "pyclipper", "scipy", "pyproj")
+INSTALL_HINT = (
+    "From the plugin's folder run `make setup`, or install into the Python that runs QGIS: "
+    "python3 -m pip install --no-binary shapely -r requirements.txt"
+)
+
+
+def missing_packages(names: tuple[str, ...]) -> list[str]:
+    return [n for n in names if importlib.util.find_spec(n) is None]
+
+
+class FeedbackProgress:
+    """Adapts QgsProcessingFeedback to the core's Progress protocol."""
+
+    def __init__(self, feedback: QgsProcessingFeedback | None) -> None:
+        self.feedback = feedback
+        self.warnings: list[str] = []
+
+    def set_fraction(self, fraction: float) -> None:
+        if self.feedback is not None:
+            self.feedback.setProgress(100.0 * min(max(fraction, 0.0), 1.0))
+
+    def info(self, message: str) -> None:
+        if self.feedback is not None:
+            self.feedback.pushInfo(message)
+
+    def warn(self, message: str) -> None:
+        self.warnings.append(message)
+        if self.feedback is not None:
+            self.feedback.pushWarning(message)
+
+    def canceled(self) -> bool:
+        return self.feedback is not None and self.feedback.isCanceled()
+
+
+class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
+    """Base of every algorithm: subclasses set NAME, DISPLAY, GROUP, NEEDS and implement run()."""
+
+    NAME = ""
+    DISPLAY = ""
+    GROUP = "Coverage planning"
+    GROUP_ID = "coverageplanning"
+    NEEDS: tuple[str, ...] = REQUIRED
+
+    def tr(self, text: str) -> str:
+        return QCoreApplication.translate("CoveragePlanner", text)
+
+    def createInstance(self):  # noqa: N802
+        return type(self)()
+
+    def name(self) -> str:
+        return self.NAME
+
+    def displayName(self) -> str:  # noqa: N802
+        return self.tr(self.DISPLAY)
+
+    def group(self) -> str:
+        return self.tr(self.GROUP)
+
+    def groupId(self) -> str:  # noqa: N802
+        return self.GROUP_ID
+
+    def icon(self) -> QIcon:
+        return QIcon(str(RESOURCES_DIR / "icons" / "coverage_planner.svg"))
+
+    def _help_path(self) -> Path:
+        return RESOURCES_DIR / "help" / f"{self.NAME}.md"
+
+    def shortHelpString(self) -> str:  # noqa: N802
+        p = self._help_path()
+        if not p.exists():
+            return ""
+        return markdown_to_html(p.read_text(encoding="utf-8"))
+
+    def helpUrl(self) -> str:  # noqa: N802
+        return self._help_path().as_uri() if self._help_path().exists() else ""
+
+    # -- shared parameter builders -------------------------------------------------
+    def add_number(self, name: str, label: str, default: float, *, minimum: float | None = None,
+                   maximum: float | None = None, integer: bool = False, advanced: bool = False,
+                   optional: bool = False) -> None:
+        typ = QgsProcessingParameterNumber.Type.Integer if integer else QgsProcessingParameterNumber.Type.Double
+        p = QgsProcessingParameterNumber(name, self.tr(label), typ, default, optional)
+        if minimum is not None:
+            p.setMinimum(minimum)
+        if maximum is not None:
+            p.setMaximum(maximum)
+        if advanced:
+            p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
+        self.addParameter(p)
+
+    # -- running -------------------------------------------------------------------
+    def processAlgorithm(self, parameters: dict[str, Any], context, feedback) -> dict[str, Any]:  # noqa: N802
+        missing = missing_packages(self.NEEDS)
+        if missing:
+            raise QgsProcessingException(self.tr(
+                "This algorithm needs the Python package(s) {} which are not installed. {}"
+            ).format(", ".join(missing), INSTALL_HINT))
+        from ..core.errors import PlanningError
+
+        try:
+            return self.run(parameters, context, feedback, FeedbackProgress(feedback))
+        except PlanningError as e:
+            raise QgsProcessingException(str(e)) from e
+
+    def run(self, parameters, context, feedback, progress: FeedbackProgress) -> dict[str, Any]:
+        raise NotImplementedError
+
+    # -- reading layers ------------------------------------------------------------
+    def read_polygons(self, parameters, name: str, context, *, dest_crs=None, optional: bool = False,
+                      feedback=None) -> tuple[list[tuple[Any, Any]], Any, str]:
+        """(fid, shapely geometry) pairs of a polygon source, its CRS, and its layer name.
+
+        With ``dest_crs`` the features are reprojected into it (layers of differing CRS are
+        reprojected, not rejected).
+        """
+        source = self.parameterAsSource(parameters, name, context)
+        if source is None:
+            if optional:
+                return [], None, name
+            raise QgsProcessingException(self.tr("{}: the layer could not be read.").format(name))
+        layer_name = source.sourceName() or name
+        check_source_type(source, name, layer_name, QgsWkbTypes.GeometryType.PolygonGeometry, "polygon", self.tr)
+        crs = source.sourceCrs()
+        if not crs.isValid():
+            raise QgsProcessingException(self.tr(
+                "{} ('{}') has no CRS: set it in Layer Properties > Source (fields drawn in "
+                "EPSG:4326 are fine) and run again."
+            ).format(name, layer_name))
+        req = QgsFeatureRequest()
+        if dest_crs is not None and dest_crs != crs:
+            req.setDestinationCrs(dest_crs, context.transformContext())
+            crs = dest_crs
+        from .convert import to_shapely
+
+        out = []
+        for f in source.getFeatures(req):
+            if feedback is not None and feedback.isCanceled():
+                break
+            out.append((f.id(), to_shapely(f.geometry())))
+        return out, crs, layer_name
+
+
+def check_source_type(source, name: str, layer_name: str, want, want_label: str, tr: Callable[[str], str]) -> None:
+    gtype = QgsWkbTypes.geometryType(source.wkbType())
+    if gtype != want:
+        got = QgsWkbTypes.geometryDisplayString(gtype)
+        raise QgsProcessingException(tr(
+            "{} ('{}') is a {} layer; this needs a {} layer."
+        ).format(name, layer_name, got.lower() or "non-spatial", want_label))
+
+
+def crs_string(crs) -> str:
+    """What pyproj should read for a QGIS CRS: its authority id, else its WKT."""
+    return crs.authid() or crs.toWkt()
+
+
+def markdown_to_html(text: str) -> str:
+    """Enough Markdown for help pages: headings, paragraphs, lists, **bold** and `code`."""
+    import html
+    import re
+
+    out = []
+    in_list = False
+    for raw in text.splitlines():
+        line = raw.rstrip()
+        esc = html.escape(line)
+        esc = re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", esc)
+        esc = re.sub(r"`(.+?)`", r"<code>\1</code>", esc)
+        if line.startswith("- "):
+            if not in_list:
+                out.append("<ul>")
+                in_list = True
+            out.append(f"<li>{esc[2:]}</li>")
+            continue
+        if in_list:
+            out.append("</ul>")
+            in_list = False
+        if line.startswith("#"):
+            level = min(len(line) - len(line.lstrip("#")) + 1, 4)
+            out.append(f"<h{level}>{esc.lstrip('#').strip()}</h{level}>")
+        elif line:
+            out.append(f"<p>{esc}</p>")
+    if in_list:
+        out.append("</ul>")
+    return "\n".join(out)
+
+
+__all__ = ["CoveragePlannerAlgorithm", "FeedbackProgress", "QgsProcessing", "crs_string"]

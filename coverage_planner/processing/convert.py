@@ -1,0 +1,59 @@
+"""QgsGeometry <-> shapely, and the output field definitions."""
+
+from __future__ import annotations
+
+from typing import Any, Sequence
+
+import shapely
+from qgis.core import QgsField, QgsFields, QgsGeometry, QgsLineString, QgsPoint
+from qgis.PyQt.QtCore import QVariant
+
+
+def to_shapely(geom: QgsGeometry | None):
+    """A shapely geometry (Z/M dropped), or None for a null or empty geometry."""
+    if geom is None or geom.isNull() or geom.isEmpty():
+        return None
+    g = shapely.from_wkb(bytes(geom.asWkb()))
+    return shapely.force_2d(g)
+
+
+def from_shapely(geom) -> QgsGeometry:
+    return QgsGeometry.fromWkb(shapely.to_wkb(geom))
+
+
+def linestring_m(xy: Sequence[tuple[float, float]], m: Sequence[float]) -> QgsGeometry:
+    """A LineStringM: M carries seconds since mission start at each vertex."""
+    line = QgsLineString([QgsPoint(x, y, m=mm) for (x, y), mm in zip(xy, m)])
+    return QgsGeometry(line)
+
+
+_TYPES = {int: QVariant.Int, float: QVariant.Double, str: QVariant.String}
+
+
+def make_fields(spec: Sequence[tuple[str, type]]) -> QgsFields:
+    fields = QgsFields()
+    for name, typ in spec:
+        if typ is int:
+            fields.append(QgsField(name, QVariant.LongLong if name.endswith("_id") else QVariant.Int))
+        else:
+            fields.append(QgsField(name, _TYPES[typ]))
+    return fields
+
+
+def attribute_values(spec: Sequence[tuple[str, type]], attrs: dict[str, Any]) -> list[Any]:
+    out = []
+    for name, typ in spec:
+        v = attrs.get(name)
+        if v is None:
+            out.append(None)
+        elif typ is str:
+            out.append(str(v))
+        else:
+            out.append(typ(v) if not isinstance(v, str) or typ is not int else v)
+    return out
+
+
+TRAIL_FIELDS: tuple[tuple[str, type], ...] = (
+    ("trail_id", int), ("field_fid", int), ("pattern", str), ("kind", str),
+    ("length_m", float), ("turns", int), ("turning_rad", float),
+)

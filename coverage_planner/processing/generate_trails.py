@@ -1,0 +1,100 @@
+"""coverageplanner:generatetrails — spray trails for every field (paper Section V)."""
+
+from __future__ import annotations
+
+from qgis.core import (
+    QgsFeature,
+    QgsFeatureSink,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterDefinition,
+    QgsWkbTypes,
+)
+
+from .base import CoveragePlannerAlgorithm, crs_string
+
+PATTERNS = ["offset", "zigzag"]
+NARROW = ["skip", "centreline"]
+
+
+class GenerateTrails(CoveragePlannerAlgorithm):
+    FIELDS = "FIELDS"
+    OBSTACLES = "OBSTACLES"
+    SWATH_WIDTH = "SWATH_WIDTH"
+    PATTERN = "PATTERN"
+    NARROW_PARTS = "NARROW_PARTS"
+    TRAILS = "TRAILS"
+
+    NAME = "generatetrails"
+    DISPLAY = "Generate spray trails"
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            self.FIELDS, self.tr("Fields"), [QgsProcessing.SourceType.TypeVectorPolygon]))
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            self.OBSTACLES, self.tr("No-spray obstacles"), [QgsProcessing.SourceType.TypeVectorPolygon],
+            optional=True))
+        self.add_number(self.SWATH_WIDTH, "Swath width (m)", 6.5, minimum=0.0)
+        self.addParameter(QgsProcessingParameterEnum(
+            self.PATTERN, self.tr("Pattern"), options=[self.tr("offset (concentric loops)"),
+                                                       self.tr("zigzag (boustrophedon baseline)")],
+            defaultValue=0))
+        p = QgsProcessingParameterEnum(
+            self.NARROW_PARTS, self.tr("Parts narrower than one swath"),
+            options=[self.tr("leave unsprayed (warn)"), self.tr("spray a centre line (drift accepted)")],
+            defaultValue=0)
+        p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
+        self.addParameter(p)
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            self.TRAILS, self.tr("Trails"), QgsProcessing.SourceType.TypeVectorLine))
+
+    def run(self, parameters, context, feedback, progress):
+        from ..core.pipeline import run_trails
+        from .convert import TRAIL_FIELDS, attribute_values, from_shapely, make_fields
+
+        width = self.parameterAsDouble(parameters, self.SWATH_WIDTH, context)
+        if width <= 0:
+            raise QgsProcessingException(self.tr(
+                "SWATH_WIDTH is {} m: it must be greater than 0 (the DJI T16 sprays 6.5 m)."
+            ).format(width))
+        fields, crs, fields_name = self.read_polygons(parameters, self.FIELDS, context, feedback=feedback)
+        if not fields:
+            raise QgsProcessingException(self.tr(
+                "FIELDS ('{}') has no features: add at least one field polygon (or untick "
+                "'Selected features only')."
+            ).format(fields_name))
+        obstacles, _, _ = self.read_polygons(parameters, self.OBSTACLES, context, dest_crs=crs, optional=True,
+                                             feedback=feedback)
+        pattern = PATTERNS[self.parameterAsEnum(parameters, self.PATTERN, context)]
+        narrow = NARROW[self.parameterAsEnum(parameters, self.NARROW_PARTS, context)]
+        res = run_trails(fields, obstacles, crs=crs_string(crs), swath_width=width, pattern=pattern,
+                         narrow=narrow, progress=progress)
+        for w in res.warnings:
+            progress.warn(w)
+        # Everything is computed: only now open the sink, so a failure leaves nothing half-written.
+        out_fields = make_fields(TRAIL_FIELDS)
+        sink, dest = self.parameterAsSink(parameters, self.TRAILS, context, out_fields,
+                                          QgsWkbTypes.Type.LineString, crs)
+        if sink is None:
+            raise QgsProcessingException(self.invalidSinkError(parameters, self.TRAILS))
+        for row in res.rows:
+            f = QgsFeature(out_fields)
+            f.setGeometry(from_shapely(row.geometry))
+            f.setAttributes(attribute_values(TRAIL_FIELDS, row.attributes))
+            sink.addFeature(f, QgsFeatureSink.Flag.FastInsert)
+        feedback.pushInfo(self.tr(
+            "{} trails, {:.0f} m, {} turns; coverage {:.4f} of the coverable area, overspray {:.4f}, "
+            "sprayed share of the sprayable area {:.4f}."
+        ).format(len(res.rows), res.total_length, res.total_turns, res.coverage, res.overspray, res.raw_share))
+        return {
+            self.TRAILS: dest,
+            "TRAIL_COUNT": len(res.rows),
+            "TOTAL_LENGTH_M": res.total_length,
+            "TOTAL_TURNS": res.total_turns,
+            "COVERAGE": res.coverage,
+            "OVERSPRAY": res.overspray,
+            "SPRAYED_SHARE": res.raw_share,
+        }

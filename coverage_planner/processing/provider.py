@@ -1,0 +1,31 @@
+"""The coverageplanner Processing provider."""
+
+from __future__ import annotations
+
+from qgis.core import QgsProcessingProvider
+from qgis.PyQt.QtGui import QIcon
+
+from ..__about__ import RESOURCES_DIR, __version__
+
+
+class CoveragePlannerProvider(QgsProcessingProvider):
+    def id(self) -> str:
+        return "coverageplanner"  # models and qgis_process depend on it: never change
+
+    def name(self) -> str:
+        return self.tr("Coverage planner")
+
+    def longName(self) -> str:  # noqa: N802
+        return self.tr("Coverage planner {}").format(__version__)
+
+    def icon(self) -> QIcon:
+        return QIcon(str(RESOURCES_DIR / "icons" / "coverage_planner.svg"))
+
+    def versionInfo(self) -> str:  # noqa: N802
+        return __version__
+
+    def loadAlgorithms(self) -> None:  # noqa: N802
+        from .generate_trails import GenerateTrails
+
+        for alg in (GenerateTrails(),):
+            self.addAlgorithm(alg)

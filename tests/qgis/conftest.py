@@ -1,0 +1,80 @@
+"""QGIS tests: Processing initialised once, the coverageplanner provider registered."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+FARM = ROOT / "tests" / "data" / "sample_farm"
+sys.path.insert(0, "/usr/share/qgis/python/plugins")  # for `import processing`
+
+
+@pytest.fixture(scope="session")
+def provider(qgis_processing):
+    from qgis.core import QgsApplication
+
+    from coverage_planner.processing.provider import CoveragePlannerProvider
+
+    reg = QgsApplication.processingRegistry()
+    prov = reg.providerById("coverageplanner")
+    if prov is None:
+        prov = CoveragePlannerProvider()  # keep the reference: the registry does not own Python objects
+        reg.addProvider(prov)
+    yield prov
+
+
+@pytest.fixture(scope="session")
+def run_alg(provider):
+    """processing.run with a fresh context and feedback that records warnings."""
+    import processing
+    from qgis.core import QgsProcessingContext, QgsProcessingFeedback
+
+    class Recorder(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.warnings: list[str] = []
+            self.infos: list[str] = []
+
+        def pushWarning(self, text):  # noqa: N802
+            self.warnings.append(text)
+            super().pushWarning(text)
+
+        def pushInfo(self, text):  # noqa: N802
+            self.infos.append(text)
+            super().pushInfo(text)
+
+    def run(alg: str, params: dict, feedback=None):
+        fb = feedback or Recorder()
+        ctx = QgsProcessingContext()
+        res = processing.run(f"coverageplanner:{alg}", params, context=ctx, feedback=fb)
+        return res, fb
+
+    return run
+
+
+def memory_layer(geom_type: str, crs: str, wkts: list[str], fields: dict[str, list] | None = None, name="layer"):
+    """A memory layer from WKT strings (tests build their own small inputs)."""
+    from qgis.core import QgsFeature, QgsField, QgsGeometry, QgsVectorLayer
+    from qgis.PyQt.QtCore import QVariant
+
+    lyr = QgsVectorLayer(f"{geom_type}?crs={crs}" if crs else geom_type, name, "memory")
+    pr = lyr.dataProvider()
+    fields = fields or {}
+    for k, vals in fields.items():
+        typ = QVariant.Int if isinstance(vals[0], int) else QVariant.Double if isinstance(vals[0], float) \
+            else QVariant.String
+        pr.addAttributes([QgsField(k, typ)])
+    lyr.updateFields()
+    feats = []
+    for i, w in enumerate(wkts):
+        f = QgsFeature(lyr.fields())
+        if w is not None:
+            f.setGeometry(QgsGeometry.fromWkt(w))
+        f.setAttributes([fields[k][i] for k in fields])
+        feats.append(f)
+    pr.addFeatures(feats)
+    lyr.updateExtents()
+    return lyr
