@@ -1,14 +1,24 @@
-"""The QGIS plugin object: registers the Processing provider."""
+"""The QGIS plugin object: registers the Processing provider and the translation."""
 
 from __future__ import annotations
 
-from qgis.core import QgsApplication
+from qgis.core import QgsApplication, QgsSettings
+from qgis.PyQt.QtCore import QCoreApplication, QTranslator
+
+from .__about__ import PLUGIN_DIR
 
 
 class CoveragePlannerPlugin:
     def __init__(self, iface) -> None:
         self.iface = iface
         self.provider = None
+        self.translator = None
+        locale = (QgsSettings().value("locale/userLocale", "") or "")[:2]
+        qm = PLUGIN_DIR / "i18n" / f"coverage_planner_{locale}.qm"
+        if locale and qm.exists():
+            self.translator = QTranslator()
+            if self.translator.load(str(qm)):
+                QCoreApplication.installTranslator(self.translator)
 
     def initProcessing(self) -> None:  # noqa: N802 (QGIS's name); qgis_process calls only this
         from .processing.provider import CoveragePlannerProvider
@@ -23,3 +33,5 @@ class CoveragePlannerPlugin:
         if self.provider is not None:
             QgsApplication.processingRegistry().removeProvider(self.provider)
             self.provider = None
+        if self.translator is not None:
+            QCoreApplication.removeTranslator(self.translator)

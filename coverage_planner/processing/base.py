@@ -58,7 +58,7 @@ class FeedbackProgress:
 
 
 class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
-    """Base of every algorithm: subclasses set NAME, DISPLAY, GROUP, NEEDS and implement run()."""
+    """Base of every algorithm: subclasses set NAME, DISPLAY, GROUP, NEEDS and implement compute()."""
 
     NAME = ""
     DISPLAY = ""
@@ -123,11 +123,11 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         from ..core.errors import PlanningError
 
         try:
-            return self.run(parameters, context, feedback, FeedbackProgress(feedback))
+            return self.compute(parameters, context, feedback, FeedbackProgress(feedback))
         except PlanningError as e:
             raise QgsProcessingException(str(e)) from e
 
-    def run(self, parameters, context, feedback, progress: FeedbackProgress) -> dict[str, Any]:
+    def compute(self, parameters, context, feedback, progress: FeedbackProgress) -> dict[str, Any]:
         raise NotImplementedError
 
     # -- reading layers ------------------------------------------------------------

@@ -51,7 +51,7 @@ class GenerateTrails(CoveragePlannerAlgorithm):
         self.addParameter(QgsProcessingParameterFeatureSink(
             self.TRAILS, self.tr("Trails"), QgsProcessing.SourceType.TypeVectorLine))
 
-    def run(self, parameters, context, feedback, progress):
+    def compute(self, parameters, context, feedback, progress):
         from ..core.pipeline import run_trails
         from .convert import TRAIL_FIELDS, attribute_values, from_shapely, make_fields
 
