@@ -1,0 +1,651 @@
+"""The car: take-off and landing stops in each sub-area, and the tour between sub-areas.
+
+Stops (paper Section VII-A). For each sub-area the car's take-off stop T and landing stop
+L are road nodes where the car may park. Among the pairs that keep the plan feasible, the
+chosen pair minimises the paper's objective
+
+    Σ_k ‖T − first entry_k‖²  +  Σ_k ‖L − last exit_k‖²
+
+(the two sums are the paper's equation for the take-off and for the landing). A pair is
+feasible when
+
+* radio: every UAV stays within ``comm_radius`` of the car at every moment of its sortie,
+  while the car is parked at T, drives the road path T → L, and is parked at L. All UAVs
+  take off together at T; the car leaves ``depart_after_s`` later (>= 0: after the last
+  take-off) and reaches L no later than the first landing. The departure time is chosen
+  within the window the parked spells allow, and the whole sortie is then checked exactly
+  (:func:`coverage_planner.core.timeline.max_separation`);
+* battery and tank: every sortie, with its new first and last legs, meets
+  :meth:`Fleet.sortie_violations` exactly.
+
+The road path T → L is the shortest one inside the band of roads within 2·comm_radius of
+the flown paths: a path that leaves that band is out of radio range of every UAV, so it is
+the shortest path that can be feasible. The partition's witness stop (T = L = the witness,
+car parked throughout) is checked first; pairs are examined best-first by objective, so the
+result is never worse than the witness, and the witness is the fall-back when the search
+budget runs out.
+
+Tour (paper Section VII-B). An asymmetric TSP over the sub-areas, solved with OR-Tools
+routing (one vehicle from and back to the depot; arc cost = road distance from one
+sub-area's landing stop to the next one's take-off stop, whole metres rounded up; guided
+local search stopped by a solution count, so the same inputs give the same tour).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import time
+from dataclasses import dataclass, replace
+from typing import Mapping, Sequence
+
+import numpy as np
+import shapely
+from scipy.sparse.csgraph import dijkstra
+
+from .errors import InfeasibleError, RoadError
+from .model import LENGTH_TOL, CarSpec, Fleet, Point, Sortie, Stop, UavPlan
+from .progress import Progress, check_canceled
+from .roads import RoadGraph, check_reachable, path_from_predecessors
+from .timeline import Trajectory, car_trajectory, max_separation, polyline_times
+
+#: Pairs of stops given the exact radio check, at most, before falling back to the witness.
+MAX_CHECKS = 3000
+
+#: Departure times tried per stop pair, spread over the window the parked spells allow.
+DEPARTURE_SAMPLES = 7
+
+
+@dataclass(frozen=True)
+class SubAreaStops:
+    """The car's stops in one sub-area and how it moves between them."""
+
+    subarea_id: int
+    takeoff: Stop
+    landing: Stop
+    depart_after_s: float  # the car leaves T this long after the take-off
+    drive_m: float  # road distance T -> L
+    drive_coords: tuple[Point, ...]  # road path T .. L (one point when T = L)
+    objective: float  # m², the paper's sum of squares
+    witness_objective: float  # m², the same for the witness stop (nan without one)
+    worst_separation_m: float  # largest UAV-car distance over the sub-area's flights
+    from_witness: bool  # True when the witness stop was kept (nothing better found)
+    candidates: int  # parking nodes considered
+    pairs_checked: int  # pairs given the exact radio check
+    seconds: float
+
+
+@dataclass(frozen=True)
+class CarLeg:
+    """One drive between stops; ``None`` is the depot."""
+
+    from_subarea: int | None
+    to_subarea: int | None
+    length: float
+    coords: tuple[Point, ...]
+
+
+@dataclass(frozen=True)
+class CarTour:
+    """The car's tour: visit order, the legs between sub-areas, and the solver's figures."""
+
+    order: tuple[int, ...]  # sub-area ids in visit order
+    legs: tuple[CarLeg, ...]  # depot -> first, ..., last -> depot (n + 1 legs)
+    depot_node: int
+    depot_point: Point  # the node the car starts from
+    depot_snap_m: float  # distance from the given depot to that node
+    between_m: float  # sum of the legs
+    within_m: float  # sum of the drives inside sub-areas (T -> L)
+    cost: np.ndarray  # (n+1, n+1) integer metres, index 0 = depot, i = order of ``stops`` input
+    solver_s: float
+    status: str
+
+    @property
+    def total_m(self) -> float:
+        return self.between_m + self.within_m
+
+
+# ---------------------------------------------------------------------- the flights
+
+
+@dataclass(frozen=True, eq=False)
+class _Flight:
+    """One sortie with its car legs cut off: what the stops do not change."""
+
+    sortie: Sortie
+    inner: np.ndarray  # (n, 2) first entry .. last exit, the flown polyline
+    arc: np.ndarray  # (n,) arc length along ``inner``
+    entry: np.ndarray  # first access point (objective)
+    exit: np.ndarray  # last access point (objective)
+    fixed_m: float  # Sortie.length without the two car legs
+
+    @staticmethod
+    def of(s: Sortie) -> _Flight:
+        wp = s.waypoints()
+        inner = np.array([p for p, _ in wp[1:-1]], dtype=float)
+        step = np.hypot(*np.diff(inner, axis=0).T) if len(inner) > 1 else np.zeros(0)
+        arc = np.concatenate([[0.0], np.cumsum(step)])
+        e = np.asarray(s.visits[0].entry, dtype=float)
+        x = np.asarray(s.visits[-1].exit, dtype=float)
+        fixed = s.length - math.dist(s.takeoff, s.visits[0].entry) - math.dist(s.visits[-1].exit, s.landing)
+        return _Flight(s, inner, arc, e, x, fixed)
+
+
+def _sortie_at(s: Sortie, takeoff: Point, landing: Point) -> Sortie:
+    if not s.visits:  # nothing to fly: the UAV stays on the car
+        return replace(s, takeoff=tuple(takeoff), landing=tuple(takeoff))
+    return replace(s, takeoff=tuple(takeoff), landing=tuple(landing))
+
+
+def _first_exit(centres: np.ndarray, path: np.ndarray, arc: np.ndarray, radius: float) -> np.ndarray:
+    """For a UAV that leaves each centre and flies straight to ``path[0]``, then along
+    ``path``: the distance flown (m) when it first gets farther than ``radius`` from the
+    centre, inf if it stays within it up to ``path[-1]``."""
+    m = len(centres)
+    out = np.full(m, np.inf)
+    a = np.hypot(*(centres - path[0]).T)
+    out[a > radius] = radius  # the first leg goes straight away from the centre
+    rows = np.flatnonzero(a <= radius)
+    if len(path) < 2 or not len(rows):
+        return out
+    for chunk in np.array_split(rows, max(1, len(rows) * len(path) // 2_000_000 + 1)):
+        c = centres[chunk]
+        d = np.hypot(c[:, None, 0] - path[None, :, 0], c[:, None, 1] - path[None, :, 1])
+        d[:, 0] = a[chunk]
+        outside = d > radius
+        has = outside.any(axis=1)
+        if not has.any():
+            continue
+        i = outside.argmax(axis=1)[has]
+        cc = c[has]
+        sig = _circle_exit(path[i - 1], path[i], cc, radius)
+        out[chunk[has]] = a[chunk[has]] + arc[i - 1] + sig
+    return out
+
+
+def _circle_exit(p0: np.ndarray, p1: np.ndarray, centre: np.ndarray, radius: float) -> np.ndarray:
+    """Distance along p0 -> p1 where it leaves the circle (centre, radius); p0 inside.
+    inf where the segment stays inside. Arrays broadcast row-wise."""
+    seg = p1 - p0
+    length = np.hypot(seg[..., 0], seg[..., 1])
+    safe = np.where(length > 0, length, 1.0)
+    u = seg / safe[..., None]
+    w = p0 - centre
+    beta = np.einsum("...k,...k->...", u, w)
+    gamma = np.einsum("...k,...k->...", w, w) - radius * radius
+    sig = -beta + np.sqrt(np.maximum(beta * beta - gamma, 0.0))
+    return np.where((length > 0) & (sig < length), np.maximum(sig, 0.0), np.inf)
+
+
+# ---------------------------------------------------------------------- stop choice
+
+
+class _NotInComponentError(RoadError):
+    """Internal: the sub-area's only roads are on another piece of the network."""
+
+    def __init__(self, subarea_id: int, message: str) -> None:
+        super().__init__(message)
+        self.subarea_id = subarea_id
+
+
+def _default_witness(plan: UavPlan) -> Point | None:
+    pts = {tuple(s.takeoff) for s in plan.sorties} | {tuple(s.landing) for s in plan.sorties}
+    return next(iter(pts)) if len(pts) == 1 else None
+
+
+def choose_stops(
+    graph: RoadGraph,
+    plan: UavPlan,
+    fleet: Fleet,
+    car: CarSpec,
+    *,
+    witness: Point | None = None,
+    component: int | None = None,
+    max_checks: int = MAX_CHECKS,
+    departure_samples: int = DEPARTURE_SAMPLES,
+    progress: Progress | None = None,
+) -> SubAreaStops:
+    """The take-off and landing stops of one sub-area (see the module docstring).
+
+    Parameters
+    ----------
+    graph : the road graph.
+    plan : the sub-area's sorties (their take-off and landing points are replaced).
+    witness : the partition's car stop for the sub-area (snapped to the nearest parking
+        node); default the sorties' own take-off point when they all share one.
+    component : only stops on this piece of the road network (the depot's).
+    max_checks : exact radio checks before the search stops and keeps the witness.
+    departure_samples : departure times tried per pair of stops.
+
+    Raises
+    ------
+    RoadError
+        No road stop keeps the UAVs in radio range (the message says how far the
+        nearest road is), or the sub-area's roads are not connected to ``component``.
+    InfeasibleError
+        A sortie sprays more than one tank, whatever the stops.
+    """
+    t_start = time.perf_counter()
+    sid = plan.subarea_id
+    radius = fleet.comm_radius
+    v = fleet.speed
+    for s in plan.sorties:
+        if s.spray_length > fleet.spray_length + LENGTH_TOL:
+            raise InfeasibleError(
+                f"sub-area {sid}, UAV {s.uav}: the sortie sprays {s.spray_length:,.0f} m but one tank "
+                f"sprays {fleet.spray_length:,.0f} m, wherever the car stops: re-plan the sub-area."
+            )
+    flights = [_Flight.of(s) for s in plan.sorties if s.visits]
+    if not flights:
+        raise InfeasibleError(f"sub-area {sid}: no sortie flies anything, so there is nothing to stop for.")
+    if witness is None:
+        witness = _default_witness(plan)
+
+    # Candidates: parking nodes within radio range of the flown paths; the band of roads
+    # the car may drive on: within 2R of them (farther, no UAV can be in range).
+    pts = np.vstack([f.inner for f in flights])
+    hull = shapely.MultiPoint(pts).convex_hull
+    centre = np.asarray(hull.centroid.coords[0])
+    reach = float(np.max(np.hypot(*(pts - centre).T)))
+    near = graph.nodes_within(tuple(centre), reach + radius, parking_only=True, component=component)
+    d_near = shapely.distance(hull, shapely.points(graph.xy[near])) if len(near) else np.zeros(0)
+    cand = near[d_near <= radius]
+    w_node = -1
+    if witness is not None:
+        w_node = int(graph.snap([witness], parking_only=True, component=component)[0][0])
+        if w_node >= 0 and w_node not in set(cand.tolist()):
+            cand = np.sort(np.append(cand, w_node))
+    if not len(cand):
+        raise _no_stop_error(graph, sid, hull, radius, component)
+    band = graph.nodes_within(tuple(centre), reach + 2 * radius, parking_only=False, component=component)
+    band = band[shapely.distance(hull, shapely.points(graph.xy[band])) <= 2 * radius]
+    band = np.union1d(band, cand)
+    sub = graph.matrix[band][:, band].tocsr()
+    cand_local = np.searchsorted(band, cand)
+    cxy = graph.xy[cand]
+    m = len(cand)
+
+    # Per candidate and flight: car legs, objective terms, parked-spell exit distances.
+    nf = len(flights)
+    a = np.empty((m, nf))  # take-off leg, T -> inner[0]
+    b = np.empty((m, nf))  # landing leg, inner[-1] -> L
+    fa = np.zeros(m)
+    gb = np.zeros(m)
+    exit_t = np.empty((m, nf))  # distance flown when leaving disc(T, radius), inf: not before inner[-1]
+    back_l = np.empty((m, nf))  # distance before landing when last outside disc(L, radius), likewise
+    inner_len = np.array([f.arc[-1] for f in flights])
+    fixed = np.array([f.fixed_m for f in flights])
+    for k, f in enumerate(flights):
+        a[:, k] = np.hypot(*(cxy - f.inner[0]).T)
+        b[:, k] = np.hypot(*(cxy - f.inner[-1]).T)
+        fa += np.sum((cxy - f.entry) ** 2, axis=1)
+        gb += np.sum((cxy - f.exit) ** 2, axis=1)
+        exit_t[:, k] = _first_exit(cxy, f.inner, f.arc, radius)
+        rev = f.inner[::-1]
+        back_l[:, k] = _first_exit(cxy, rev, inner_len[k] - f.arc[::-1], radius)
+    check_canceled(progress)
+    entry_xy = np.array([f.inner[0] for f in flights])
+    exit_xy = np.array([f.inner[-1] for f in flights])
+    battery_cap = fleet.flight_length + LENGTH_TOL
+    max_drive = car.car_speed * fleet.flight_length / v
+
+    dcache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+    def routes_from(i: int) -> tuple[np.ndarray, np.ndarray]:
+        if i not in dcache:
+            dist, pred = dijkstra(sub, indices=int(cand_local[i]), return_predecessors=True, limit=max_drive)
+            dcache[i] = (dist, pred)
+        return dcache[i]
+
+    def window(i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """For take-off candidate i and every landing candidate: ok mask, departure window, drive."""
+        dist, _ = routes_from(i)
+        drive_m = dist[cand_local]
+        drive_s = drive_m / car.car_speed
+        length = a[i][None, :] + inner_len[None, :] + b  # (m, nf) flown polyline
+        ok = np.all(a[i][None, :] + fixed[None, :] + b <= battery_cap, axis=1) & np.isfinite(drive_m)
+        # Leaving disc(T): on the inner path, or else on the last leg towards L.
+        ex = np.broadcast_to(exit_t[i][None, :], (m, nf)).copy()
+        todo = ~np.isfinite(ex)
+        if todo.any():
+            sig = _circle_exit(exit_xy[None, :, :], cxy[:, None, :], cxy[i][None, None, :], radius)
+            ex = np.where(todo, a[i][None, :] + inner_len[None, :] + sig, ex)
+        # Last outside disc(L), counted back from the landing: inner path, or the first leg.
+        bk = back_l.copy()
+        todo = ~np.isfinite(bk)
+        if todo.any():
+            sig = _circle_exit(entry_xy[None, :, :], cxy[i][None, None, :], cxy[:, None, :], radius)
+            bk = np.where(todo, b + inner_len[None, :] + sig, bk)
+        dur = length / v
+        t_exit = np.min(ex, axis=1) / v
+        t_last_in = np.max(np.where(np.isfinite(bk), dur - bk / v, 0.0), axis=1)
+        lo = np.maximum(0.0, t_last_in - drive_s)
+        hi = np.minimum(t_exit, np.min(dur, axis=1) - drive_s)
+        ok &= hi >= lo - 1e-9
+        return ok, lo, np.maximum(hi, lo), drive_m
+
+    def exact(i: int, j: int, lo: float, hi: float) -> tuple[float, float, tuple[Point, ...], list[Sortie]]:
+        """Worst UAV-car distance for stops (i, j), best departure time, road path, sorties."""
+        tp, lp = graph.point(int(cand[i])), graph.point(int(cand[j]))
+        sorties = [_sortie_at(f.sortie, tp, lp) for f in flights]
+        if any(fleet.sortie_violations(s.spray_length, s.length) for s in sorties):
+            return math.inf, 0.0, (), sorties
+        if i == j:
+            path: tuple[Point, ...] = (tp,)
+            deps = [lo]
+        else:
+            _, pred = routes_from(i)
+            loc = path_from_predecessors(pred, int(cand_local[i]), int(cand_local[j]))
+            path = graph.coords_of(band[loc])
+            deps = sorted(set(np.linspace(lo, hi, max(1, departure_samples)).tolist())) if hi > lo else [lo]
+        trajs = []
+        for s in sorties:
+            xy = np.array([p for p, _ in s.waypoints()], dtype=float)
+            trajs.append(Trajectory(polyline_times(xy, v), xy))
+        best = (math.inf, lo)
+        end = max(tr.end for tr in trajs)
+        for dep in deps:
+            ctr = car_trajectory(tp, path, depart_s=dep, car_speed=car.car_speed, t0=0.0, t_end=end)
+            worst = max(max_separation(tr, ctr, tr.start, tr.end)[0] for tr in trajs)
+            if worst < best[0]:
+                best = (worst, dep)
+        return best[0], best[1], path, sorties
+
+    # The witness first: its objective bounds the search.
+    checks = 0
+    w_obj = math.nan
+    w_result = None
+    if w_node >= 0:
+        wi = int(np.searchsorted(cand, w_node))
+        w_obj = float(fa[wi] + gb[wi])
+        ok, lo, hi, _ = window(wi)
+        worst, dep, path, _ = exact(wi, wi, float(lo[wi]), float(hi[wi]))
+        checks += 1
+        if worst <= radius + LENGTH_TOL:
+            w_result = (wi, wi, worst, dep, path)
+
+    order_l = np.lexsort((np.arange(m), gb))
+    g_min = float(gb[order_l[0]])
+    heap: list[tuple[float, int, int]] = [(float(fa[i] + g_min), int(i), -1) for i in range(m)]
+    heapq.heapify(heap)
+    expanded: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
+    found = None
+    best_fail = (math.inf, -1, -1)
+    bound = float(w_obj) if w_result is not None else math.inf
+    while heap and checks < max_checks:
+        key, i, pos = heapq.heappop(heap)
+        if key > bound + 1e-9:
+            break
+        if pos < 0:
+            ok, lo, hi, drive_m = window(i)
+            js = np.flatnonzero(ok)
+            js = js[np.lexsort((js, drive_m[js], gb[js]))]
+            expanded[i] = (js, lo, hi, drive_m)
+            if len(js):
+                heapq.heappush(heap, (float(fa[i] + gb[js[0]]), i, 0))
+            continue
+        js, lo, hi, drive_m = expanded[i]
+        j = int(js[pos])
+        if w_result is not None and i == w_result[0] and j == w_result[1]:
+            found = w_result
+            break
+        worst, dep, path, _ = exact(i, j, float(lo[j]), float(hi[j]))
+        checks += 1
+        if checks % 50 == 0:
+            check_canceled(progress)
+        if worst <= radius + LENGTH_TOL:
+            found = (i, j, worst, dep, path)
+            break
+        if worst < best_fail[0]:
+            best_fail = (worst, i, j)
+        if pos + 1 < len(js):
+            heapq.heappush(heap, (float(fa[i] + gb[js[pos + 1]]), i, pos + 1))
+    from_witness = False
+    if found is None:
+        if w_result is None:
+            raise _no_feasible_error(graph, sid, hull, radius, component, m, checks, best_fail[0], fleet)
+        found = w_result
+        from_witness = True
+    elif w_result is not None and found[:2] == w_result[:2]:
+        from_witness = True
+    i, j, worst, dep, path = found
+    ti, lj = int(cand[i]), int(cand[j])
+    drive = float(sum(math.dist(p, q) for p, q in zip(path[:-1], path[1:])))
+    if progress is not None:
+        progress.set_fraction(1.0)
+    return SubAreaStops(
+        subarea_id=sid,
+        takeoff=Stop(sid, "takeoff", graph.point(ti), ti),
+        landing=Stop(sid, "landing", graph.point(lj), lj),
+        depart_after_s=float(dep),
+        drive_m=drive,
+        drive_coords=tuple(path),
+        objective=float(fa[i] + gb[j]),
+        witness_objective=w_obj,
+        worst_separation_m=float(worst),
+        from_witness=from_witness,
+        candidates=m,
+        pairs_checked=checks,
+        seconds=time.perf_counter() - t_start,
+    )
+
+
+def _nearest_parking(graph: RoadGraph, hull, component: int | None) -> tuple[float, int]:
+    idx = np.flatnonzero(graph.parking & ((graph.component == component) if component is not None else True))
+    if not len(idx):
+        return math.inf, -1
+    d = shapely.distance(hull, shapely.points(graph.xy[idx]))
+    k = int(np.argmin(d))
+    return float(d[k]), int(idx[k])
+
+
+def _no_stop_error(graph: RoadGraph, sid: int, hull, radius: float, component: int | None) -> RoadError:
+    d_here, _ = _nearest_parking(graph, hull, component)
+    if component is not None:
+        d_any, n_any = _nearest_parking(graph, hull, None)
+        if d_any <= radius:
+            c = int(graph.component[n_any])
+            return _NotInComponentError(
+                sid,
+                f"sub-area {sid}: its roads ({graph.component_length[c] / 1000:.1f} km, nearest "
+                f"{d_any:,.0f} m away) are not connected to the depot's road network",
+            )
+    where = "no road the car may park on" if not math.isfinite(d_here) else (
+        f"the nearest road the car may park on is {d_here:,.0f} m from where the UAVs fly"
+    )
+    return RoadError(
+        f"sub-area {sid}: {where}, beyond the {radius:,.0f} m radio range. Add the farm track that "
+        "serves it to ROADS, or raise COMM_RADIUS if your radios reach farther."
+    )
+
+
+def _no_feasible_error(
+    graph: RoadGraph, sid: int, hull, radius: float, component: int | None, m: int, checks: int,
+    best: float, fleet: Fleet,
+) -> RoadError:
+    d_here, _ = _nearest_parking(graph, hull, component)
+    closest = f"; the closest pair leaves a UAV {best:,.0f} m from the car" if math.isfinite(best) else (
+        "; no pair lets every battery last (the car legs make a sortie longer than "
+        f"{fleet.flight_length:,.0f} m) or lets the car reach the landing stop before the first landing"
+    )
+    return RoadError(
+        f"sub-area {sid}: no road stops keep every UAV within the {radius:,.0f} m radio range: "
+        f"{m} parking spots within range of the sub-area (nearest {d_here:,.0f} m away), "
+        f"{checks} pairs checked{closest}. Re-plan the sub-area smaller, add roads to ROADS, "
+        "or raise COMM_RADIUS if your radios reach farther."
+    )
+
+
+def choose_all_stops(
+    graph: RoadGraph,
+    plans: Sequence[UavPlan],
+    fleet: Fleet,
+    car: CarSpec,
+    *,
+    depot: Point,
+    witnesses: Mapping[int, Point] | None = None,
+    max_checks: int = MAX_CHECKS,
+    progress: Progress | None = None,
+) -> dict[int, SubAreaStops]:
+    """Stops for every sub-area, all on the depot's piece of the road network.
+
+    Raises
+    ------
+    RoadError
+        Naming every sub-area the car cannot reach from the depot, or the first sub-area
+        with no stop in radio range.
+    """
+    dnode, _ = graph.snap([depot])
+    comp = int(graph.component[int(dnode[0])])
+    out: dict[int, SubAreaStops] = {}
+    unreachable: list[str] = []
+    n = max(len(plans), 1)
+    for k, plan in enumerate(plans):
+        check_canceled(progress)
+        w = (witnesses or {}).get(plan.subarea_id)
+        try:
+            out[plan.subarea_id] = choose_stops(
+                graph, plan, fleet, car, witness=w, component=comp, max_checks=max_checks
+            )
+        except _NotInComponentError as e:
+            unreachable.append(str(e))
+        if progress is not None:
+            progress.set_fraction((k + 1) / n)
+    if unreachable:
+        raise RoadError(
+            "The car cannot reach every sub-area from the depot: " + "; ".join(unreachable)
+            + f" (the depot's network is {graph.component_length[comp] / 1000:.1f} km). Join the "
+            "pieces in ROADS (a missing link, or tracks drawn without a shared vertex: snap them or "
+            "node the layer at crossings), or move the depot."
+        )
+    return out
+
+
+def apply_stops(plan: UavPlan, stops: SubAreaStops) -> UavPlan:
+    """The plan with every sortie taking off at ``stops.takeoff`` and landing at ``stops.landing``."""
+    if plan.subarea_id != stops.subarea_id:
+        raise ValueError(f"stops of sub-area {stops.subarea_id} given for sub-area {plan.subarea_id}")
+    tp, lp = stops.takeoff.point, stops.landing.point
+    stats = dict(plan.stats)
+    stats.update(car_objective_m2=stops.objective, car_drive_m=stops.drive_m,
+                 car_depart_after_s=stops.depart_after_s, car_worst_separation_m=stops.worst_separation_m)
+    return UavPlan(plan.subarea_id, tuple(_sortie_at(s, tp, lp) for s in plan.sorties), stats)
+
+
+# ---------------------------------------------------------------------- the tour
+
+
+def _solve_atsp(
+    cost: np.ndarray, *, time_limit_s: float, solution_limit: int, progress: Progress | None
+) -> tuple[list[int], str]:
+    """Order of nodes 1..n from and back to node 0 minimising the asymmetric ``cost``."""
+    from ortools.constraint_solver import pywrapcp, routing_enums_pb2
+
+    n = cost.shape[0]
+    manager = pywrapcp.RoutingIndexManager(n, 1, 0)
+    routing = pywrapcp.RoutingModel(manager)
+    c = cost.astype(np.int64).tolist()
+
+    def arc(i: int, j: int) -> int:
+        return c[manager.IndexToNode(i)][manager.IndexToNode(j)]
+
+    routing.SetArcCostEvaluatorOfAllVehicles(routing.RegisterTransitCallback(arc))
+    params = pywrapcp.DefaultRoutingSearchParameters()
+    params.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
+    params.local_search_metaheuristic = routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
+    params.solution_limit = int(solution_limit)
+    params.time_limit.FromMilliseconds(int(max(time_limit_s, 0.01) * 1000))
+    if progress is not None:
+        def on_solution() -> None:
+            if progress.canceled():
+                routing.solver().FinishCurrentSearch()
+        routing.AddAtSolutionCallback(on_solution)
+    sol = routing.SolveWithParameters(params)
+    check_canceled(progress)
+    rm = pywrapcp.RoutingModel
+    status = {
+        rm.ROUTING_SUCCESS: "solved (search limit reached)",
+        rm.ROUTING_OPTIMAL: "optimal",
+        rm.ROUTING_PARTIAL_SUCCESS_LOCAL_OPTIMUM_NOT_REACHED: "time limit",
+        rm.ROUTING_FAIL_TIMEOUT: "time limit, no solution",
+    }.get(routing.status(), f"status {routing.status()}")
+    if sol is None:
+        raise RoadError(f"OR-Tools found no car tour ({status}).")
+    order = []
+    idx = routing.Start(0)
+    idx = sol.Value(routing.NextVar(idx))
+    while not routing.IsEnd(idx):
+        order.append(manager.IndexToNode(idx))
+        idx = sol.Value(routing.NextVar(idx))
+    return order, status
+
+
+def plan_car_tour(
+    graph: RoadGraph,
+    stops: Sequence[SubAreaStops],
+    depot: Point,
+    *,
+    time_limit_s: float = 2.0,
+    solution_limit: int | None = None,
+    progress: Progress | None = None,
+) -> CarTour:
+    """The car's tour from ``depot`` through every sub-area and back (paper's ATSP).
+
+    Parameters
+    ----------
+    stops : the sub-areas' stops (from :func:`choose_all_stops`).
+    depot : where the car starts and ends; snapped to the nearest road node.
+    time_limit_s : a safety cap on the OR-Tools search.
+    solution_limit : guided local search stops after this many solutions (default 100·n
+        + 200), so the same inputs give the same tour whatever the machine's speed,
+        unless the time cap is reached first (the status then says "time limit").
+
+    Raises
+    ------
+    RoadError
+        A sub-area the car cannot reach from the depot.
+    """
+    t0 = time.perf_counter()
+    stops = list(stops)
+    n = len(stops)
+    dn, dd = graph.snap([depot])
+    dnode = int(dn[0])
+    check_reachable(graph, dnode, {s.subarea_id: (s.takeoff.node, s.landing.node) for s in stops})
+    sources = [dnode] + [s.landing.node for s in stops]
+    dist, pred = graph.dijkstra(sources)
+    targets = [dnode] + [s.takeoff.node for s in stops]
+    d = dist[:, targets]  # d[i, j]: from source i (0 depot, i landing of stop i-1) to target j
+    np.fill_diagonal(d, 0.0)
+    cost = np.ceil(d).astype(np.int64)
+    check_canceled(progress)
+    if n <= 1:
+        order, status = list(range(1, n + 1)), "trivial"
+    else:
+        lim = solution_limit if solution_limit is not None else 100 * n + 200
+        order, status = _solve_atsp(cost, time_limit_s=time_limit_s, solution_limit=lim, progress=progress)
+    seq = [0] + order + [0]
+    legs = []
+    for a, b in zip(seq[:-1], seq[1:]):
+        src = sources[a]
+        dst = targets[b]
+        nodes = path_from_predecessors(pred[a], src, dst)
+        legs.append(CarLeg(
+            None if a == 0 else stops[a - 1].subarea_id,
+            None if b == 0 else stops[b - 1].subarea_id,
+            float(dist[a, dst]),
+            graph.coords_of(nodes),
+        ))
+    if progress is not None:
+        progress.set_fraction(1.0)
+    return CarTour(
+        order=tuple(stops[k - 1].subarea_id for k in order),
+        legs=tuple(legs),
+        depot_node=dnode,
+        depot_point=graph.point(dnode),
+        depot_snap_m=float(dd[0]),
+        between_m=float(sum(leg.length for leg in legs)),
+        within_m=float(sum(s.drive_m for s in stops)),
+        cost=cost,
+        solver_s=time.perf_counter() - t0,
+        status=status,
+    )
