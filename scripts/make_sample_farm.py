@@ -51,17 +51,18 @@ GRID_ROTATION_DEG = 13.0
 #: Field area the north road's position is tuned to (the paper's farm: 617,210 m²).
 TARGET_AREA_M2 = 620_000.0
 AREA_RANGE_M2 = (600_000.0, 640_000.0)
+FIELD_COUNT_RANGE = (40, 80)
 
 N_COLUMNS = 7
-COLUMN_LENGTH_M = (100.0, 135.0)  # a paddy's long side (u)
+COLUMN_LENGTH_M = (105.0, 135.0)  # a paddy's long side (u)
 #: Short sides (v) of paddies, m, and how often each occurs.
 PADDY_WIDTHS_M = (30.0, 45.0, 60.0, 75.0, 90.0, 100.0)
-PADDY_WIDTH_P = (0.08, 0.07, 0.12, 0.15, 0.25, 0.33)
+PADDY_WIDTH_P = (0.06, 0.06, 0.10, 0.14, 0.26, 0.38)
 LEVEE_M = 1.0  # gap between neighbouring paddies of a column (a levee, "aze")
 DITCH_GAP_M = 2.0  # gap between two columns that share a ditch
 SHOULDER_M = 0.5  # grass verge between a road's carriageway and a paddy
 CROSS_TRACK_V = 372.0  # centre line of the track between the south and the north block
-MIN_FIELD_M2 = 1_500.0  # smaller remains of a cut paddy are left as verge
+MIN_FIELD_M2 = 2_000.0  # smaller remains of a cut paddy are left as verge
 MIN_FIELD_WIDTH_M = 12.0  # ... and so are slivers narrower than this
 
 WIDTH_M = {"tertiary": 7.0, "unclassified": 5.0, "track": 4.0, "footway": 1.0}
@@ -432,18 +433,34 @@ def build_farm(seed: int, north_offset: float | None = None) -> Farm:
     c = Point(0.5 * (u0 + u1) + float(rng.uniform(-15, 15)), 0.5 * (p["v0"] + p["v1"]))
     pond = shapely.affinity.scale(c.buffer(1.0, quad_segs=8), 17.0, 11.0)
     obstacles.append((shapely.affinity.rotate(pond, float(rng.uniform(-30, 30))), "pond"))
-    # House plot at the village edge, overlapping the nearest paddy.
+    # House plot at the village edge, overlapping a paddy near the village centre; slid
+    # into the paddy until it is clear of the road strips.
     vc = village.centroid
-    near = min(paddies, key=lambda p: p["geom"].distance(vc))
-    edge_pt = shapely.ops.nearest_points(near["geom"], vc)[0]
-    obstacles.append((_rect(edge_pt.x - 12.0, edge_pt.y - 10.0, edge_pt.x + 12.0, edge_pt.y + 10.0), "house"))
+    house = None
+    for near in sorted(
+        (p for p in paddies if p["note"] == "" and p not in hosts), key=lambda p: p["geom"].distance(vc)
+    )[:6]:
+        edge = np.array(shapely.ops.nearest_points(near["geom"], vc)[0].coords[0])
+        inward = np.array(near["geom"].centroid.coords[0]) - edge
+        for t in np.linspace(0.0, 0.5, 51):
+            x, y = edge + t * inward
+            house = _rect(x - 12.0, y - 10.0, x + 12.0, y + 10.0)
+            if not house.intersects(strips):
+                break
+            house = None
+        if house is not None:
+            break
+    if house is None:
+        raise RuntimeError("no room for the house plot by the village")
+    obstacles.append((house, "house"))
     hosts.append(near)
 
     # ---- footways: levee paths between two whole paddies, from the track to the ditch
     hosts_ids = {id(h) for h in hosts}
     levees = []
     for a, b in zip(paddies, paddies[1:]):
-        if a["col"] == b["col"] and a["block"] == b["block"] and whole(a) and whole(b):
+        neighbours = abs(b["v0"] - a["v1"] - LEVEE_M) < 1e-6  # not two apart (a paddy taken away)
+        if neighbours and a["col"] == b["col"] and a["block"] == b["block"] and whole(a) and whole(b):
             if a["note"] == b["note"] == "" and id(a) not in hosts_ids and id(b) not in hosts_ids:
                 levees.append((a["col"], 0.5 * (a["v1"] + b["v0"])))
     for i in sorted(rng.choice(len(levees), size=min(10, len(levees)), replace=False)):
@@ -616,6 +633,8 @@ def problems(farm: Farm, feats: dict[str, list[dict]]) -> list[str]:
     total = sum(g.area for g, _ in farm.fields)
     if not AREA_RANGE_M2[0] <= total <= AREA_RANGE_M2[1]:
         out.append(f"field area {total:,.0f} m² is outside {AREA_RANGE_M2}")
+    if not FIELD_COUNT_RANGE[0] <= len(farm.fields) <= FIELD_COUNT_RANGE[1]:
+        out.append(f"{len(farm.fields)} fields, not within {FIELD_COUNT_RANGE}")
     for f in feats["fields"] + feats["obstacles"]:
         g = shapely.geometry.shape(f["geometry"])
         if not g.is_valid:
