@@ -2,7 +2,7 @@
 """Make the synthetic Niigata-like paddy farm used by the tests (``tests/data/sample_farm``).
 
 The farm imitates the Echigo plain near 37.8 N 138.9 E: paddies of about 30 m x 100 m
-(0.3 ha) up to about 100 m x 130 m, laid out in columns on a slightly rotated grid.
+(0.3 ha) up to about 100 m x 135 m, laid out in columns on a slightly rotated grid.
 Each column has a farm road (``track``) on one long side and an irrigation ditch on the
 other, the usual Japanese consolidation pattern (road | column | ditch | column | road);
 a cross track splits the columns into a south and a north block. A prefectural road
@@ -11,8 +11,8 @@ north, a village cuts the south-west corner and a river embankment (with a ``tra
 its crest) cuts the east side, so the outer edge is irregular. Levee paths between
 paddies are ``footway`` (a car may not use them).
 
-Everything is built in a local frame (u along the paddy columns' short side, v along
-their long side, metres), rotated onto UTM zone 54N (EPSG:32654) and written as
+Everything is built in a local frame (metres; u across the columns, along a paddy's long
+side; v along the columns, across the paddies), rotated onto UTM zone 54N (EPSG:32654) and written as
 RFC 7946 GeoJSON (lon/lat, 1e-7 degree, sorted keys, stable order) so that the same seed
 regenerates byte-identical files.
 
@@ -321,7 +321,6 @@ def build_farm(seed: int, north_offset: float | None = None) -> Farm:
 
     # ---- roads (noded before the strips are cut out of the paddies)
     ways = [tert, north, vroad, bank, *tracks, cross]
-    footway_plan = []  # filled once fields are known
     node_ways(ways)
     strips = shapely.union_all(
         [
@@ -456,6 +455,8 @@ def build_farm(seed: int, north_offset: float | None = None) -> Farm:
     hosts.append(near)
 
     # ---- footways: levee paths between two whole paddies, from the track to the ditch
+    # (placed once the paddies are known)
+    footway_plan = []
     hosts_ids = {id(h) for h in hosts}
     levees = []
     for a, b in zip(paddies, paddies[1:]):
