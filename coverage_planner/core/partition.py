@@ -1,0 +1,1383 @@
+"""Partition of the farm into sub-areas, each covered by one battery cycle of the fleet.
+
+This is the PARTITION stage (paper Section IV). The sprayable farm (fields minus obstacles)
+is split into sub-areas so that, for every sub-area, the car can park at one stop from
+which
+
+* every point of the sub-area is within ``comm_radius - margin`` (radio), and
+* the sub-area's trails fit in at most ``num_uavs`` sorties that each meet
+  :meth:`Fleet.sortie_violations` exactly, car legs included (battery and tank).
+
+Method
+------
+1. **Clusters.** Two pieces of farm farther apart than ``2·(comm_radius - margin)`` can
+   never share a sub-area (no radio disc holds both), so the farm is first split into
+   clusters: the connected components of "closer than that" (exact GEOS distances).
+   Each cluster is partitioned on its own. The paper's count
+   ``n = ceil(A / (K·A_max))`` is reported as ``n_initial``; the search starts from
+   ``sum over clusters of ceil(A_c / (K·A_max))``, which is never smaller.
+2. **GA over Voronoi seeds** (paper IV.1-IV.2). A chromosome is ``n`` seed points inside
+   the cluster; its sub-areas are the Voronoi cells of the seeds clipped to the farm.
+   The fitness is the paper's equation (1)::
+
+       fitness = w1 / var(A) + w2 · mean(C)² / var(C) + w3 / max(C)
+
+   with its first and third terms scaled by constants of the farm so the weights are
+   comparable: ``w1 · mean(A)² / var(A)`` and ``w3 · C0 / max(C)``, ``C0 = 2·sqrt(pi·A/n)``
+   the perimeter of a disc of the mean area. Since ``mean(A) = A/n`` is the same for every
+   chromosome of a run, this is exactly equation (1) with ``w1' = w1·(A/n)²`` and
+   ``w3' = w3·C0``. Each variance ratio is capped at ``1 / VARIANCE_FLOOR`` (a variance
+   of zero, or a coefficient of variation below 1 %, cannot dominate the others).
+   Elites are kept; children come from tournament selection, a crossover that pairs the
+   two parents' seeds by an optimal assignment (seeds have no natural order) and takes each
+   pair's seed from either parent, and Gaussian mutation whose step shrinks over the run.
+   A tenth of the first population is Lloyd-relaxed (centroidal Voronoi), which gives the
+   GA compact cells to start from.
+3. **Cheap fitness.** An exact Voronoi clip per chromosome costs tens of milliseconds on a
+   real farm (minutes per run), so the GA scores chromosomes on a sample grid instead:
+   square cells of side ``h`` (about ``samples_per_subarea`` cells per sub-area) clipped
+   exactly to the farm once; each occupied cell is one sample point (the centroid of its
+   clipped part) carrying its exact area, so areas per sub-area are a weighted count of
+   the samples nearest each seed. Perimeters are the farm boundary (segmented at ``h/2``,
+   each piece given to the seed nearest its midpoint) plus the internal Voronoi edges,
+   estimated from label changes between the 8-neighbours of the grid with the discrete
+   Cauchy-Crofton formula ``L = pi/8 · (h·n_axis + h/sqrt(2)·n_diagonal)`` (within -5 %/
+   +3 % of the true length at any angle). Nearest seeds are found for the whole population
+   at once with one matrix product (``|s|² - 2 p·s``). Only the winning chromosome is
+   clipped exactly (``shapely.voronoi_polygons``, cells matched to seeds by containment).
+4. **Feasibility is real.** For each sub-area, trails are generated per piece with
+   :func:`trails.offset_trails`, long ones cut with :func:`sorties.split_long_trails`, and
+   :func:`sorties.greedy_sorties` must pack them into ``<= K`` sorties from the chosen stop
+   (take-off and landing there). The stop is a row of ``stop_candidates`` (road nodes)
+   whose farthest distance to the sub-area (a vertex of its convex hull) is within the
+   radio radius, tried nearest the sub-area's centroid first; without candidates it is the
+   centre of the sub-area's smallest enclosing circle. Transit legs are straight lines
+   between the stop and points of the sub-area, so they stay inside the convex hull of
+   both, hence inside the radio disc.
+5. **Raising n.** When some sub-area of a cluster is infeasible, the whole cluster is
+   partitioned again with one more seed (up to ``repartitions`` times; the paper's rule).
+   If sub-areas still fail, the attempt with the fewest failures is kept and only its
+   failing sub-areas are split (GA with 2, then 3 seeds, recursively). The search stops
+   with :class:`InfeasibleError` at ``max_subareas`` (default ``max(4·n_start,
+   n_start + 10)``).
+6. **Unfixable inputs** are reported before any search: a field with a point farther than
+   the radio radius from every stop candidate, or so far that the flight there and back
+   alone exceeds one battery.
+
+Radio margin
+------------
+The radio radius used is ``comm_radius - margin`` with ``margin = max(5 % of comm_radius,
+10 m)`` by default (25 m for 500 m): it absorbs GNSS error of UAV and car (a few metres
+each) and where along the road the car actually parks (road nodes are 25 m apart).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field, replace
+from typing import Any, Callable, Sequence
+
+import numpy as np
+import shapely
+from scipy.optimize import linear_sum_assignment
+from scipy.spatial import cKDTree
+from shapely import affinity
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
+
+from .errors import InfeasibleError, InputError
+from .geometry import MIN_PART_AREA, polygon_parts
+from .model import LENGTH_TOL, Fleet, Point, Sortie, SubArea, Trail
+from .progress import Progress, SubProgress, check_canceled
+
+FieldId = Any  # int | str: the FIELDS feature id a piece comes from
+
+#: Squared coefficients of variation below these count as these: the sample grid measures
+#: areas to about 1 % and perimeters to about 4 % (see the module docstring), so differences
+#: below that are noise the GA must not chase.
+AREA_CV2_FLOOR = 0.01**2
+PERIMETER_CV2_FLOOR = 0.04**2
+
+#: Elements of one (chromosomes x points x seeds) block when labelling (memory bound).
+_LABEL_BLOCK = 4_000_000
+
+#: Upper bound on grid samples per GA run (time bound on very large clusters).
+MAX_SAMPLES = 40_000
+
+#: Lloyd iterations applied to the relaxed part of the first population.
+_LLOYD_STEPS = 6
+
+
+def default_radio_margin(comm_radius: float) -> float:
+    """The radio margin (m) used when none is given: max(5 % of ``comm_radius``, 10 m)."""
+    return max(0.05 * comm_radius, 10.0)
+
+
+# --------------------------------------------------------------------------- results
+
+
+@dataclass(frozen=True)
+class GaRun:
+    """One GA run: which cluster or sub-area it split, into how many, and how it went."""
+
+    label: str
+    n: int
+    seconds: float
+    samples: int
+    best: tuple[float, ...]  # best fitness per generation (initial population first)
+    mean: tuple[float, ...]  # mean fitness per generation
+
+
+@dataclass(frozen=True)
+class PartitionResult:
+    """The sub-areas and, for each, the car stop and sorties that prove it feasible.
+
+    ``subareas[i]``, ``stops[i]`` and ``sorties[i]`` belong together. ``SubArea.trails``
+    are the trails the witness sorties fly (offset trails, long ones already split into
+    arcs); trail ids run from 1 over the whole farm. ``SubArea.max_radius`` is the farthest
+    distance from ``stops[i]`` to the sub-area.
+    """
+
+    subareas: tuple[SubArea, ...]
+    stops: tuple[Point, ...]
+    sorties: tuple[tuple[Sortie, ...], ...]
+    n_initial: int  # ceil(A / (K·A_max)), the paper's count
+    n_start: int  # sum over clusters of ceil(A_c / (K·A_max)): where the search started
+    n_final: int
+    clusters: int
+    radio_radius: float  # comm_radius - margin, m
+    area: float  # sprayable area partitioned, m²
+    ga_runs: tuple[GaRun, ...]
+    timings: dict = field(default_factory=dict, compare=False)
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def fitness_history(self) -> tuple[tuple[float, ...], ...]:
+        """Best fitness per generation of every GA run, in run order."""
+        return tuple(r.best for r in self.ga_runs)
+
+
+@dataclass(frozen=True)
+class PartitionTools:
+    """The trail and sortie functions the feasibility check calls (swappable for research).
+
+    Defaults are the planner's own: :func:`trails.offset_trails`,
+    :func:`sorties.split_long_trails` and :func:`sorties.greedy_sorties`.
+    """
+
+    offset_trails: Callable[..., Any]
+    split_long_trails: Callable[..., tuple[Trail, ...]]
+    greedy_sorties: Callable[..., tuple[Sortie, ...] | None]
+
+
+def default_tools() -> PartitionTools:
+    from .sorties import greedy_sorties, split_long_trails
+    from .trails import offset_trails
+
+    return PartitionTools(offset_trails, split_long_trails, greedy_sorties)
+
+
+# --------------------------------------------------------------------------- input
+
+
+Piece = tuple[FieldId, Polygon]
+
+
+def _field_pieces(
+    area: BaseGeometry | Sequence[tuple[FieldId, BaseGeometry]],
+) -> tuple[list[Piece], list[str]]:
+    """Valid, pairwise disjoint polygons with the field each comes from."""
+    if isinstance(area, BaseGeometry):
+        items: list[tuple[FieldId, BaseGeometry]] = [(i + 1, p) for i, p in enumerate(polygon_parts(area))]
+    else:
+        items = list(area)
+    pieces: list[Piece] = []
+    for fid, g in items:
+        if g is None or g.is_empty:
+            continue
+        if not g.is_valid:
+            g = shapely.make_valid(g)
+        for p in polygon_parts(g):
+            if p.area > MIN_PART_AREA:
+                pieces.append((fid, p))
+    notes: list[str] = []
+    if len(pieces) < 2:
+        return pieces, notes
+    # Overlapping fields would be sprayed twice: a point belongs to the first field holding it.
+    geoms = [p for _, p in pieces]
+    tree = shapely.STRtree(geoms)
+    left, right = tree.query(geoms, predicate="intersects")
+    earlier: dict[int, list[int]] = {}
+    for i, j in zip(left.tolist(), right.tolist()):
+        if j < i:
+            earlier.setdefault(i, []).append(j)
+    out: list[Piece] = []
+    for i, (fid, p) in enumerate(pieces):
+        js = earlier.get(i)
+        if js:
+            cut = shapely.union_all([geoms[j] for j in js])
+            if p.intersection(cut).area > MIN_PART_AREA:
+                before = p.area
+                rest = p.difference(cut)
+                parts = [q for q in polygon_parts(rest) if q.area > MIN_PART_AREA]
+                others = sorted({str(pieces[j][0]) for j in js})
+                lost = before - sum(q.area for q in parts)
+                notes.append(
+                    f"field {fid} overlaps field(s) {', '.join(others)} by {lost:,.0f} m²:"
+                    " the overlap is planned once, with the earlier field"
+                )
+                out.extend((fid, q) for q in parts)
+                continue
+        out.append((fid, p))
+    return out, notes
+
+
+def _stops_array(stop_candidates: Any) -> np.ndarray | None:
+    if stop_candidates is None:
+        return None
+    arr = np.asarray(stop_candidates, dtype=float)
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise InputError(
+            f"stop_candidates must be an (m, 2) array of x, y in metres (got shape {arr.shape})."
+        )
+    if len(arr) == 0:
+        raise InputError(
+            "The road layer gives no place where the car can park: add drivable roads near the fields, "
+            "or plan without roads (the car may then park anywhere)."
+        )
+    if not np.all(np.isfinite(arr)):
+        raise InputError("stop_candidates has coordinates that are not finite numbers.")
+    return np.unique(arr, axis=0)
+
+
+# --------------------------------------------------------------------------- clusters
+
+
+def _clusters(pieces: Sequence[Piece], gap: float) -> list[list[int]]:
+    """Connected components of 'closer than ``gap``' (pieces farther apart never share a sub-area)."""
+    n = len(pieces)
+    parent = list(range(n))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    if n > 1:
+        geoms = [p for _, p in pieces]
+        tree = shapely.STRtree(geoms)
+        a, b = tree.query(geoms, predicate="dwithin", distance=gap)
+        for i, j in zip(a.tolist(), b.tolist()):
+            ri, rj = find(i), find(j)
+            if ri != rj:
+                parent[max(ri, rj)] = min(ri, rj)
+    groups: dict[int, list[int]] = {}
+    for i in range(n):
+        groups.setdefault(find(i), []).append(i)
+    return [groups[k] for k in sorted(groups)]
+
+
+# --------------------------------------------------------------------------- sample grid
+
+
+@dataclass(frozen=True)
+class _Samples:
+    origin: np.ndarray  # (2,) world coordinates of the local origin
+    xy: np.ndarray  # (M, 2) sample points (centred)
+    w: np.ndarray  # (M,) m² each
+    bxy: np.ndarray  # (B, 2) boundary piece midpoints (centred)
+    bw: np.ndarray  # (B,) m each
+    pa: np.ndarray  # (P,) neighbour pairs: first sample
+    pb: np.ndarray  # (P,) second sample
+    pw: np.ndarray  # (P,) m of boundary one label change stands for
+    area: float
+    h: float
+    geom: BaseGeometry  # the pieces, centred and prepared (inside tests)
+    tree: cKDTree  # over xy (snapping seeds into the farm)
+
+    points: np.ndarray  # xy then bxy, float32 (what the labelling reads)
+
+
+def _grid_spacing(area: float, perimeter: float, target: int, cap: int) -> float:
+    # About area/h² interior cells plus perimeter/h boundary cells: solve for the target, then the cap.
+    def count(h: float) -> float:
+        return area / h**2 + perimeter / h
+
+    h = math.sqrt(area / max(target, 1))
+    while count(h) > max(target, 1) * 1.5:
+        h *= 1.1
+    while count(h) > cap:
+        h *= 1.1
+    return h
+
+
+def _build_samples(pieces: Sequence[Piece], n: int, samples_per_subarea: int) -> _Samples:
+    geoms = [p for _, p in pieces]
+    area = float(sum(p.area for p in geoms))
+    perimeter = float(sum(p.length for p in geoms))
+    h = _grid_spacing(area, perimeter, n * samples_per_subarea, MAX_SAMPLES)
+    minx, miny, maxx, maxy = shapely.total_bounds(np.array(geoms, dtype=object))
+    origin = np.array([(minx + maxx) / 2.0, (miny + maxy) / 2.0])
+    nx = max(1, int(math.ceil((maxx - minx) / h)))
+    ny = max(1, int(math.ceil((maxy - miny) / h)))
+    cell_ids: list[np.ndarray] = []
+    wts: list[np.ndarray] = []
+    cxs: list[np.ndarray] = []
+    cys: list[np.ndarray] = []
+    bxy: list[np.ndarray] = []
+    bw: list[np.ndarray] = []
+    for p in geoms:
+        px0, py0, px1, py1 = p.bounds
+        i0 = max(0, int(math.floor((px0 - minx) / h)))
+        i1 = min(nx - 1, int(math.floor((px1 - minx) / h)))
+        j0 = max(0, int(math.floor((py0 - miny) / h)))
+        j1 = min(ny - 1, int(math.floor((py1 - miny) / h)))
+        ii, jj = np.meshgrid(np.arange(i0, i1 + 1), np.arange(j0, j1 + 1), indexing="ij")
+        ii, jj = ii.ravel(), jj.ravel()
+        x0 = minx + ii * h
+        y0 = miny + jj * h
+        boxes = shapely.box(x0, y0, x0 + h, y0 + h)
+        shapely.prepare(p)
+        touch = shapely.intersects(p, boxes)
+        inside = touch & shapely.contains(p, boxes)
+        edge = touch & ~inside
+        ids_in = ii[inside] * ny + jj[inside]
+        cell_ids.append(ids_in)
+        wts.append(np.full(len(ids_in), h * h))
+        cxs.append(x0[inside] + h / 2.0)
+        cys.append(y0[inside] + h / 2.0)
+        if edge.any():
+            parts = shapely.intersection(boxes[edge], p)
+            a = shapely.area(parts)
+            c = shapely.get_coordinates(shapely.centroid(parts))
+            keep = a > 0
+            if len(c) == len(a):
+                cell_ids.append((ii[edge] * ny + jj[edge])[keep])
+                wts.append(a[keep])
+                cxs.append(c[keep, 0])
+                cys.append(c[keep, 1])
+        for ring in [p.exterior, *p.interiors]:
+            xy = shapely.get_coordinates(shapely.segmentize(ring, h / 2.0))
+            if len(xy) < 2:
+                continue
+            seg = np.hypot(*(xy[1:] - xy[:-1]).T)
+            bxy.append((xy[1:] + xy[:-1]) / 2.0)
+            bw.append(seg)
+    ids = np.concatenate(cell_ids)
+    w_all = np.concatenate(wts)
+    uniq, inv = np.unique(ids, return_inverse=True)
+    w = np.bincount(inv, weights=w_all)
+    cx = np.bincount(inv, weights=w_all * np.concatenate(cxs)) / w
+    cy = np.bincount(inv, weights=w_all * np.concatenate(cys)) / w
+    xy = np.column_stack([cx, cy]) - origin
+    # 8-neighbour pairs of occupied cells (each pair once).
+    index = -np.ones(nx * ny, dtype=np.int64)
+    index[uniq] = np.arange(len(uniq))
+    gi, gj = uniq // ny, uniq % ny
+    pa: list[np.ndarray] = []
+    pb: list[np.ndarray] = []
+    pw: list[np.ndarray] = []
+    for di, dj, step in ((1, 0, h), (0, 1, h), (1, 1, h / math.sqrt(2.0)), (1, -1, h / math.sqrt(2.0))):
+        ni, nj = gi + di, gj + dj
+        ok = (ni < nx) & (nj >= 0) & (nj < ny)
+        other = np.full(len(uniq), -1, dtype=np.int64)
+        other[ok] = index[ni[ok] * ny + nj[ok]]
+        has = other >= 0
+        pa.append(np.nonzero(has)[0])
+        pb.append(other[has])
+        pw.append(np.full(int(has.sum()), math.pi / 8.0 * step))
+    union = shapely.union_all(geoms)
+    geom = shapely.transform(union, lambda c: c - origin)
+    shapely.prepare(geom)
+    return _Samples(
+        origin=origin,
+        xy=xy,
+        w=w,
+        bxy=np.vstack(bxy) - origin,
+        bw=np.concatenate(bw),
+        pa=np.concatenate(pa),
+        pb=np.concatenate(pb),
+        pw=np.concatenate(pw),
+        area=area,
+        h=h,
+        geom=geom,
+        tree=cKDTree(xy),
+        points=np.vstack([xy, np.vstack(bxy) - origin]).astype(np.float32),
+    )
+
+
+# --------------------------------------------------------------------------- fitness
+
+
+def _labels(points: np.ndarray, seeds: np.ndarray) -> np.ndarray:
+    """Index of the nearest seed for every chromosome and point: (c, Q) from (Q, 2) and (c, n, 2).
+
+    argmin over seeds of ``|s|² - 2 p·s`` (``|p|²`` is the same for every seed), in float32:
+    coordinates are centred on the cluster, so the rounding moves a bisector by well under
+    a millimetre.
+    """
+    s = seeds.astype(np.float32)
+    p = points.astype(np.float32, copy=False)
+    score = np.matmul(s, -2.0 * p.T)
+    score += np.einsum("cnd,cnd->cn", s, s)[:, :, None]
+    return np.argmin(score, axis=1)
+
+
+def _areas_perimeters(
+    smp: _Samples, pop: np.ndarray, progress: Progress | None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Estimated area and perimeter of every cell of every chromosome, (N, n) each."""
+    n_pop, n = pop.shape[:2]
+    pts = smp.points
+    n_smp = len(smp.xy)
+    chunk = max(1, _LABEL_BLOCK // max(1, len(pts) * n))
+    areas = np.empty((n_pop, n))
+    perims = np.empty((n_pop, n))
+    for c0 in range(0, n_pop, chunk):
+        check_canceled(progress)
+        c1 = min(n_pop, c0 + chunk)
+        c = c1 - c0
+        lab = _labels(pts, pop[c0:c1])
+        lab += (np.arange(c) * n)[:, None]
+        ls, lb = lab[:, :n_smp], lab[:, n_smp:]
+        size = c * n
+        areas[c0:c1] = np.bincount(ls.ravel(), weights=np.tile(smp.w, c), minlength=size).reshape(c, -1)
+        per = np.bincount(lb.ravel(), weights=np.tile(smp.bw, c), minlength=size)
+        la, lbb = ls[:, smp.pa], ls[:, smp.pb]
+        r, k = np.nonzero(la != lbb)
+        if len(r):
+            wk = smp.pw[k]
+            per += np.bincount(la[r, k], weights=wk, minlength=size)
+            per += np.bincount(lbb[r, k], weights=wk, minlength=size)
+        perims[c0:c1] = per.reshape(c, n)
+    return areas, perims
+
+
+def partition_fitness(
+    areas: np.ndarray, perimeters: np.ndarray, weights: Sequence[float] = (1.0, 1.0, 1.0)
+) -> np.ndarray:
+    """Equation (1) of the paper, scaled as the module docstring says, for rows of sub-areas.
+
+    Parameters
+    ----------
+    areas, perimeters : (N, n) arrays, one row per partition.
+    weights : (w1, w2, w3).
+
+    Returns
+    -------
+    (N,) fitness, larger is better.
+    """
+    areas = np.atleast_2d(np.asarray(areas, dtype=float))
+    perimeters = np.atleast_2d(np.asarray(perimeters, dtype=float))
+    w1, w2, w3 = (float(x) for x in weights)
+    mu_a = areas.mean(axis=1)
+    mu_c = perimeters.mean(axis=1)
+    safe_a = np.where(mu_a > 0, mu_a, 1.0)
+    safe_c = np.where(mu_c > 0, mu_c, 1.0)
+    cv2a = np.maximum(areas.var(axis=1) / safe_a**2, AREA_CV2_FLOOR)
+    cv2c = np.maximum(perimeters.var(axis=1) / safe_c**2, PERIMETER_CV2_FLOOR)
+    c0 = 2.0 * np.sqrt(math.pi * mu_a)
+    cmax = perimeters.max(axis=1)
+    t3 = np.where(cmax > 0, c0 / np.where(cmax > 0, cmax, 1.0), 0.0)
+    return w1 / cv2a + w2 / cv2c + w3 * t3
+
+
+# --------------------------------------------------------------------------- GA
+
+
+@dataclass(frozen=True)
+class _GaOptions:
+    population: int
+    iterations: int
+    weights: tuple[float, float, float]
+    elite_fraction: float
+    mutation_rate: float
+    crossover_rate: float
+    mutation_scale: float
+    cvt_fraction: float
+    samples_per_subarea: int
+    tournament: int = 3
+
+
+def _snap_inside(smp: _Samples, genes: np.ndarray) -> np.ndarray:
+    """Genes outside the farm move to the nearest sample point. genes: (..., 2)."""
+    flat = genes.reshape(-1, 2)
+    inside = shapely.contains_xy(smp.geom, flat[:, 0], flat[:, 1])
+    if not inside.all():
+        bad = ~inside
+        _, j = smp.tree.query(flat[bad])
+        flat = flat.copy()
+        flat[bad] = smp.xy[j]
+    return flat.reshape(genes.shape)
+
+
+def _lloyd(smp: _Samples, pop: np.ndarray, steps: int) -> np.ndarray:
+    """Weighted Lloyd relaxation of whole chromosomes (centroidal Voronoi seeds)."""
+    n_pop, n = pop.shape[:2]
+    for _ in range(steps):
+        lab = _labels(smp.xy, pop)
+        off = (np.arange(n_pop) * n)[:, None]
+        idx = (lab + off).ravel()
+        w = np.bincount(idx, weights=np.tile(smp.w, n_pop), minlength=n_pop * n)
+        sx = np.bincount(idx, weights=np.tile(smp.w * smp.xy[:, 0], n_pop), minlength=n_pop * n)
+        sy = np.bincount(idx, weights=np.tile(smp.w * smp.xy[:, 1], n_pop), minlength=n_pop * n)
+        ok = w > 0
+        new = pop.reshape(-1, 2).copy()
+        new[ok, 0] = sx[ok] / w[ok]
+        new[ok, 1] = sy[ok] / w[ok]
+        pop = _snap_inside(smp, new.reshape(n_pop, n, 2))
+    return pop
+
+
+def _run_ga(
+    smp: _Samples, n: int, opts: _GaOptions, rng: np.random.Generator, progress: Progress | None
+) -> tuple[np.ndarray, list[float], list[float]]:
+    """The GA of paper Section IV. Returns the best seeds (centred) and fitness history."""
+    n_pop = opts.population
+    p = smp.w / smp.w.sum()
+    pop = np.empty((n_pop, n, 2))
+    for i in range(n_pop):
+        idx = rng.choice(len(smp.xy), size=n, replace=len(smp.xy) < n, p=p)
+        pop[i] = smp.xy[idx]
+    n_cvt = int(round(opts.cvt_fraction * n_pop))
+    if n_cvt:
+        pop[:n_cvt] = _lloyd(smp, pop[:n_cvt], _LLOYD_STEPS)
+    n_elite = min(n_pop, max(1, int(round(opts.elite_fraction * n_pop))))
+    sigma0 = opts.mutation_scale * math.sqrt(smp.area / n)
+    best_hist: list[float] = []
+    mean_hist: list[float] = []
+    fit = np.zeros(n_pop)
+    for gen in range(opts.iterations + 1):
+        check_canceled(progress)
+        areas, perims = _areas_perimeters(smp, pop, progress)
+        fit = partition_fitness(areas, perims, opts.weights)
+        best_hist.append(float(fit.max()))
+        mean_hist.append(float(fit.mean()))
+        if progress is not None:
+            progress.set_fraction((gen + 1) / (opts.iterations + 1))
+        if gen == opts.iterations:
+            break
+        order = np.argsort(-fit, kind="stable")
+        elites = pop[order[:n_elite]]
+        n_child = n_pop - n_elite
+        if n_child <= 0:
+            pop = elites
+            continue
+        # Tournament selection of two parents per child.
+        cand = rng.integers(0, n_pop, size=(n_child, 2, opts.tournament))
+        winners = np.take_along_axis(cand, np.argmax(fit[cand], axis=2)[..., None], axis=2)[..., 0]
+        children = pop[winners[:, 0]].copy()
+        do_cross = rng.random(n_child) < opts.crossover_rate
+        masks = rng.random((n_child, n)) < 0.5
+        for c in np.nonzero(do_cross)[0]:
+            a = children[c]
+            b = pop[winners[c, 1]]
+            cost = ((a[:, None, :] - b[None, :, :]) ** 2).sum(axis=2)
+            _, col = linear_sum_assignment(cost)
+            children[c] = np.where(masks[c][:, None], a, b[col])
+        sigma = sigma0 * (1.0 - 0.75 * gen / max(1, opts.iterations))
+        mut = rng.random((n_child, n)) < opts.mutation_rate
+        children = children + mut[..., None] * rng.normal(0.0, sigma, size=(n_child, n, 2))
+        children = _snap_inside(smp, children)
+        pop = np.concatenate([elites, children])
+    best = pop[int(np.argmax(fit))]
+    return best, best_hist, mean_hist
+
+
+# --------------------------------------------------------------------------- exact clip
+
+
+def _exact_partition(pieces: Sequence[Piece], seeds: np.ndarray) -> list[list[tuple[int, Polygon]]]:
+    """Voronoi cells of ``seeds`` (world) clipped to the pieces: per cell, (piece index, polygon) list."""
+    seeds = np.unique(seeds, axis=0)
+    geoms = [p for _, p in pieces]
+    if len(seeds) < 2:
+        return [[(k, g) for k, g in enumerate(geoms)]]
+    minx, miny, maxx, maxy = shapely.total_bounds(np.array(geoms, dtype=object))
+    lo = np.minimum([minx, miny], seeds.min(axis=0))
+    hi = np.maximum([maxx, maxy], seeds.max(axis=0))
+    pad = float(max(hi - lo)) + 1.0
+    env = shapely.box(lo[0] - pad, lo[1] - pad, hi[0] + pad, hi[1] + pad)
+    vor = shapely.voronoi_polygons(shapely.multipoints(seeds), extend_to=env)
+    cells = [c for c in vor.geoms if not c.is_empty]
+    ctree = shapely.STRtree(cells)
+    pts = shapely.points(seeds)
+    si, ci = ctree.query(pts, predicate="intersects")
+    cell_of: dict[int, int] = {}
+    for s, c in zip(si.tolist(), ci.tolist()):
+        cell_of.setdefault(s, c)  # a seed on no boundary lies in exactly one cell
+    ptree = shapely.STRtree(geoms)
+    out: list[list[tuple[int, Polygon]]] = []
+    for s in range(len(seeds)):
+        if s not in cell_of:
+            continue
+        cell = cells[cell_of[s]]
+        got: list[tuple[int, Polygon]] = []
+        for k in ptree.query(cell, predicate="intersects").tolist():
+            g = geoms[k]
+            inter = g if cell.contains(g) else g.intersection(cell)
+            for q in polygon_parts(inter):
+                if q.area > MIN_PART_AREA:
+                    got.append((k, q))
+        if got:
+            out.append(got)
+    return out
+
+
+def _absorb_slivers(
+    cells: list[list[tuple[int, Polygon]]], swath_width: float
+) -> list[list[tuple[int, Polygon]]]:
+    """Give fragments of a cut field that no swath fits into to the neighbour sharing most border.
+
+    A Voronoi edge that grazes a field leaves a shard narrower than one swath: offset trails
+    would skip it (unsprayed) or fly a short centre line. It joins the neighbouring fragment
+    of the same field piece it shares the longest border with, when there is one.
+    """
+    min_area = 4.0 * swath_width**2
+    by_piece: dict[int, list[tuple[int, int]]] = {}
+    for ci, cell in enumerate(cells):
+        for fi, (k, _) in enumerate(cell):
+            by_piece.setdefault(k, []).append((ci, fi))
+    geoms = {(ci, fi): g for ci, cell in enumerate(cells) for fi, (_, g) in enumerate(cell)}
+    gone: set[tuple[int, int]] = set()
+    for frags in by_piece.values():
+        if len(frags) < 2:
+            continue
+        for key in sorted(frags, key=lambda f: geoms[f].area):
+            g = geoms[key]
+            small = g.area < min_area or g.buffer(-swath_width / 2.0).is_empty
+            if not small:
+                continue
+            best, best_len = None, 0.0
+            for other in frags:
+                if other == key or other in gone or other[0] == key[0]:
+                    continue
+                shared = g.boundary.intersection(geoms[other].boundary).length
+                if shared > best_len + 1e-9:
+                    best, best_len = other, shared
+            if best is None:
+                continue
+            merged = shapely.union_all([geoms[best], g])
+            parts = polygon_parts(merged)
+            if len(parts) != 1:
+                continue
+            geoms[best] = parts[0]
+            gone.add(key)
+    out: list[list[tuple[int, Polygon]]] = []
+    for ci, cell in enumerate(cells):
+        kept = [(k, geoms[(ci, fi)]) for fi, (k, _) in enumerate(cell) if (ci, fi) not in gone]
+        if kept:
+            out.append(kept)
+    return out
+
+
+# --------------------------------------------------------------------------- radio
+
+
+def _circle_two(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, float]:
+    c = (a + b) / 2.0
+    return c, float(np.hypot(*(a - c)))
+
+
+def _circle_three(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, float]:
+    bx, by = b - a
+    cx, cy = c - a
+    d = 2.0 * (bx * cy - by * cx)
+    if abs(d) < 1e-12 * max(1.0, bx * bx + by * by + cx * cx + cy * cy):
+        pairs = [_circle_two(a, b), _circle_two(a, c), _circle_two(b, c)]
+        return max(pairs, key=lambda t: t[1])
+    ux = (cy * (bx * bx + by * by) - by * (cx * cx + cy * cy)) / d
+    uy = (bx * (cx * cx + cy * cy) - cx * (bx * bx + by * by)) / d
+    centre = a + np.array([ux, uy])
+    return centre, float(math.hypot(ux, uy))
+
+
+def min_enclosing_circle(points: np.ndarray) -> tuple[Point, float]:
+    """Smallest circle holding every point (Welzl's algorithm, iterative, deterministic order).
+
+    Returns
+    -------
+    (centre, radius); the radius is at least the farthest distance from the centre to a point.
+    """
+    pts = np.unique(np.asarray(points, dtype=float).reshape(-1, 2), axis=0)
+    if len(pts) == 0:
+        raise ValueError("no points")
+    pts = pts[np.random.default_rng(0).permutation(len(pts))]
+    eps = 1e-9
+
+    def outside(p: np.ndarray, c: np.ndarray, r: float) -> bool:
+        return float(np.hypot(*(p - c))) > r * (1.0 + 1e-12) + eps
+
+    c, r = pts[0].copy(), 0.0
+    for i in range(1, len(pts)):
+        if not outside(pts[i], c, r):
+            continue
+        c, r = pts[i].copy(), 0.0
+        for j in range(i):
+            if not outside(pts[j], c, r):
+                continue
+            c, r = _circle_two(pts[i], pts[j])
+            for k in range(j):
+                if outside(pts[k], c, r):
+                    c, r = _circle_three(pts[i], pts[j], pts[k])
+    r = float(np.max(np.hypot(*(pts - c).T)))
+    return (float(c[0]), float(c[1])), r
+
+
+def _hull_points(geom: BaseGeometry) -> np.ndarray:
+    hull = geom.convex_hull
+    return shapely.get_coordinates(hull)
+
+
+# --------------------------------------------------------------------------- feasibility
+
+
+@dataclass(frozen=True)
+class _Check:
+    ok: bool
+    pieces: tuple[Piece, ...]
+    geometry: BaseGeometry
+    stop: Point | None = None
+    radius: float = math.inf
+    trails: tuple[Trail, ...] = ()
+    sorties: tuple[Sortie, ...] = ()
+    reason: str = ""
+    warnings: tuple[str, ...] = ()
+
+
+class _Checker:
+    """The real feasibility test of one candidate sub-area (radio, then trails and sorties)."""
+
+    def __init__(
+        self,
+        fleet: Fleet,
+        radius: float,
+        margin: float,
+        stops: np.ndarray | None,
+        tools: PartitionTools,
+        narrow: str,
+        stop_tries: int,
+    ) -> None:
+        self.fleet = fleet
+        self.radius = radius
+        self.margin = margin
+        self.stops = stops
+        self.tree = cKDTree(stops) if stops is not None else None
+        self.tools = tools
+        self.narrow = narrow
+        self.stop_tries = stop_tries
+        self.calls = 0
+        self.seconds = 0.0
+
+    def _radio(self, geom: BaseGeometry) -> tuple[list[Point], float, str]:
+        """Stops to try (best first), the farthest distance from the first, or why none fits."""
+        hv = _hull_points(geom)
+        radius = self.radius
+        centroid = np.array(geom.centroid.coords[0])
+        if self.stops is None:
+            c, r = min_enclosing_circle(hv)
+            if r > radius + LENGTH_TOL:
+                return [], r, (
+                    f"it is {2 * r:,.0f} m across: no parking point is within {radius:,.0f} m of all of it"
+                )
+            order = [c]
+            dc = float(np.max(np.hypot(*(hv - centroid).T)))
+            if dc <= radius + LENGTH_TOL and math.dist(c, centroid) > 1.0:
+                order.append((float(centroid[0]), float(centroid[1])))
+            return order, r, ""
+        hull_c = np.array(geom.convex_hull.centroid.coords[0])
+        idx = self.tree.query_ball_point(hull_c, radius + LENGTH_TOL)
+        if not idx:
+            d, _ = self.tree.query(hull_c)
+            return [], math.inf, (
+                f"the nearest stop candidate is {d:,.0f} m from its centre, more than the radio radius "
+                f"{radius:,.0f} m"
+            )
+        cand = self.stops[np.asarray(idx)]
+        dmax = np.max(np.hypot(cand[:, None, 0] - hv[None, :, 0], cand[:, None, 1] - hv[None, :, 1]), axis=1)
+        ok = dmax <= radius + LENGTH_TOL
+        if not ok.any():
+            b = int(np.argmin(dmax))
+            return [], float(dmax[b]), (
+                f"from the best stop candidate its farthest point is {dmax[b]:,.0f} m away; the radio "
+                f"radius is {radius:,.0f} m"
+            )
+        good = cand[ok]
+        gd = dmax[ok]
+        near = np.hypot(good[:, 0] - centroid[0], good[:, 1] - centroid[1])
+        order_idx = list(np.lexsort((gd, near))[: self.stop_tries])
+        central = int(np.argmin(gd))
+        if central not in order_idx:
+            order_idx.append(central)
+        pts = [(float(good[i, 0]), float(good[i, 1])) for i in order_idx]
+        return pts, float(gd[order_idx[0]]), ""
+
+    def check(self, pieces: Sequence[Piece], label: str) -> _Check:
+        t0 = time.perf_counter()
+        self.calls += 1
+        try:
+            return self._check(tuple(pieces), label)
+        finally:
+            self.seconds += time.perf_counter() - t0
+
+    def _check(self, pieces: tuple[Piece, ...], label: str) -> _Check:
+        geom = shapely.union_all([p for _, p in pieces])
+        order, radius, why = self._radio(geom)
+        if not order:
+            return _Check(False, pieces, geom, radius=radius, reason=f"radio: {why}")
+        fleet = self.fleet
+        trails: list[Trail] = []
+        warnings: list[str] = []
+        next_id = 1
+        for fid, poly in pieces:
+            res = self.tools.offset_trails(
+                poly, fleet.swath_width, narrow=self.narrow, field_id=fid, first_id=next_id
+            )
+            trails.extend(res.trails)
+            warnings.extend(res.warnings)
+            if res.trails:
+                next_id = max(int(t.trail_id) for t in trails) + 1
+        trails_t = tuple(self.tools.split_long_trails(trails, fleet, first_id=next_id)) if trails else ()
+        if not trails_t:
+            far = self._farthest(geom, order[0])
+            return _Check(True, pieces, geom, order[0], far, (), (), "", tuple(warnings))
+        ids = {t.trail_id for t in trails_t}
+        for stop in order:
+            sorties = self.tools.greedy_sorties(trails_t, stop, stop, fleet, subarea_id=0)
+            if sorties is None or len(sorties) > fleet.num_uavs:
+                continue
+            flown = {v.trail_id for s in sorties for v in s.visits}
+            if flown != ids or any(fleet.sortie_violations(s.spray_length, s.length) for s in sorties):
+                continue
+            return _Check(
+                True, pieces, geom, stop, self._farthest(geom, stop), trails_t, tuple(sorties), "",
+                tuple(warnings),
+            )
+        return _Check(
+            False, pieces, geom, order[0], radius, trails_t,
+            reason=self._explain(trails_t, order[0]), warnings=tuple(warnings),
+        )
+
+    @staticmethod
+    def _farthest(geom: BaseGeometry, stop: Point) -> float:
+        hv = _hull_points(geom)
+        return float(np.max(np.hypot(hv[:, 0] - stop[0], hv[:, 1] - stop[1])))
+
+    def _explain(self, trails: Sequence[Trail], stop: Point) -> str:
+        f = self.fleet
+        total = sum(t.length for t in trails)
+        cap = f.num_uavs * f.spray_length
+        if total > cap + LENGTH_TOL:
+            return (
+                f"battery: its trails are {total:,.0f} m long but {f.num_uavs} tanks spray {cap:,.0f} m"
+            )
+        worst = 0.0
+        for t in trails:
+            xy = np.asarray(t.coords)
+            d = float(np.min(np.hypot(xy[:, 0] - stop[0], xy[:, 1] - stop[1])))
+            worst = max(worst, t.length + 2.0 * d)
+        if worst > f.flight_length + LENGTH_TOL:
+            return (
+                f"battery: one trail with the flight to it and back is {worst:,.0f} m but one battery "
+                f"flies {f.flight_length:,.0f} m"
+            )
+        return (
+            f"battery: its {len(trails)} trails ({total:,.0f} m) do not pack into {f.num_uavs} sorties "
+            f"of {f.spray_length:,.0f} m spray and {f.flight_length:,.0f} m flight"
+        )
+
+
+# --------------------------------------------------------------------------- unfixable inputs
+
+
+def _nearest_stop_profile(poly: Polygon, tree: cKDTree, step: float) -> tuple[float, float]:
+    """(nearest, farthest) distance of the polygon's points to their nearest stop (sampled at ``step``)."""
+    rings = [poly.exterior, *poly.interiors]
+    pts = np.vstack([shapely.get_coordinates(shapely.segmentize(r, step)) for r in rings])
+    x0, y0, x1, y1 = poly.bounds
+    gx = np.arange(x0 + step / 2.0, x1, step)
+    gy = np.arange(y0 + step / 2.0, y1, step)
+    if len(gx) and len(gy):
+        gx_all, gy_all = np.meshgrid(gx, gy)
+        gx_all, gy_all = gx_all.ravel(), gy_all.ravel()
+        inside = shapely.contains_xy(poly, gx_all, gy_all)
+        pts = np.vstack([pts, np.column_stack([gx_all[inside], gy_all[inside]])])
+    d, _ = tree.query(pts)
+    return float(d.min()), float(d.max())
+
+
+def _check_reachable(
+    pieces: Sequence[Piece], fleet: Fleet, radius: float, margin: float, stops: np.ndarray | None
+) -> None:
+    """Raise :class:`InfeasibleError` for fields no number of sub-areas can serve."""
+    if stops is None:
+        return
+    tree = cKDTree(stops)
+    step = max(2.0, min(10.0, radius / 50.0))
+    far: dict[FieldId, tuple[float, float]] = {}
+    for fid, poly in pieces:
+        near, farthest = _nearest_stop_profile(poly, tree, step)
+        prev = far.get(fid)
+        far[fid] = (min(near, prev[0]), max(farthest, prev[1])) if prev else (near, farthest)
+    radio = [(fid, a, b) for fid, (a, b) in far.items() if b > radius + LENGTH_TOL]
+    if radio:
+        lines = []
+        for fid, near, farthest in sorted(radio, key=lambda t: -t[2])[:10]:
+            if near > radius:
+                lines.append(f"field {fid} is {near:,.0f} m from the nearest road (stop candidate)")
+            else:
+                lines.append(
+                    f"field {fid} reaches {farthest:,.0f} m from the nearest road (stop candidate); "
+                    f"its nearest point is {near:,.0f} m away"
+                )
+        more = f" (and {len(radio) - 10} more fields)" if len(radio) > 10 else ""
+        raise InfeasibleError(
+            "; ".join(lines) + more + f". COMM_RADIUS is {fleet.comm_radius:,.0f} m and the planner keeps "
+            f"{margin:,.0f} m of it as a margin for GNSS error and where the car parks, so every sprayed "
+            f"point must be within {radius:,.0f} m of a stop: add a road or track near the field, raise "
+            "COMM_RADIUS, or leave the field out."
+        )
+    transit = [(fid, b) for fid, (_, b) in far.items() if 2.0 * b >= fleet.flight_length - LENGTH_TOL]
+    if transit:
+        fid, b = max(transit, key=lambda t: t[1])
+        raise InfeasibleError(
+            f"field {fid}: its farthest point is {b:,.0f} m from the nearest road, so the flight there and "
+            f"back ({2 * b:,.0f} m) alone uses up one battery ({fleet.flight_length:,.0f} m, FLIGHT_TIME "
+            f"{fleet.flight_time:g} min at {fleet.speed:g} m/s): add a road or track nearer the field."
+        )
+
+
+# --------------------------------------------------------------------------- driver
+
+
+def _validate(
+    population: int,
+    iterations: int,
+    weights: Sequence[float],
+    elite_fraction: float,
+    mutation_rate: float,
+    crossover_rate: float,
+    mutation_scale: float,
+    cvt_fraction: float,
+    samples_per_subarea: int,
+    repartitions: int,
+    narrow: str,
+) -> tuple[float, float, float]:
+    def whole(name: str, v: Any, lo: int) -> None:
+        if not isinstance(v, int | np.integer) or isinstance(v, bool) or v < lo:
+            raise InputError(f"{name} must be a whole number of at least {lo} (got {v!r}).")
+
+    whole("population", population, 2)
+    whole("iterations", iterations, 0)
+    whole("samples_per_subarea", samples_per_subarea, 16)
+    whole("repartitions", repartitions, 0)
+    w = tuple(float(x) for x in weights)
+    if len(w) != 3 or not all(math.isfinite(x) and x >= 0 for x in w) or sum(w) <= 0:
+        raise InputError(f"weights must be three numbers >= 0, not all 0 (got {weights!r}).")
+    for name, v, lo, hi in (
+        ("elite_fraction", elite_fraction, 0.0, 1.0),
+        ("mutation_rate", mutation_rate, 0.0, 1.0),
+        ("crossover_rate", crossover_rate, 0.0, 1.0),
+        ("cvt_fraction", cvt_fraction, 0.0, 1.0),
+    ):
+        if not (isinstance(v, int | float) and lo <= v <= hi):
+            raise InputError(f"{name} must be between {lo:g} and {hi:g} (got {v!r}).")
+    if not (isinstance(mutation_scale, int | float) and mutation_scale > 0):
+        raise InputError(f"mutation_scale must be greater than 0 (got {mutation_scale!r}).")
+    if narrow not in ("skip", "centreline"):
+        raise InputError(f"narrow must be 'skip' or 'centreline' (got {narrow!r}).")
+    return w  # type: ignore[return-value]
+
+
+class _Monotone:
+    """Progress that never goes backwards (re-partitions revisit a cluster's range)."""
+
+    def __init__(self, parent: Progress | None) -> None:
+        self.parent = parent
+        self.value = 0.0
+
+    def set_fraction(self, fraction: float) -> None:
+        if self.parent is not None and fraction > self.value:
+            self.value = fraction
+            self.parent.set_fraction(fraction)
+
+    def info(self, message: str) -> None:
+        if self.parent is not None:
+            self.parent.info(message)
+
+    def warn(self, message: str) -> None:
+        if self.parent is not None:
+            self.parent.warn(message)
+
+    def canceled(self) -> bool:
+        return self.parent is not None and self.parent.canceled()
+
+
+def partition_farm(
+    area: BaseGeometry | Sequence[tuple[FieldId, BaseGeometry]],
+    fleet: Fleet,
+    *,
+    stop_candidates: Any = None,
+    seed: int = 0,
+    population: int = 200,
+    iterations: int = 15,
+    weights: Sequence[float] = (1.0, 1.0, 1.0),
+    elite_fraction: float = 0.1,
+    mutation_rate: float = 0.15,
+    crossover_rate: float = 0.9,
+    mutation_scale: float = 0.25,
+    cvt_fraction: float = 0.1,
+    samples_per_subarea: int = 400,
+    radio_margin: float | None = None,
+    narrow: str = "skip",
+    repartitions: int = 2,
+    max_subareas: int | None = None,
+    stop_tries: int = 3,
+    tools: PartitionTools | None = None,
+    progress: Progress | None = None,
+) -> PartitionResult:
+    """Split the sprayable farm into sub-areas one battery cycle of the fleet can cover.
+
+    Parameters
+    ----------
+    area : the sprayable farm in the local metric frame (fields minus obstacles): one
+        (multi)polygon, whose parts are then called field 1, 2, ..., or a sequence of
+        (field id, geometry) pairs (ids appear in messages and in ``Trail.field_id``).
+    fleet : the UAV fleet (K, speeds, tank, battery, radio).
+    stop_candidates : (m, 2) array of points where the car may park (road nodes), local
+        frame; ``None`` lets the car park anywhere.
+    seed : seed of every random choice; the same inputs and seed give the same partition.
+    population, iterations : GA size (the paper: 200 chromosomes, 15 iterations).
+    weights : (w1, w2, w3) of the fitness, equation (1) (see the module docstring).
+    elite_fraction : share of the population kept unchanged each generation.
+    mutation_rate : probability that a seed of a child is moved.
+    crossover_rate : probability that a child mixes two parents (else it copies one).
+    mutation_scale : mutation step at the first generation, as a fraction of
+        ``sqrt(A / n)``; it shrinks linearly to a quarter of that.
+    cvt_fraction : share of the first population relaxed by Lloyd's algorithm.
+    samples_per_subarea : grid samples per sub-area of the cheap fitness.
+    radio_margin : m kept off COMM_RADIUS; default :func:`default_radio_margin`.
+    narrow : what the trail generator does with parts narrower than a swath
+        ("skip" or "centreline").
+    repartitions : how many times a cluster is partitioned again with one more sub-area
+        before only its failing sub-areas are split.
+    max_subareas : give up above this many sub-areas (default ``max(4·n_start, n_start + 10)``).
+    stop_tries : stop candidates tried per sub-area (nearest its centroid first).
+    tools : the trail and sortie functions of the feasibility check (default: the planner's).
+    progress : reports a fraction per GA generation; cancel is honoured.
+
+    Returns
+    -------
+    PartitionResult
+
+    Raises
+    ------
+    InputError : an option is out of range or the area is empty.
+    InfeasibleError : a field cannot be served from any stop, or no partition within
+        ``max_subareas`` sub-areas is feasible.
+    Canceled : the user canceled.
+    """
+    t_start = time.perf_counter()
+    if not isinstance(fleet, Fleet):
+        raise InputError("fleet must be a Fleet.")
+    w = _validate(
+        population, iterations, weights, elite_fraction, mutation_rate, crossover_rate, mutation_scale,
+        cvt_fraction, samples_per_subarea, repartitions, narrow,
+    )
+    margin = default_radio_margin(fleet.comm_radius) if radio_margin is None else float(radio_margin)
+    if not (math.isfinite(margin) and 0 <= margin < fleet.comm_radius):
+        raise InputError(
+            f"radio_margin must be at least 0 m and less than COMM_RADIUS ({fleet.comm_radius:g} m); "
+            f"got {margin!r}."
+        )
+    radius = fleet.comm_radius - margin
+    stops = _stops_array(stop_candidates)
+    pieces, notes = _field_pieces(area)
+    if not pieces:
+        raise InputError("There is nothing to spray: the fields (minus obstacles) have no area.")
+    total_area = float(sum(p.area for _, p in pieces))
+    prog = _Monotone(progress)
+    tools = tools or default_tools()
+    opts = _GaOptions(
+        population, iterations, w, float(elite_fraction), float(mutation_rate), float(crossover_rate),
+        float(mutation_scale), float(cvt_fraction), int(samples_per_subarea),
+    )
+    cap_area = fleet.num_uavs * fleet.max_area_per_uav
+    n_initial = max(1, math.ceil(total_area / cap_area - 1e-9))
+
+    t0 = time.perf_counter()
+    _check_reachable(pieces, fleet, radius, margin, stops)
+    t_reach = time.perf_counter() - t0
+
+    groups = _clusters(pieces, 2.0 * radius)
+    group_pieces = [[pieces[i] for i in g] for g in groups]
+    group_area = [sum(p.area for _, p in gp) for gp in group_pieces]
+    n_of = [max(1, math.ceil(a / cap_area - 1e-9)) for a in group_area]
+    n_start = int(sum(n_of))
+    limit = max_subareas if max_subareas is not None else max(4 * n_start, n_start + 10)
+    if not (isinstance(limit, int) and limit >= 1):
+        raise InputError(f"max_subareas must be a whole number of at least 1 (got {max_subareas!r}).")
+    if n_start > limit:
+        raise InfeasibleError(
+            f"The farm needs at least {n_start} sub-areas ({total_area:,.0f} m² at {cap_area:,.0f} m² per "
+            f"battery cycle of {fleet.num_uavs} UAVs) but max_subareas is {limit}: raise max_subareas."
+        )
+
+    checker = _Checker(fleet, radius, margin, stops, tools, narrow, max(1, int(stop_tries)))
+    runs: list[GaRun] = []
+    timing = {"grid_s": 0.0, "ga_s": 0.0, "clip_s": 0.0}
+    state = {"count": n_start}
+
+    def split(
+        pcs: Sequence[Piece], n: int, label: str, key: tuple[int, ...], sub: Progress | None
+    ) -> list[list[Piece]]:
+        """GA partition of ``pcs`` into (at most) ``n`` cells, exact clip, slivers absorbed."""
+        if n <= 1:
+            return [list(pcs)]
+        tg = time.perf_counter()
+        smp = _build_samples(pcs, n, opts.samples_per_subarea)
+        timing["grid_s"] += time.perf_counter() - tg
+        tg = time.perf_counter()
+        rng = np.random.default_rng([int(seed), *key])
+        best, bh, mh = _run_ga(smp, n, opts, rng, sub)
+        dt = time.perf_counter() - tg
+        timing["ga_s"] += dt
+        runs.append(GaRun(label, n, dt, len(smp.xy), tuple(bh), tuple(mh)))
+        tg = time.perf_counter()
+        cells = _exact_partition(pcs, best + smp.origin)
+        cells = _absorb_slivers(cells, fleet.swath_width)
+        timing["clip_s"] += time.perf_counter() - tg
+        return [[(pcs[k][0], g) for k, g in cell] for cell in cells]
+
+    accepted: list[tuple[int, _Check]] = []
+    done_area = 0.0
+    for ci, gp in enumerate(group_pieces):
+        check_canceled(progress)
+        lo = done_area / total_area
+        hi = (done_area + group_area[ci]) / total_area
+        ga_prog = SubProgress(prog, lo, lo + 0.6 * (hi - lo))
+        label = f"cluster {ci + 1}"
+        best_try: tuple[int, list[_Check]] | None = None
+        n0 = n_of[ci]
+        for k in range(repartitions + 1):
+            n = n0 + k
+            if state["count"] - n0 + n > limit:
+                break
+            cells = split(gp, n, label, (ci, k), ga_prog)
+            checks = []
+            for cell in cells:
+                check_canceled(progress)
+                checks.append(checker.check(cell, label))
+            fails = sum(not c.ok for c in checks)
+            if best_try is None or fails < sum(not c.ok for c in best_try[1]):
+                best_try = (n, checks)
+            if fails == 0:
+                break
+        assert best_try is not None
+        state["count"] += len(best_try[1]) - n0
+        queue = [c for c in best_try[1] if not c.ok]
+        accepted.extend((ci, c) for c in best_try[1] if c.ok)
+        splits = 0
+        while queue:
+            check_canceled(progress)
+            bad = queue.pop(0)
+            _raise_if_unfixable(bad, stops, radius, margin, fleet)
+            for m in (2, 3):
+                if state["count"] - 1 + m > limit:
+                    _raise_cap(limit, n_start, n_initial, [bad, *queue])
+                splits += 1
+                sub = SubProgress(prog, hi, hi)  # cancel only: the split's share is not known
+                cells = split(bad.pieces, m, f"{label} split {splits}", (ci, 1000 + splits), sub)
+                if len(cells) >= 2:
+                    break
+            if len(cells) < 2:
+                raise InfeasibleError(
+                    f"{_describe(bad)} cannot be split further and is not feasible: {bad.reason}."
+                )
+            state["count"] += len(cells) - 1
+            for cell in cells:
+                check_canceled(progress)
+                c = checker.check(cell, label)
+                (accepted.append((ci, c)) if c.ok else queue.append(c))
+        done_area += group_area[ci]
+        prog.set_fraction(done_area / total_area)
+
+    # Stable order: cluster, then west to east, south to north by centroid.
+    accepted.sort(
+        key=lambda t: (t[0], round(t[1].geometry.centroid.x, 3), round(t[1].geometry.centroid.y, 3))
+    )
+    subareas, stop_pts, sorties, warnings = _finalise([c for _, c in accepted])
+    timing.update(
+        reach_s=t_reach,
+        check_s=checker.seconds,
+        checks=checker.calls,
+        total_s=time.perf_counter() - t_start,
+    )
+    return PartitionResult(
+        subareas=subareas,
+        stops=stop_pts,
+        sorties=sorties,
+        n_initial=n_initial,
+        n_start=n_start,
+        n_final=len(subareas),
+        clusters=len(groups),
+        radio_radius=radius,
+        area=total_area,
+        ga_runs=tuple(runs),
+        timings=timing,
+        warnings=tuple(notes) + warnings,
+    )
+
+
+def _describe(c: _Check) -> str:
+    fields = sorted({str(fid) for fid, _ in c.pieces})
+    shown = ", ".join(fields[:6]) + (" ..." if len(fields) > 6 else "")
+    return f"the sub-area of {c.geometry.area:,.0f} m² in field(s) {shown}"
+
+
+def _raise_cap(limit: int, n_start: int, n_initial: int, failing: Sequence[_Check]) -> None:
+    lines = "; ".join(f"{_describe(c)}: {c.reason}" for c in failing[:5])
+    raise InfeasibleError(
+        f"No feasible partition with up to {limit} sub-areas (the area alone needs {n_initial}; the search "
+        f"started from {n_start}). Still failing: {lines}. Raise max_subareas, add roads nearer the fields, "
+        "or check the fleet figures."
+    )
+
+
+def _raise_if_unfixable(
+    c: _Check, stops: np.ndarray | None, radius: float, margin: float, fleet: Fleet
+) -> None:
+    """A radio failure no split can cure: some point of the sub-area is beyond R of every stop."""
+    if stops is None or not c.reason.startswith("radio"):
+        return
+    tree = cKDTree(stops)
+    for fid, poly in c.pieces:
+        near, farthest = _nearest_stop_profile(poly, tree, max(1.0, min(5.0, radius / 100.0)))
+        if farthest > radius + LENGTH_TOL:
+            raise InfeasibleError(
+                f"field {fid} reaches {farthest:,.0f} m from the nearest road (stop candidate); every "
+                f"sprayed point must be within {radius:,.0f} m of a stop (COMM_RADIUS "
+                f"{fleet.comm_radius:,.0f} m less a {margin:,.0f} m margin): add a road or track near the "
+                "field, raise COMM_RADIUS, or leave it out."
+            )
+
+
+def _finalise(
+    checks: Sequence[_Check],
+) -> tuple[tuple[SubArea, ...], tuple[Point, ...], tuple[tuple[Sortie, ...], ...], tuple[str, ...]]:
+    """Number sub-areas from 1 and trails from 1 over the farm; remap the witness sorties."""
+    subareas: list[SubArea] = []
+    stops: list[Point] = []
+    sorties: list[tuple[Sortie, ...]] = []
+    warnings: list[str] = []
+    next_id = 1
+    for sid, c in enumerate(checks, start=1):
+        remap: dict[int, int] = {}
+        trails = []
+        for t in c.trails:
+            remap[t.trail_id] = next_id
+            trails.append(replace(t, trail_id=next_id))
+            next_id += 1
+        ss = tuple(
+            replace(
+                s,
+                subarea_id=sid,
+                visits=tuple(replace(v, trail_id=remap[v.trail_id]) for v in s.visits),
+            )
+            for s in c.sorties
+        )
+        geom = c.geometry
+        subareas.append(
+            SubArea(sid, geom, float(geom.area), float(geom.length), tuple(trails), float(c.radius))
+        )
+        assert c.stop is not None
+        stops.append(c.stop)
+        sorties.append(ss)
+        warnings.extend(f"sub-area {sid}: {w}" for w in c.warnings)
+    return tuple(subareas), tuple(stops), tuple(sorties), tuple(warnings)
+
+
+# --------------------------------------------------------------------------- strip baseline
+
+
+def strip_baseline(
+    area: BaseGeometry | Sequence[tuple[FieldId, BaseGeometry]],
+    fleet: Fleet,
+    *,
+    angle: float | None = None,
+) -> tuple[SubArea, ...]:
+    """The usual split the paper compares against: K parallel strips of equal area.
+
+    Parameters
+    ----------
+    area : as for :func:`partition_farm`.
+    fleet : ``num_uavs`` strips are made.
+    angle : direction (degrees, counter-clockwise from x) along which the strips follow
+        each other; the cuts are perpendicular to it. Default: the long axis of the farm's
+        minimum rotated rectangle, so each strip spans the farm's short side.
+
+    Returns
+    -------
+    K sub-areas (ids 1..K, no trails), each of area A/K to within 1e-9·A; a strip may be
+    multipart. ``max_radius`` is the radius of its smallest enclosing circle.
+    """
+    pieces, _ = _field_pieces(area)
+    if not pieces:
+        raise InputError("There is nothing to spray: the fields (minus obstacles) have no area.")
+    geom = shapely.union_all([p for _, p in pieces])
+    n_strips = fleet.num_uavs
+    if angle is None:
+        rect = shapely.get_coordinates(geom.minimum_rotated_rectangle)[:4]
+        e1, e2 = rect[1] - rect[0], rect[2] - rect[1]
+        e = e1 if np.hypot(*e1) >= np.hypot(*e2) else e2
+        theta = math.atan2(e[1], e[0])
+    else:
+        theta = math.radians(angle)
+    c = geom.centroid
+    rot = affinity.rotate(geom, -theta, origin=c, use_radians=True)
+    minx, miny, maxx, maxy = rot.bounds
+    total = rot.area
+
+    def left_area(x: float) -> float:
+        return float(shapely.clip_by_rect(rot, minx - 1.0, miny - 1.0, x, maxy + 1.0).area)
+
+    cuts = [minx - 1.0]
+    for k in range(1, n_strips):
+        target = total * k / n_strips
+        lo, hi = cuts[-1], maxx + 1.0
+        for _ in range(100):
+            mid = (lo + hi) / 2.0
+            if left_area(mid) < target:
+                lo = mid
+            else:
+                hi = mid
+            if hi - lo < 1e-9 * max(1.0, maxx - minx):
+                break
+        cuts.append((lo + hi) / 2.0)
+    cuts.append(maxx + 1.0)
+    out: list[SubArea] = []
+    for k in range(n_strips):
+        strip = rot.intersection(shapely.box(cuts[k], miny - 1.0, cuts[k + 1], maxy + 1.0))
+        strip = affinity.rotate(strip, theta, origin=c, use_radians=True)
+        strip = MultiPolygon([p for p in polygon_parts(strip) if p.area > MIN_PART_AREA])
+        if strip.is_empty:
+            radius = 0.0
+        else:
+            _, radius = min_enclosing_circle(_hull_points(strip))
+        out.append(SubArea(k + 1, strip, float(strip.area), float(strip.length), (), radius))
+    return tuple(out)
+
+
+__all__ = [
+    "GaRun",
+    "PartitionResult",
+    "PartitionTools",
+    "default_radio_margin",
+    "default_tools",
+    "min_enclosing_circle",
+    "partition_farm",
+    "partition_fitness",
+    "strip_baseline",
+]
