@@ -250,9 +250,13 @@ def choose_stops(
     near = graph.nodes_within(tuple(centre), reach + radius, parking_only=True, component=component)
     d_near = shapely.distance(hull, shapely.points(graph.xy[near])) if len(near) else np.zeros(0)
     cand = near[d_near <= radius]
+    # The witness (car parked throughout) can only hold if every flown point is within
+    # range of it, so one farther than that from the hull is no candidate.
     w_node = -1
     if witness is not None:
         w_node = int(graph.snap([witness], parking_only=True, component=component)[0][0])
+        if w_node >= 0 and shapely.distance(hull, shapely.Point(graph.point(w_node))) > radius:
+            w_node = -1
         if w_node >= 0 and w_node not in set(cand.tolist()):
             cand = np.sort(np.append(cand, w_node))
     if not len(cand):
@@ -355,6 +359,7 @@ def choose_stops(
     checks = 0
     w_obj = math.nan
     w_result = None
+    best_fail = (math.inf, -1, -1)
     if w_node >= 0:
         wi = int(np.searchsorted(cand, w_node))
         w_obj = float(fa[wi] + gb[wi])
@@ -363,6 +368,8 @@ def choose_stops(
         checks += 1
         if worst <= radius + LENGTH_TOL:
             w_result = (wi, wi, worst, dep, path)
+        else:
+            best_fail = (worst, wi, wi)
 
     order_l = np.lexsort((np.arange(m), gb))
     g_min = float(gb[order_l[0]])
@@ -370,7 +377,6 @@ def choose_stops(
     heapq.heapify(heap)
     expanded: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
     found = None
-    best_fail = (math.inf, -1, -1)
     bound = float(w_obj) if w_result is not None else math.inf
     while heap and checks < max_checks:
         key, i, pos = heapq.heappop(heap)
@@ -470,9 +476,9 @@ def _no_feasible_error(
     )
     return RoadError(
         f"sub-area {sid}: no road stops keep every UAV within the {radius:,.0f} m radio range: "
-        f"{m} parking spots within range of the sub-area (nearest {d_here:,.0f} m away), "
-        f"{checks} pairs checked{closest}. Re-plan the sub-area smaller, add roads to ROADS, "
-        "or raise COMM_RADIUS if your radios reach farther."
+        f"{m} parking spot{'s' if m != 1 else ''} within range of the sub-area (nearest {d_here:,.0f} m "
+        f"away), {checks} pair{'s' if checks != 1 else ''} checked{closest}. Re-plan the sub-area "
+        "smaller, add roads to ROADS, or raise COMM_RADIUS if your radios reach farther."
     )
 
 
@@ -544,12 +550,7 @@ def _solve_atsp(
     n = cost.shape[0]
     manager = pywrapcp.RoutingIndexManager(n, 1, 0)
     routing = pywrapcp.RoutingModel(manager)
-    c = cost.astype(np.int64).tolist()
-
-    def arc(i: int, j: int) -> int:
-        return c[manager.IndexToNode(i)][manager.IndexToNode(j)]
-
-    routing.SetArcCostEvaluatorOfAllVehicles(routing.RegisterTransitCallback(arc))
+    routing.SetArcCostEvaluatorOfAllVehicles(routing.RegisterTransitMatrix(cost.astype(np.int64).tolist()))
     params = pywrapcp.DefaultRoutingSearchParameters()
     params.first_solution_strategy = routing_enums_pb2.FirstSolutionStrategy.PATH_CHEAPEST_ARC
     params.local_search_metaheuristic = routing_enums_pb2.LocalSearchMetaheuristic.GUIDED_LOCAL_SEARCH
@@ -585,7 +586,7 @@ def plan_car_tour(
     stops: Sequence[SubAreaStops],
     depot: Point,
     *,
-    time_limit_s: float = 2.0,
+    time_limit_s: float = 10.0,
     solution_limit: int | None = None,
     progress: Progress | None = None,
 ) -> CarTour:
@@ -596,9 +597,10 @@ def plan_car_tour(
     stops : the sub-areas' stops (from :func:`choose_all_stops`).
     depot : where the car starts and ends; snapped to the nearest road node.
     time_limit_s : a safety cap on the OR-Tools search.
-    solution_limit : guided local search stops after this many solutions (default 100·n
-        + 200), so the same inputs give the same tour whatever the machine's speed,
-        unless the time cap is reached first (the status then says "time limit").
+    solution_limit : guided local search stops after this many solutions (default 20·n
+        + 100, where the search had converged on random 20- and 50-sub-area tours), so the
+        same inputs give the same tour whatever the machine's speed, unless the time cap is
+        reached first (the status then says "time limit").
 
     Raises
     ------
@@ -621,7 +623,7 @@ def plan_car_tour(
     if n <= 1:
         order, status = list(range(1, n + 1)), "trivial"
     else:
-        lim = solution_limit if solution_limit is not None else 100 * n + 200
+        lim = solution_limit if solution_limit is not None else 20 * n + 100
         order, status = _solve_atsp(cost, time_limit_s=time_limit_s, solution_limit=lim, progress=progress)
     seq = [0] + order + [0]
     legs = []
