@@ -28,7 +28,8 @@ budget runs out.
 Tour (paper Section VII-B). An asymmetric TSP over the sub-areas, solved with OR-Tools
 routing (one vehicle from and back to the depot; arc cost = road distance from one
 sub-area's landing stop to the next one's take-off stop, whole metres rounded up; guided
-local search stopped by a solution count, so the same inputs give the same tour).
+local search stopped by a solution count, so the same inputs give the same tour: OR-Tools
+routing takes no seed, and a time limit alone would make the tour depend on machine load).
 """
 
 from __future__ import annotations
@@ -43,7 +44,7 @@ import numpy as np
 import shapely
 from scipy.sparse.csgraph import dijkstra
 
-from .errors import InfeasibleError, RoadError
+from .errors import InfeasibleError, InputError, RoadError
 from .model import LENGTH_TOL, CarSpec, Fleet, Point, Sortie, Stop, UavPlan
 from .progress import Progress, check_canceled
 from .roads import RoadGraph, check_reachable, path_from_predecessors
@@ -61,7 +62,7 @@ class SubAreaStops:
     """The car's stops in one sub-area and how it moves between them."""
 
     subarea_id: int
-    takeoff: Stop
+    takeoff: Stop  # arrive_s/depart_s are left 0 here: mission_timeline() gives timed stops
     landing: Stop
     depart_after_s: float  # the car leaves T this long after the take-off
     drive_m: float  # road distance T -> L
@@ -203,6 +204,7 @@ def choose_stops(
     component: int | None = None,
     max_checks: int = MAX_CHECKS,
     departure_samples: int = DEPARTURE_SAMPLES,
+    radio_margin: float = 0.0,
     progress: Progress | None = None,
 ) -> SubAreaStops:
     """The take-off and landing stops of one sub-area (see the module docstring).
@@ -216,6 +218,8 @@ def choose_stops(
     component : only stops on this piece of the road network (the depot's).
     max_checks : exact radio checks before the search stops and keeps the witness.
     departure_samples : departure times tried per pair of stops.
+    radio_margin : m kept in hand for GNSS error: UAVs stay within
+        ``comm_radius - radio_margin`` of the car (default 0: the exact rule).
 
     Raises
     ------
@@ -227,7 +231,12 @@ def choose_stops(
     """
     t_start = time.perf_counter()
     sid = plan.subarea_id
-    radius = fleet.comm_radius
+    if not (math.isfinite(radio_margin) and 0.0 <= radio_margin < fleet.comm_radius):
+        raise InputError(
+            f"radio_margin must be at least 0 m and less than COMM_RADIUS ({fleet.comm_radius:g} m); "
+            f"got {radio_margin!r}."
+        )
+    radius = fleet.comm_radius - radio_margin
     v = fleet.speed
     for s in plan.sorties:
         if s.spray_length > fleet.spray_length + LENGTH_TOL:
@@ -491,9 +500,13 @@ def choose_all_stops(
     depot: Point,
     witnesses: Mapping[int, Point] | None = None,
     max_checks: int = MAX_CHECKS,
+    radio_margin: float = 0.0,
     progress: Progress | None = None,
 ) -> dict[int, SubAreaStops]:
     """Stops for every sub-area, all on the depot's piece of the road network.
+
+    ``witnesses`` maps sub-area id to the partition's stop; the other options are those of
+    :func:`choose_stops`.
 
     Raises
     ------
@@ -511,7 +524,8 @@ def choose_all_stops(
         w = (witnesses or {}).get(plan.subarea_id)
         try:
             out[plan.subarea_id] = choose_stops(
-                graph, plan, fleet, car, witness=w, component=comp, max_checks=max_checks
+                graph, plan, fleet, car, witness=w, component=comp, max_checks=max_checks,
+                radio_margin=radio_margin,
             )
         except _NotInComponentError as e:
             unreachable.append(str(e))

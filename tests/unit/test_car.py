@@ -386,3 +386,53 @@ def test_single_subarea_tour():
     assert tour.order == (4,) and tour.status == "trivial"
     there, back = g.path(tour.depot_node, 7), g.path(20, tour.depot_node)
     assert tour.between_m == pytest.approx(there.length + back.length)
+
+
+class _CancelAfter:
+    """A progress whose user presses Cancel after ``n`` questions."""
+
+    def __init__(self, n: int) -> None:
+        self.n = n
+        self.asked = 0
+
+    def set_fraction(self, fraction: float) -> None:
+        pass
+
+    def info(self, message: str) -> None:
+        pass
+
+    def warn(self, message: str) -> None:
+        pass
+
+    def canceled(self) -> bool:
+        self.asked += 1
+        return self.asked > self.n
+
+
+def test_cancel_is_honoured():
+    from coverage_planner.core.errors import Canceled
+
+    g = build_road_graph(ladder([-300.0, 430.0, 1200.0]))
+    plans = [lanes_plan(i, 300.0 * i, 0.0, at=on_node(g, (300.0 * i + 65, -50.0)))[1] for i in (1, 2, 3)]
+    with pytest.raises(Canceled):
+        choose_all_stops(g, plans, FLEET, CAR, depot=(-900.0, -50.0), progress=_CancelAfter(1))
+    stops = choose_all_stops(g, plans, FLEET, CAR, depot=(-900.0, -50.0))
+    with pytest.raises(Canceled):
+        plan_car_tour(g, list(stops.values()), (-900.0, -50.0), progress=_CancelAfter(0))
+    with pytest.raises(Canceled):
+        build_road_graph(ladder([0.0]), progress=_CancelAfter(0))
+
+
+def test_radio_margin_tightens_the_range():
+    g = build_road_graph(ladder([-300.0, 430.0, 1200.0]))
+    _, plan = lanes_plan(1, 0.0, 0.0, at=on_node(g, (65.0, -50.0)))
+    loose = choose_stops(g, plan, FLEET, CAR)
+    tight = choose_stops(g, plan, FLEET, CAR, radio_margin=100.0)
+    assert loose.worst_separation_m > 400.0  # the free choice uses more than 400 m
+    assert tight.worst_separation_m <= 400.0 + 1e-6
+    assert_stops_hold(g, plan, tight, Fleet(comm_radius=400.0), CAR)
+    assert tight.objective >= loose.objective
+    from coverage_planner.core.errors import InputError
+
+    with pytest.raises(InputError, match="radio_margin"):
+        choose_stops(g, plan, FLEET, CAR, radio_margin=500.0)
