@@ -15,6 +15,7 @@ import itertools
 import math
 import statistics
 import time
+from typing import Sequence
 
 import numpy as np
 
@@ -54,6 +55,11 @@ def _table(rows: list[tuple], head: tuple[str, ...]) -> None:
             print("  ".join("-" * w for w in widths))
 
 
+def _tour_cost(cost: np.ndarray, seq: Sequence[int]) -> int:
+    """Cost of depot -> seq -> depot."""
+    return int(sum(cost[a, b] for a, b in zip((0, *seq), (*seq, 0))))
+
+
 def _nearest_neighbour_length(cost: np.ndarray) -> int:
     n = cost.shape[0]
     left = set(range(1, n))
@@ -80,7 +86,8 @@ def main() -> None:
     print("Road graph, north-bayreuth.osm.gz (graphhopper test data, OSM 2014; ODbL)")
     rows = []
     graph = None
-    for label, kw in (("shared vertices (default)", {}), ("+ geometric crossings", {"node_at_crossings": True})):
+    variants = (("shared vertices (default)", {}), ("+ geometric crossings", {"node_at_crossings": True}))
+    for label, kw in variants:
         times = []
         for _ in range(3):
             t = time.perf_counter()
@@ -92,8 +99,8 @@ def main() -> None:
                      f"{100 * st.largest_share:.1f}", st.crossings_added, f"{1000 * min(times):.0f}"))
         graph = graph or g
     print(f"(reading the file with GDAL: {read_s:.2f} s)")
-    _table(rows, ("noding", "lines", "drivable", "all km", "drivable km", "nodes", "edges", "parking", "pieces",
-                  "largest %", "crossings", "build ms"))
+    _table(rows, ("noding", "lines", "drivable", "all km", "drivable km", "nodes", "edges", "parking",
+                  "pieces", "largest %", "crossings", "build ms"))
     assert graph is not None
     rng = np.random.default_rng(SEED)
     t = time.perf_counter()
@@ -131,7 +138,8 @@ def main() -> None:
           f"R={fleet.comm_radius:g} m")
     _table([(
         len(ss), len(fails), f"{1000 * statistics.median(times):.0f}", f"{1000 * max(times):.0f}",
-        f"{statistics.median(s.candidates for s in ss):.0f}", f"{statistics.median(s.pairs_checked for s in ss):.0f}",
+        f"{statistics.median(s.candidates for s in ss):.0f}",
+        f"{statistics.median(s.pairs_checked for s in ss):.0f}",
         max(s.pairs_checked for s in ss), moved, sum(s.from_witness for s in ss),
         f"{100 * statistics.median(gain):.0f}", f"{max(s.worst_separation_m for s in ss):.0f}",
     )], ("planned", "failed", "median ms", "max ms", "candidates", "pairs checked", "max pairs", "T != L",
@@ -154,14 +162,12 @@ def main() -> None:
         t = time.perf_counter()
         tour = plan_car_tour(graph, sel, depot)
         solve_s = time.perf_counter() - t
-        got = int(sum(tour.cost[a, b] for a, b in zip(
-            (0, *[1 + [s.subarea_id for s in sel].index(i) for i in tour.order]),
-            (*[1 + [s.subarea_id for s in sel].index(i) for i in tour.order], 0))))
+        index = {s.subarea_id: k + 1 for k, s in enumerate(sel)}
+        got = _tour_cost(tour.cost, [index[i] for i in tour.order])
         brute = "-"
         if n <= 8:
-            brute = min(int(sum(tour.cost[a, b] for a, b in zip((0, *p), (*p, 0))))
-                        for p in itertools.permutations(range(1, n + 1)))
-            brute = f"{brute / 1000:.2f}"
+            best = min(_tour_cost(tour.cost, p) for p in itertools.permutations(range(1, n + 1)))
+            brute = f"{best / 1000:.2f}"
         nn = _nearest_neighbour_length(tour.cost)
         rows.append((n, f"{solve_s:.2f}", f"{got / 1000:.2f}", brute, f"{nn / 1000:.2f}",
                      f"{tour.within_m / 1000:.2f}", tour.status, ""))

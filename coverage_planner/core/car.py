@@ -46,7 +46,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from .errors import InfeasibleError, InputError, RoadError
 from .model import LENGTH_TOL, CarSpec, Fleet, Point, Sortie, Stop, UavPlan
-from .progress import Progress, check_canceled
+from .progress import Progress, SubProgress, check_canceled
 from .roads import RoadGraph, check_reachable, path_from_predecessors
 from .timeline import Trajectory, car_trajectory, max_separation, polyline_times
 
@@ -263,7 +263,13 @@ def choose_stops(
     # range of it, so one farther than that from the hull is no candidate.
     w_node = -1
     if witness is not None:
-        w_node = int(graph.snap([witness], parking_only=True, component=component)[0][0])
+        wn, wd = graph.snap([witness], parking_only=True, component=component)
+        w_node = int(wn[0])
+        if progress is not None and w_node >= 0 and wd[0] > 1.0:
+            progress.warn(
+                f"sub-area {sid}: the partition's car stop is {wd[0]:,.0f} m from the nearest place the car "
+                "may park on the depot's roads; that place was checked instead."
+            )
         if w_node >= 0 and shapely.distance(hull, shapely.Point(graph.point(w_node))) > radius:
             w_node = -1
         if w_node >= 0 and w_node not in set(cand.tolist()):
@@ -526,6 +532,7 @@ def choose_all_stops(
             out[plan.subarea_id] = choose_stops(
                 graph, plan, fleet, car, witness=w, component=comp, max_checks=max_checks,
                 radio_margin=radio_margin,
+                progress=SubProgress(progress, k / n, (k + 1) / n) if progress is not None else None,
             )
         except _NotInComponentError as e:
             unreachable.append(str(e))

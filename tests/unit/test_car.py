@@ -436,3 +436,17 @@ def test_radio_margin_tightens_the_range():
 
     with pytest.raises(InputError, match="radio_margin"):
         choose_stops(g, plan, FLEET, CAR, radio_margin=500.0)
+
+
+def test_off_road_witness_is_snapped_with_a_warning():
+    from coverage_planner.core.progress import NullProgress
+
+    g = build_road_graph(ladder([-300.0, 430.0]))
+    _, plan = lanes_plan(5, 0.0, 0.0, at=(65.0, -30.0))
+    prog = NullProgress()
+    st = choose_stops(g, plan, FLEET, CAR, progress=prog)
+    assert len(prog.warnings) == 1
+    assert prog.warnings[0].startswith("sub-area 5: the partition's car stop is 20 m")
+    snapped = on_node(g, (65.0, -30.0))
+    assert st.witness_objective == pytest.approx(objective(plan, snapped, snapped))
+    assert_stops_hold(g, plan, st, FLEET, CAR)
