@@ -154,6 +154,7 @@ def main() -> None:
     print("\nCar tour (OR-Tools routing, guided local search, solution limit 20n+100)")
     rows = []
     depot = graph.point(chosen[0])
+    tl, tl_s = None, 0.0
     for n in (7, 20, 50):
         sel = ss[:n]
         if len(sel) < n:
@@ -180,7 +181,7 @@ def main() -> None:
             tl_s = time.perf_counter() - t
     _table(rows, ("sub-areas", "time s", "tour km", "brute-force km", "nearest-nbr km", "within km", "status",
                   "note"))
-    if "tl" in locals():
+    if tl is not None:
         print(f"\nTimeline, 20 sub-areas: {tl_s * 1000:.0f} ms; mission {tl.mission_s / 3600:.2f} h, "
               f"lower bound {tl.lower_bound_s / 3600:.2f} h; car {tl.car_distance_m / 1000:.1f} km; "
               f"worst UAV-car {max(r.worst_m for r in tl.radio):.0f} m; radio ok {tl.radio_ok}; "
