@@ -48,7 +48,7 @@ from .errors import InfeasibleError, InputError, RoadError
 from .model import LENGTH_TOL, CarSpec, Fleet, Point, Sortie, Stop, UavPlan
 from .progress import Progress, SubProgress, check_canceled
 from .roads import RoadGraph, check_reachable, path_from_predecessors
-from .timeline import Trajectory, car_trajectory, max_separation, polyline_times
+from .timeline import car_trajectory, max_separation, sortie_trajectory
 
 #: Pairs of stops given the exact radio check, at most, before falling back to the witness.
 MAX_CHECKS = 3000
@@ -357,10 +357,7 @@ def choose_stops(
             loc = path_from_predecessors(pred, int(cand_local[i]), int(cand_local[j]))
             path = graph.coords_of(band[loc])
             deps = sorted(set(np.linspace(lo, hi, max(1, departure_samples)).tolist())) if hi > lo else [lo]
-        trajs = []
-        for s in sorties:
-            xy = np.array([p for p, _ in s.waypoints()], dtype=float)
-            trajs.append(Trajectory(polyline_times(xy, v), xy))
+        trajs = [sortie_trajectory(s, v) for s in sorties]
         best = (math.inf, lo)
         end = max(tr.end for tr in trajs)
         for dep in deps:
