@@ -145,7 +145,8 @@ class PartitionResult:
     n_initial: int  # ceil(A / (K·A_max)), the paper's count
     n_start: int  # sum over clusters of ceil(A_c / (K·A_max)): where the search started
     n_final: int
-    clusters: int
+    clusters: int  # pieces of farm farther apart than 2·radio_radius are in different clusters
+    groups: int  # GA runs on groups of at most max_group sub-areas (clusters cut by straight lines)
     radio_radius: float  # comm_radius - margin, m
     area: float  # sprayable area partitioned, m²
     ga_runs: tuple[GaRun, ...]
@@ -279,6 +280,72 @@ def _clusters(pieces: Sequence[Piece], gap: float) -> list[list[int]]:
     return [groups[k] for k in sorted(groups)]
 
 
+#: Directions tried for a straight cut of a cluster (every 15 degrees).
+_CUT_ANGLES = 12
+
+
+def _split_by_halfplane(pieces: Sequence[Piece], half: Polygon) -> tuple[list[Piece], list[Piece]]:
+    """Pieces inside and outside ``half`` (a huge box standing for a half-plane)."""
+    inside: list[Piece] = []
+    outside: list[Piece] = []
+    for fid, p in pieces:
+        if half.contains(p):
+            inside.append((fid, p))
+        elif not half.intersects(p):
+            outside.append((fid, p))
+        else:
+            inside.extend((fid, q) for q in polygon_parts(p.intersection(half)) if q.area > MIN_PART_AREA)
+            outside.extend((fid, q) for q in polygon_parts(p.difference(half)) if q.area > MIN_PART_AREA)
+    return inside, outside
+
+
+def _bisect(pieces: Sequence[Piece], n: int, max_group: int) -> list[tuple[list[Piece], int]]:
+    """Cut a cluster by straight lines into groups of at most ``max_group`` sub-areas.
+
+    A group needing ``n > max_group`` sub-areas is cut in two with areas in the ratio
+    ``floor(n/2) : ceil(n/2)`` exactly (so every group keeps the cluster's mean area per
+    sub-area), along the direction, of ``_CUT_ANGLES``, that cuts the least length of field
+    (a cut through the gaps between fields costs nothing), the mean convex-hull perimeter of
+    the halves breaking near-ties (compact halves); then each half recursively.
+    """
+    if n <= max_group:
+        return [(list(pieces), n)]
+    from scipy.optimize import brentq
+    from shapely.geometry import LineString
+
+    n1 = n // 2
+    union = shapely.union_all([p for _, p in pieces])
+    total = union.area
+    target = total * n1 / n
+    c = union.centroid
+    best: tuple[float, float, float] | None = None
+    for k in range(_CUT_ANGLES):
+        theta = math.pi * k / _CUT_ANGLES
+        rot = affinity.rotate(union, -theta, origin=c, use_radians=True)
+        x0, y0, x1, y1 = rot.bounds
+
+        def excess(x: float, rot: BaseGeometry = rot, box0: tuple = (x0, y0, y1)) -> float:
+            bx, by0, by1 = box0
+            return float(shapely.clip_by_rect(rot, bx - 1.0, by0 - 1.0, x, by1 + 1.0).area) - target
+
+        x = brentq(excess, x0, x1, xtol=1e-7 * max(1.0, x1 - x0), maxiter=200)
+        cut = rot.intersection(LineString([(x, y0 - 1.0), (x, y1 + 1.0)])).length
+        left = shapely.clip_by_rect(rot, x0 - 1.0, y0 - 1.0, x, y1 + 1.0)
+        right = shapely.clip_by_rect(rot, x, y0 - 1.0, x1 + 1.0, y1 + 1.0)
+        hull = (left.convex_hull.length + right.convex_hull.length) / 2.0
+        score = cut + 0.5 * hull
+        if best is None or score < best[0] - 1e-9:
+            best = (score, theta, x)
+    assert best is not None
+    _, theta, x = best
+    rot = affinity.rotate(union, -theta, origin=c, use_radians=True)
+    x0, y0, x1, y1 = rot.bounds
+    pad = 10.0 * max(x1 - x0, y1 - y0) + 10.0
+    half = affinity.rotate(shapely.box(x0 - pad, y0 - pad, x, y1 + pad), theta, origin=c, use_radians=True)
+    a, b = _split_by_halfplane(pieces, half)
+    return _bisect(a, n1, max_group) + _bisect(b, n - n1, max_group)
+
+
 # --------------------------------------------------------------------------- sample grid
 
 
@@ -298,6 +365,7 @@ class _Samples:
     tree: cKDTree  # over xy (snapping seeds into the farm)
 
     points: np.ndarray  # xy then bxy, float32 (what the labelling reads)
+    points64: np.ndarray  # the same in float64
 
 
 def _grid_spacing(area: float, perimeter: float, target: int, cap: int) -> float:
@@ -390,6 +458,7 @@ def _build_samples(pieces: Sequence[Piece], n: int, samples_per_subarea: int) ->
         pw.append(np.full(int(has.sum()), math.pi / 8.0 * step))
     union = shapely.union_all(geoms)
     geom = shapely.transform(union, lambda c: c - origin)
+    all_pts = np.vstack([xy, np.vstack(bxy) - origin])
     shapely.prepare(geom)
     return _Samples(
         origin=origin,
@@ -404,7 +473,8 @@ def _build_samples(pieces: Sequence[Piece], n: int, samples_per_subarea: int) ->
         h=h,
         geom=geom,
         tree=cKDTree(xy),
-        points=np.vstack([xy, np.vstack(bxy) - origin]).astype(np.float32),
+        points=all_pts.astype(np.float32),
+        points64=all_pts,
     )
 
 
@@ -425,16 +495,22 @@ def _labels(points: np.ndarray, seeds: np.ndarray) -> np.ndarray:
     return np.argmin(score, axis=1)
 
 
-def _areas_perimeters(
+def _cell_stats(
     smp: _Samples, pop: np.ndarray, progress: Progress | None
-) -> tuple[np.ndarray, np.ndarray]:
-    """Estimated area and perimeter of every cell of every chromosome, (N, n) each."""
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Estimated area, perimeter and radius of every cell of every chromosome, (N, n) each.
+
+    The radius is the farthest sample (grid or boundary) of the cell from the cell's area
+    centroid: at least the radius of the cell's smallest enclosing circle, at most twice it.
+    """
     n_pop, n = pop.shape[:2]
     pts = smp.points
     n_smp = len(smp.xy)
     chunk = max(1, _LABEL_BLOCK // max(1, len(pts) * n))
     areas = np.empty((n_pop, n))
     perims = np.empty((n_pop, n))
+    radii = np.empty((n_pop, n))
+    px, py = smp.points64[:, 0], smp.points64[:, 1]
     for c0 in range(0, n_pop, chunk):
         check_canceled(progress)
         c1 = min(n_pop, c0 + chunk)
@@ -443,7 +519,13 @@ def _areas_perimeters(
         lab += (np.arange(c) * n)[:, None]
         ls, lb = lab[:, :n_smp], lab[:, n_smp:]
         size = c * n
-        areas[c0:c1] = np.bincount(ls.ravel(), weights=np.tile(smp.w, c), minlength=size).reshape(c, -1)
+        w = np.tile(smp.w, c)
+        flat = ls.ravel()
+        area = np.bincount(flat, weights=w, minlength=size)
+        safe = np.where(area > 0, area, 1.0)
+        cx = np.bincount(flat, weights=w * np.tile(px[:n_smp], c), minlength=size) / safe
+        cy = np.bincount(flat, weights=w * np.tile(py[:n_smp], c), minlength=size) / safe
+        areas[c0:c1] = area.reshape(c, -1)
         per = np.bincount(lb.ravel(), weights=np.tile(smp.bw, c), minlength=size)
         la, lbb = ls[:, smp.pa], ls[:, smp.pb]
         r, k = np.nonzero(la != lbb)
@@ -451,8 +533,12 @@ def _areas_perimeters(
             wk = smp.pw[k]
             per += np.bincount(la[r, k], weights=wk, minlength=size)
             per += np.bincount(lbb[r, k], weights=wk, minlength=size)
-        perims[c0:c1] = per.reshape(c, n)
-    return areas, perims
+        perims[c0:c1] = per.reshape(c, -1)
+        d2 = (px[None, :] - cx[lab]) ** 2 + (py[None, :] - cy[lab]) ** 2
+        far = np.zeros(size)
+        np.maximum.at(far, lab.ravel(), d2.ravel())
+        radii[c0:c1] = np.sqrt(far).reshape(c, -1)
+    return areas, perims, radii
 
 
 def partition_fitness(
@@ -484,6 +570,21 @@ def partition_fitness(
     return w1 / cv2a + w2 / cv2c + w3 * t3
 
 
+def constraint_violation(
+    areas: np.ndarray, radii: np.ndarray, *, area_cap: float, radius_cap: float
+) -> np.ndarray:
+    """Sum over the cells of each row of the relative excess over the area and radius caps.
+
+    ``sum_j max(0, A_j / area_cap - 1) + max(0, r_j / radius_cap - 1)``; 0 when every cell
+    is within both. The GA divides equation (1) by ``1 + penalty · violation``.
+    """
+    areas = np.atleast_2d(np.asarray(areas, dtype=float))
+    radii = np.atleast_2d(np.asarray(radii, dtype=float))
+    over_a = np.maximum(areas / area_cap - 1.0, 0.0).sum(axis=1)
+    over_r = np.maximum(radii / radius_cap - 1.0, 0.0).sum(axis=1)
+    return over_a + over_r
+
+
 # --------------------------------------------------------------------------- GA
 
 
@@ -498,6 +599,9 @@ class _GaOptions:
     mutation_scale: float
     cvt_fraction: float
     samples_per_subarea: int
+    penalty: float
+    area_cap: float
+    radius_cap: float
     tournament: int = 3
 
 
@@ -551,8 +655,11 @@ def _run_ga(
     fit = np.zeros(n_pop)
     for gen in range(opts.iterations + 1):
         check_canceled(progress)
-        areas, perims = _areas_perimeters(smp, pop, progress)
+        areas, perims, radii = _cell_stats(smp, pop, progress)
         fit = partition_fitness(areas, perims, opts.weights)
+        if opts.penalty > 0:
+            viol = constraint_violation(areas, radii, area_cap=opts.area_cap, radius_cap=opts.radius_cap)
+            fit = fit / (1.0 + opts.penalty * viol)
         best_hist.append(float(fit.max()))
         mean_hist.append(float(fit.mean()))
         if progress is not None:
@@ -949,6 +1056,18 @@ def _check_reachable(
         )
 
 
+def _trail_lengths(
+    pieces: Sequence[Piece], fleet: Fleet, tools: PartitionTools, narrow: str, progress: Progress | None
+) -> list[float]:
+    """Offset-trail length of every whole piece (m)."""
+    out = []
+    for fid, p in pieces:
+        check_canceled(progress)
+        res = tools.offset_trails(p, fleet.swath_width, narrow=narrow, field_id=fid, first_id=1)
+        out.append(float(sum(t.length for t in res.trails)))
+    return out
+
+
 # --------------------------------------------------------------------------- driver
 
 
@@ -964,6 +1083,9 @@ def _validate(
     samples_per_subarea: int,
     repartitions: int,
     narrow: str,
+    penalty: float,
+    max_group: int,
+    bisect_fill: float,
 ) -> tuple[float, float, float]:
     def whole(name: str, v: Any, lo: int) -> None:
         if not isinstance(v, int | np.integer) or isinstance(v, bool) or v < lo:
@@ -973,6 +1095,11 @@ def _validate(
     whole("iterations", iterations, 0)
     whole("samples_per_subarea", samples_per_subarea, 16)
     whole("repartitions", repartitions, 0)
+    whole("max_group", max_group, 1)
+    if not (isinstance(bisect_fill, int | float) and 0.5 <= bisect_fill <= 1.0):
+        raise InputError(f"bisect_fill must be between 0.5 and 1 (got {bisect_fill!r}).")
+    if not (isinstance(penalty, int | float) and math.isfinite(penalty) and penalty >= 0):
+        raise InputError(f"penalty must be a number of at least 0 (got {penalty!r}).")
     w = tuple(float(x) for x in weights)
     if len(w) != 3 or not all(math.isfinite(x) and x >= 0 for x in w) or sum(w) <= 0:
         raise InputError(f"weights must be three numbers >= 0, not all 0 (got {weights!r}).")
@@ -1035,6 +1162,9 @@ def partition_farm(
     repartitions: int = 2,
     max_subareas: int | None = None,
     stop_tries: int = 3,
+    penalty: float = 100.0,
+    max_group: int = 8,
+    bisect_fill: float = 0.96,
     tools: PartitionTools | None = None,
     progress: Progress | None = None,
 ) -> PartitionResult:
@@ -1065,6 +1195,14 @@ def partition_farm(
         before only its failing sub-areas are split.
     max_subareas : give up above this many sub-areas (default ``max(4·n_start, n_start + 10)``).
     stop_tries : stop candidates tried per sub-area (nearest its centroid first).
+    penalty : the GA divides equation (1) by ``1 + penalty · violation``
+        (:func:`constraint_violation`: cells over ``K·A_max`` or wider than the radio
+        radius); 0 gives the paper's fitness alone.
+    max_group : clusters needing more sub-areas than this are first cut by straight lines
+        into groups of at most this many (see the module docstring).
+    bisect_fill : a cluster that is cut into groups starts from ``need / bisect_fill``
+        sub-areas, ``need`` the larger of its area over ``K·A_max`` and its whole fields'
+        trail length over ``K·spray_length``, so that every group has some slack.
     tools : the trail and sortie functions of the feasibility check (default: the planner's).
     progress : reports a fraction per GA generation; cancel is honoured.
 
@@ -1084,7 +1222,8 @@ def partition_farm(
         raise InputError("fleet must be a Fleet.")
     w = _validate(
         population, iterations, weights, elite_fraction, mutation_rate, crossover_rate, mutation_scale,
-        cvt_fraction, samples_per_subarea, repartitions, narrow,
+        cvt_fraction, samples_per_subarea, repartitions, narrow, penalty, max_group,
+        bisect_fill,
     )
     margin = default_radio_margin(fleet.comm_radius) if radio_margin is None else float(radio_margin)
     if not (math.isfinite(margin) and 0 <= margin < fleet.comm_radius):
@@ -1100,22 +1239,41 @@ def partition_farm(
     total_area = float(sum(p.area for _, p in pieces))
     prog = _Monotone(progress)
     tools = tools or default_tools()
+    cap_area = fleet.num_uavs * fleet.max_area_per_uav
     opts = _GaOptions(
         population, iterations, w, float(elite_fraction), float(mutation_rate), float(crossover_rate),
         float(mutation_scale), float(cvt_fraction), int(samples_per_subarea),
+        float(penalty), cap_area, radius,
     )
-    cap_area = fleet.num_uavs * fleet.max_area_per_uav
     n_initial = max(1, math.ceil(total_area / cap_area - 1e-9))
 
     t0 = time.perf_counter()
     _check_reachable(pieces, fleet, radius, margin, stops)
     t_reach = time.perf_counter() - t0
 
-    groups = _clusters(pieces, 2.0 * radius)
-    group_pieces = [[pieces[i] for i in g] for g in groups]
-    group_area = [sum(p.area for _, p in gp) for gp in group_pieces]
-    n_of = [max(1, math.ceil(a / cap_area - 1e-9)) for a in group_area]
-    n_start = int(sum(n_of))
+    clusters = _clusters(pieces, 2.0 * radius)
+    # Offset trails are a few % longer than area / swath (corners, centre passes): the spray
+    # length of the whole fields is a second lower bound on the count, and sets the GA's area cap.
+    tl = time.perf_counter()
+    length_of = _trail_lengths(pieces, fleet, tools, narrow, progress)
+    t_length = time.perf_counter() - tl
+    spray_cap = fleet.num_uavs * fleet.spray_length
+    n_start = 0
+    work: list[tuple[str, list[Piece], int, float]] = []  # (label, pieces, n, area cap) per group
+    for ci, members in enumerate(clusters):
+        cp = [pieces[i] for i in members]
+        a_c = sum(p.area for _, p in cp)
+        l_c = sum(length_of[i] for i in members)
+        need = max(a_c / cap_area, l_c / spray_cap)
+        nc = max(1, math.ceil(need - 1e-9))
+        if nc > max_group:
+            # Groups are partitioned apart, so each needs its own slack: start at bisect_fill.
+            nc = max(nc, math.ceil(need / bisect_fill - 1e-9))
+        n_start += nc
+        overhead = max(1.0, l_c * fleet.swath_width / a_c) if a_c > 0 else 1.0
+        for gi, (gp, ng) in enumerate(_bisect(cp, nc, max_group)):
+            label = f"cluster {ci + 1}" + (f" group {gi + 1}" if nc > max_group else "")
+            work.append((label, gp, ng, cap_area / overhead))
     limit = max_subareas if max_subareas is not None else max(4 * n_start, n_start + 10)
     if not (isinstance(limit, int) and limit >= 1):
         raise InputError(f"max_subareas must be a whole number of at least 1 (got {max_subareas!r}).")
@@ -1124,6 +1282,7 @@ def partition_farm(
             f"The farm needs at least {n_start} sub-areas ({total_area:,.0f} m² at {cap_area:,.0f} m² per "
             f"battery cycle of {fleet.num_uavs} UAVs) but max_subareas is {limit}: raise max_subareas."
         )
+    t_groups = time.perf_counter() - t0 - t_reach - t_length
 
     checker = _Checker(fleet, radius, margin, stops, tools, narrow, max(1, int(stop_tries)))
     runs: list[GaRun] = []
@@ -1131,7 +1290,7 @@ def partition_farm(
     state = {"count": n_start}
 
     def split(
-        pcs: Sequence[Piece], n: int, label: str, key: tuple[int, ...], sub: Progress | None
+        pcs: Sequence[Piece], n: int, label: str, key: tuple[int, ...], sub: Progress | None, a_cap: float
     ) -> list[list[Piece]]:
         """GA partition of ``pcs`` into (at most) ``n`` cells, exact clip, slivers absorbed."""
         if n <= 1:
@@ -1141,7 +1300,7 @@ def partition_farm(
         timing["grid_s"] += time.perf_counter() - tg
         tg = time.perf_counter()
         rng = np.random.default_rng([int(seed), *key])
-        best, bh, mh = _run_ga(smp, n, opts, rng, sub)
+        best, bh, mh = _run_ga(smp, n, replace(opts, area_cap=a_cap), rng, sub)
         dt = time.perf_counter() - tg
         timing["ga_s"] += dt
         runs.append(GaRun(label, n, dt, len(smp.xy), tuple(bh), tuple(mh)))
@@ -1153,43 +1312,47 @@ def partition_farm(
 
     accepted: list[tuple[int, _Check]] = []
     done_area = 0.0
-    for ci, gp in enumerate(group_pieces):
+    for wi, (label, gp, n0, group_cap) in enumerate(work):
         check_canceled(progress)
+        g_area = sum(p.area for _, p in gp)
         lo = done_area / total_area
-        hi = (done_area + group_area[ci]) / total_area
+        hi = (done_area + g_area) / total_area
         ga_prog = SubProgress(prog, lo, lo + 0.6 * (hi - lo))
-        label = f"cluster {ci + 1}"
-        best_try: tuple[int, list[_Check]] | None = None
-        n0 = n_of[ci]
+        best_try: list[_Check] | None = None
         for k in range(repartitions + 1):
             n = n0 + k
             if state["count"] - n0 + n > limit:
                 break
-            cells = split(gp, n, label, (ci, k), ga_prog)
+            cells = split(gp, n, label, (wi, k), ga_prog, group_cap)
             checks = []
             for cell in cells:
                 check_canceled(progress)
                 checks.append(checker.check(cell, label))
             fails = sum(not c.ok for c in checks)
-            if best_try is None or fails < sum(not c.ok for c in best_try[1]):
-                best_try = (n, checks)
+            prog.info(
+                f"{label}: {len(checks)} sub-areas, {fails} infeasible"
+                + "".join(f"; {_describe(c)}: {c.reason}" for c in checks if not c.ok)
+            )
+            if best_try is None or fails < sum(not c.ok for c in best_try):
+                best_try = checks
             if fails == 0:
                 break
         assert best_try is not None
-        state["count"] += len(best_try[1]) - n0
-        queue = [c for c in best_try[1] if not c.ok]
-        accepted.extend((ci, c) for c in best_try[1] if c.ok)
+        state["count"] += len(best_try) - n0
+        queue = [c for c in best_try if not c.ok]
+        accepted.extend((wi, c) for c in best_try if c.ok)
         splits = 0
         while queue:
             check_canceled(progress)
             bad = queue.pop(0)
             _raise_if_unfixable(bad, stops, radius, margin, fleet)
+            cells = [list(bad.pieces)]
             for m in (2, 3):
                 if state["count"] - 1 + m > limit:
                     _raise_cap(limit, n_start, n_initial, [bad, *queue])
                 splits += 1
                 sub = SubProgress(prog, hi, hi)  # cancel only: the split's share is not known
-                cells = split(bad.pieces, m, f"{label} split {splits}", (ci, 1000 + splits), sub)
+                cells = split(bad.pieces, m, f"{label} split {splits}", (wi, 1000 + splits), sub, group_cap)
                 if len(cells) >= 2:
                     break
             if len(cells) < 2:
@@ -1200,8 +1363,8 @@ def partition_farm(
             for cell in cells:
                 check_canceled(progress)
                 c = checker.check(cell, label)
-                (accepted.append((ci, c)) if c.ok else queue.append(c))
-        done_area += group_area[ci]
+                (accepted.append((wi, c)) if c.ok else queue.append(c))
+        done_area += g_area
         prog.set_fraction(done_area / total_area)
 
     # Stable order: cluster, then west to east, south to north by centroid.
@@ -1211,6 +1374,8 @@ def partition_farm(
     subareas, stop_pts, sorties, warnings = _finalise([c for _, c in accepted])
     timing.update(
         reach_s=t_reach,
+        length_s=t_length,
+        groups_s=t_groups,
         check_s=checker.seconds,
         checks=checker.calls,
         total_s=time.perf_counter() - t_start,
@@ -1222,7 +1387,8 @@ def partition_farm(
         n_initial=n_initial,
         n_start=n_start,
         n_final=len(subareas),
-        clusters=len(groups),
+        clusters=len(clusters),
+        groups=len(work),
         radio_radius=radius,
         area=total_area,
         ga_runs=tuple(runs),
