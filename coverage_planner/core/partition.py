@@ -501,7 +501,8 @@ def _cell_stats(
     """Estimated area, perimeter and radius of every cell of every chromosome, (N, n) each.
 
     The radius is the farthest sample (grid or boundary) of the cell from the cell's area
-    centroid: at least the radius of the cell's smallest enclosing circle, at most twice it.
+    centroid: between the radius of the cell's smallest enclosing circle minus about one grid
+    spacing (samples are cell centroids and boundary midpoints, not corners) and twice it.
     """
     n_pop, n = pop.shape[:2]
     pts = smp.points
