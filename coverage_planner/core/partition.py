@@ -1083,6 +1083,7 @@ def _validate(
     cvt_fraction: float,
     samples_per_subarea: int,
     repartitions: int,
+    retries: int,
     narrow: str,
     penalty: float,
     max_group: int,
@@ -1096,6 +1097,7 @@ def _validate(
     whole("iterations", iterations, 0)
     whole("samples_per_subarea", samples_per_subarea, 16)
     whole("repartitions", repartitions, 0)
+    whole("retries", retries, 0)
     whole("max_group", max_group, 1)
     if not (isinstance(bisect_fill, int | float) and 0.5 <= bisect_fill <= 1.0):
         raise InputError(f"bisect_fill must be between 0.5 and 1 (got {bisect_fill!r}).")
@@ -1161,6 +1163,7 @@ def partition_farm(
     radio_margin: float | None = None,
     narrow: str = "skip",
     repartitions: int = 2,
+    retries: int = 1,
     max_subareas: int | None = None,
     stop_tries: int = 3,
     penalty: float = 100.0,
@@ -1192,8 +1195,10 @@ def partition_farm(
     radio_margin : m kept off COMM_RADIUS; default :func:`default_radio_margin`.
     narrow : what the trail generator does with parts narrower than a swath
         ("skip" or "centreline").
-    repartitions : how many times a cluster is partitioned again with one more sub-area
+    repartitions : how many times a group is partitioned again with one more sub-area
         before only its failing sub-areas are split.
+    retries : GA runs with another seed at the same count, before adding a sub-area, when
+        every failure is a battery one (trails a little over the tanks).
     max_subareas : give up above this many sub-areas (default ``max(4·n_start, n_start + 10)``).
     stop_tries : stop candidates tried per sub-area (nearest its centroid first).
     penalty : the GA divides equation (1) by ``1 + penalty · violation``
@@ -1223,7 +1228,7 @@ def partition_farm(
         raise InputError("fleet must be a Fleet.")
     w = _validate(
         population, iterations, weights, elite_fraction, mutation_rate, crossover_rate, mutation_scale,
-        cvt_fraction, samples_per_subarea, repartitions, narrow, penalty, max_group,
+        cvt_fraction, samples_per_subarea, repartitions, retries, narrow, penalty, max_group,
         bisect_fill,
     )
     margin = default_radio_margin(fleet.comm_radius) if radio_margin is None else float(radio_margin)
@@ -1320,24 +1325,29 @@ def partition_farm(
         hi = (done_area + g_area) / total_area
         ga_prog = SubProgress(prog, lo, lo + 0.6 * (hi - lo))
         best_try: list[_Check] | None = None
-        for k in range(repartitions + 1):
-            n = n0 + k
-            if state["count"] - n0 + n > limit:
-                break
-            cells = split(gp, n, label, (wi, k), ga_prog, group_cap)
+        n, left, attempt = n0, retries, 0
+        while n <= n0 + repartitions and state["count"] - n0 + n <= limit:
+            cells = split(gp, n, label, (wi, attempt), ga_prog, group_cap)
+            attempt += 1
             checks = []
             for cell in cells:
                 check_canceled(progress)
                 checks.append(checker.check(cell, label))
-            fails = sum(not c.ok for c in checks)
+            fails = [c for c in checks if not c.ok]
             prog.info(
-                f"{label}: {len(checks)} sub-areas, {fails} infeasible"
-                + "".join(f"; {_describe(c)}: {c.reason}" for c in checks if not c.ok)
+                f"{label}: {len(checks)} sub-areas, {len(fails)} infeasible"
+                + "".join(f"; {_describe(c)}: {c.reason}" for c in fails)
             )
-            if best_try is None or fails < sum(not c.ok for c in best_try):
+            if best_try is None or len(fails) < sum(not c.ok for c in best_try):
                 best_try = checks
-            if fails == 0:
+            if not fails:
                 break
+            # Trails a little over the tanks are often a matter of where the seeds fell:
+            # another GA run with the same n is cheaper than a sub-area more.
+            if left > 0 and all(c.reason.startswith("battery") for c in fails):
+                left -= 1
+            else:
+                n += 1
         assert best_try is not None
         state["count"] += len(best_try) - n0
         queue = [c for c in best_try if not c.ok]
