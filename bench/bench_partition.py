@@ -60,7 +60,8 @@ def sample_farm() -> Farm:
     fields = layer("fields.geojson")
     obstacles = layer("obstacles.geojson")
     farm = prepare_farm(fields, obstacles, crs=SAMPLE_CRS)
-    roads = [(local(shape(f["geometry"])), f["properties"].get("highway")) for f in _features("roads.geojson")]
+    lines = _features("roads.geojson")
+    roads = [(local(shape(f["geometry"])), f["properties"].get("highway")) for f in lines]
     graph = build_road_graph([(g, hw) for g, hw in roads if hw not in NOT_DRIVABLE])
     area = [(fa.fid, fa.sprayable) for fa in farm.fields if not fa.sprayable.is_empty]
     return area, graph.xy[graph.parking]
