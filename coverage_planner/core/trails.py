@@ -1,0 +1,1177 @@
+"""Spray trails inside a field: offset loops (paper Section V), centre-line passes, the zigzag
+baseline, and the metrics that compare them.
+
+Everything here works in the local metric frame (metres). ``area`` is always the *sprayable*
+area of one field: the field minus its obstacles, a shapely Polygon or MultiPolygon whose inner
+rings are holes (obstacles, ponds, buildings) that no swath may enter. ``w`` is the swath width
+and ``r = w/2`` the half swath.
+
+Offset loops
+    The first closed loop runs ``r`` inside the field edge and around every obstacle; each next
+    loop one swath further in, until nothing is left; where the area pinches into pieces, each
+    piece gets its own loops. Offsets are computed with pyclipper in integer millimetres.
+
+    *Join type.* At a convex corner an inward offset is an exact sharp (mitred) corner whatever
+    the join type: Clipper applies a join only where the offset edges diverge, i.e. at a reflex
+    corner of the area (a notch in the edge, and every corner of an obstacle). The first loop
+    uses a **round** join there (arc tolerance 1 cm, so an arc step turns by under 10 degrees
+    and is never counted as a turn): the loop is then exactly ``r`` from the boundary everywhere
+    and its swath meets the edge without a gap. A mitre would also keep the loop inside (it lies
+    farther from the corner), but leaves a dry wedge of ``(tan(φ/2) − φ/2)·r²`` between every two
+    loops at a corner turning by φ (2.3 m² at a right-angled obstacle corner, per loop) and adds a
+    sharp turn; on the fiboa de_sh fields plain loops cover 0.9902 of the coverable area with
+    round joins and 0.9890 with mitres. Each further loop is the **mitred** offset of the previous
+    loop by one swath. Its reflex vertices are the arc steps of the first loop (under 10 degrees),
+    where a mitre is within millimetres of a round join, so successive loops stay exactly one swath
+    apart, and the vertex count stays that of the first loop instead of growing with every arc.
+
+Centre-line passes
+    Loops one swath apart leave two kinds of dry ground: strips along the ridge of the field, where
+    the loops pinch off, and wedges behind the convex corners of the loops (a swath turning on the
+    spot sweeps a disc, so the outer side of a corner is round while the inner side of the previous
+    loop's swath is sharp). For level ``k`` they are exactly ``R_k`` minus the reach of the loop
+    inside it, ``R_k`` being the area shrunk by ``k`` swaths. Each dry piece gets a pass whose
+    ``r`` band covers it: a straight segment where one reaches the whole piece (the set within
+    ``r`` of a segment is convex, so reaching every vertex is enough), else a centre line along the
+    piece's medial axis, taken from a Voronoi diagram of its densified boundary (scipy) and pruned
+    *without losing coverage*: a leaf branch is cut only when the discs it carries fit in the
+    ``r`` disc of the node it hangs on. Every dry piece lies at least one swath inside the area, so
+    its pass never sprays outside. Passes whose ends nearly meet are flown as one; pieces under
+    ``SPECK_AREA`` (1 m²) are slivers where two swaths meet and are ignored, and a pass serving
+    less than ``MIN_PASS_SHARE·w²`` (10.6 m² at 6.5 m) is not flown, so a wedge of a few m² behind
+    each loop corner does not each become a trail of a metre (see ``offset_trails``).
+
+Narrow parts
+    What no swath reaches without spraying outside (the area minus its opening by a disc of
+    radius ``r``) stays dry, with a warning for every part of at least ``w²``
+    (``narrow="skip"``), or gets a centre-line pass (``narrow="centreline"``), accepting that the
+    swath sprays past its edges.
+
+Coverage model
+    A trail sprays a band ``r`` either side: the trail buffered by ``r`` with round joins and
+    round caps, what a boom of width ``w`` sweeps when it turns on the spot at every vertex and
+    at both ends. (A real boom switched off at the end of an open pass sprays a flat end; round
+    caps flatter open passes by at most ``(1 − π/4)·r²`` per end.)
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass
+from typing import Iterable, Sequence
+
+import numpy as np
+import pyclipper
+import shapely
+from scipy.spatial import Voronoi, cKDTree
+from shapely.geometry import LineString, MultiPolygon, Polygon
+from shapely.geometry.base import BaseGeometry
+
+from .errors import InputError
+from .geometry import coverable, polygon_parts
+from .model import Point, Trail
+from .progress import Progress, check_canceled
+
+#: Clipper works in integers: coordinates are scaled to millimetres around a local origin.
+CLIPPER_SCALE = 1000.0
+#: Arc tolerance of round joins (m). The chord of a join arc lies at most this far inside the arc,
+#: and an arc step turns by 2·acos(1 − tol/r): 9 degrees at r = 3.25 m.
+ARC_TOLERANCE = 0.01
+#: Dry pieces smaller than this (m²) are ignored.
+SPECK_AREA = 1.0
+#: A centre pass is flown only if it serves at least this share of ``w²`` of dry ground.
+MIN_PASS_SHARE = 0.25
+#: Centre passes whose ends are at most this many swaths apart are joined into one.
+CHAIN_GAP_FACTOR = 0.5
+#: A loop shorter than this many swaths is not flown: its region is a point-like summit of the
+#: field's distance map, and the centre-line stage covers it with the strip around it.
+MIN_LOOP_FRACTION = 0.5
+#: Narrow parts smaller than this many ``w²`` are corner slivers: no warning, no pass.
+NARROW_WARN_FACTOR = 1.0
+#: Tolerance (m) for "inside": trails may touch the boundary within this distance.
+INSIDE_TOL = 1e-6
+NARROW_MODES = ("skip", "centreline")
+
+
+# --------------------------------------------------------------------------------------------
+# Results
+# --------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class TrailResult:
+    """Trails of one field and what the farmer should know about them.
+
+    Attributes
+    ----------
+    trails : the trails, ids ``first_id, first_id + 1, ...``.
+    warnings : farmer-readable messages naming the field and the area in m².
+    narrow_area : m² of sprayable area left unsprayed because it is narrower than a swath
+        (parts of at least ``w²``, or the whole field when nothing else is left; with
+        ``narrow="centreline"`` only what got no pass).
+    skipped : True when nothing sprayable is left (an obstacle covers the whole field).
+    """
+
+    trails: tuple[Trail, ...]
+    warnings: tuple[str, ...]
+    narrow_area: float
+    skipped: bool = False
+
+
+@dataclass(frozen=True)
+class TrailMetrics:
+    """Length (m), turns (vertices turning by more than the threshold) and total heading change (rad)."""
+
+    length: float
+    turns: int
+    turning_rad: float
+
+
+@dataclass(frozen=True)
+class CoverageStats:
+    """How well trails cover a field (definitions in :func:`coverage_stats`).
+
+    Attributes
+    ----------
+    coverage : share of the coverable area within ``w/2`` of a trail.
+    overspray : area sprayed outside the sprayable area, as a share of the sprayable area.
+    raw_share : share of the sprayable area sprayed.
+    coverable_area, sprayable_area : m².
+    """
+
+    coverage: float
+    overspray: float
+    raw_share: float
+    coverable_area: float
+    sprayable_area: float
+
+
+# --------------------------------------------------------------------------------------------
+# Small helpers
+# --------------------------------------------------------------------------------------------
+
+
+def _check_width(swath_width: float) -> float:
+    ok = isinstance(swath_width, int | float) and not isinstance(swath_width, bool)
+    if not (ok and math.isfinite(swath_width) and swath_width > 0):
+        raise InputError(f"SWATH_WIDTH must be a number greater than 0 m (got {swath_width!r}).")
+    return float(swath_width)
+
+
+def _clean_area(area: BaseGeometry | None) -> list[Polygon]:
+    """The polygons of ``area`` (valid, non-empty), largest first."""
+    if area is None or area.is_empty:
+        return []
+    if not area.is_valid:
+        area = shapely.make_valid(area)
+    parts = [p for p in polygon_parts(area) if p.area > 1e-6]
+    return sorted(parts, key=lambda p: -p.area)
+
+
+def _fmt_area(a: float) -> str:
+    return f"{a:,.0f} m²" if a >= 10 else f"{a:,.1f} m²"
+
+
+def _as_tuple(coords: np.ndarray) -> tuple[Point, ...]:
+    return tuple(map(tuple, np.asarray(coords, dtype=float).tolist()))
+
+
+def _length(coords: np.ndarray) -> float:
+    return float(np.hypot(*np.diff(coords, axis=0).T).sum())
+
+
+def _trail(tid: int, coords: np.ndarray, closed: bool, field_id: int | str, kind: str) -> Trail:
+    return Trail(tid, _as_tuple(coords), closed, field_id, kind, length=_length(coords))
+
+
+def _dedupe(coords: np.ndarray, tol: float = 1e-9) -> np.ndarray:
+    """Drop points that repeat the previous one."""
+    if len(coords) < 2:
+        return coords
+    keep = np.ones(len(coords), dtype=bool)
+    keep[1:] = np.hypot(*(np.diff(coords, axis=0).T)) > tol
+    return coords[keep]
+
+
+@dataclass(frozen=True)
+class _Frame:
+    """Integer millimetre frame for Clipper: ``int = round((xy - origin) * scale)``."""
+
+    ox: float
+    oy: float
+    scale: float = CLIPPER_SCALE
+
+    def to_int(self, coords: np.ndarray) -> list[tuple[int, int]]:
+        a = np.rint((np.asarray(coords, dtype=float) - (self.ox, self.oy)) * self.scale).astype(np.int64)
+        return [tuple(p) for p in a.tolist()]
+
+    def to_float(self, path: Sequence[Sequence[int]]) -> np.ndarray:
+        return np.asarray(path, dtype=float) / self.scale + (self.ox, self.oy)
+
+
+def _area_paths(parts: Iterable[Polygon], frame: _Frame) -> list[list[tuple[int, int]]]:
+    """Clipper paths of polygons: outer rings counter-clockwise, holes clockwise."""
+    paths = []
+    for p in parts:
+        p = shapely.geometry.polygon.orient(p, 1.0)
+        for ring in (p.exterior, *p.interiors):
+            path = frame.to_int(np.asarray(ring.coords)[:-1])
+            if len(path) >= 3:
+                paths.append(path)
+    return pyclipper.CleanPolygons(paths, 1.0)
+
+
+def _offset(
+    paths,
+    delta: float,
+    frame: _Frame,
+    *,
+    tree: bool = False,
+    join: int = pyclipper.JT_ROUND,
+    arc_tolerance: float = ARC_TOLERANCE,
+):
+    """Offset closed paths by ``delta`` m (negative shrinks); a PolyTree with ``tree=True``."""
+    if not paths:
+        return None if tree else []
+    off = pyclipper.PyclipperOffset(10.0, arc_tolerance * frame.scale)
+    off.AddPaths(paths, join, pyclipper.ET_CLOSEDPOLYGON)
+    return (off.Execute2 if tree else off.Execute)(delta * frame.scale)
+
+
+def _boolean(subject, clip, op, *, tree: bool = True):
+    """Clipper boolean ``subject op clip`` (non-zero fill); a PolyTree, or paths with ``tree=False``."""
+    if not subject or (not clip and op == pyclipper.CT_INTERSECTION):
+        return None if tree else []
+    pc = pyclipper.Pyclipper()
+    pc.AddPaths(subject, pyclipper.PT_SUBJECT, True)
+    if clip:
+        pc.AddPaths(clip, pyclipper.PT_CLIP, True)
+    return (pc.Execute2 if tree else pc.Execute)(op, pyclipper.PFT_NONZERO, pyclipper.PFT_NONZERO)
+
+
+def _components(node) -> list[tuple[list, list[list]]]:
+    """(outer path, hole paths) of every outer ring of a Clipper PolyTree, in tree order."""
+    out: list[tuple[list, list[list]]] = []
+    if node is None:
+        return out
+    stack = list(reversed(node.Childs))
+    while stack:
+        n = stack.pop()
+        if n.IsHole:  # islands inside a hole come after it
+            stack.extend(reversed(n.Childs))
+            continue
+        out.append((n.Contour, [h.Contour for h in n.Childs]))
+        for h in reversed(n.Childs):
+            stack.extend(reversed(h.Childs))
+    return out
+
+
+def _ring_trail(path, frame: _Frame) -> np.ndarray:
+    a = _dedupe(frame.to_float(path))
+    return np.vstack([a, a[:1]])
+
+
+def _paths_geometry(paths, frame: _Frame) -> BaseGeometry | None:
+    """Prepared shapely geometry (m) of Clipper paths (non-zero fill)."""
+    polys = [
+        Polygon(frame.to_float(outer), [frame.to_float(h) for h in holes if len(h) >= 3])
+        for outer, holes in _components(_boolean(paths, [], pyclipper.CT_UNION))
+        if len(outer) >= 3
+    ]
+    if not polys:
+        return None
+    g = MultiPolygon(polys) if len(polys) > 1 else polys[0]
+    if not g.is_valid:
+        g = shapely.make_valid(g)
+    shapely.prepare(g)
+    return g
+
+
+@dataclass(frozen=True)
+class _Piece:
+    """A piece of ground (m): outer ring and holes as open coordinate arrays, and its area."""
+
+    outer: np.ndarray
+    holes: tuple[np.ndarray, ...]
+    area: float
+
+    def polygon(self) -> Polygon:
+        p = Polygon(self.outer, list(self.holes))
+        if p.is_valid:
+            return p
+        return max(polygon_parts(shapely.make_valid(p)), key=lambda q: q.area, default=Polygon())
+
+
+def _piece_list(tree, frame: _Frame, min_area: float) -> list[_Piece]:
+    s2 = frame.scale**2
+    out = []
+    for outer, holes in _components(tree):
+        a = (abs(pyclipper.Area(outer)) - sum(abs(pyclipper.Area(h)) for h in holes)) / s2
+        if a >= min_area and len(outer) >= 3:
+            out.append(
+                _Piece(frame.to_float(outer), tuple(frame.to_float(h) for h in holes if len(h) >= 3), a)
+            )
+    return out
+
+
+@dataclass(frozen=True)
+class _Start:
+    """What both patterns need first: the area's parts, its Clipper frame and paths."""
+
+    parts: list[Polygon]
+    frame: _Frame
+    base: list
+    total_area: float
+
+
+def _start(area: BaseGeometry | None, field_id: int | str) -> _Start | TrailResult:
+    """Clean the area, or the skipped result when nothing sprayable is left."""
+    parts = _clean_area(area)
+    base: list = []
+    if parts:
+        frame = _Frame(
+            math.floor(min(p.bounds[0] for p in parts)), math.floor(min(p.bounds[1] for p in parts))
+        )
+        base = _area_paths(parts, frame)
+    if base:
+        return _Start(parts, frame, base, float(sum(p.area for p in parts)))
+    if not parts:
+        msg = f"field {field_id}: obstacles cover the whole field; nothing to spray, field skipped."
+    else:
+        msg = (
+            f"field {field_id}: the sprayable area ({_fmt_area(sum(p.area for p in parts))}) is too small "
+            "to spray; field skipped."
+        )
+    return TrailResult((), (msg,), 0.0, skipped=True)
+
+
+def _narrow_phrase(field_id: int | str, whole: bool, total: float, pieces: Sequence[_Piece], w: float) -> str:
+    n = len(pieces)
+    area = sum(p.area for p in pieces)
+    what = (
+        f"the whole field ({_fmt_area(total)}) is"
+        if whole
+        else f"{n} part{'s' if n > 1 else ''} of {_fmt_area(area)} {'are' if n > 1 else 'is'}"
+    )
+    return f"field {field_id}: {what} narrower than one swath ({w:g} m)"
+
+
+# --------------------------------------------------------------------------------------------
+# Centre-line passes
+# --------------------------------------------------------------------------------------------
+
+
+def _covering_segment(v: np.ndarray, ref: np.ndarray, u: np.ndarray, reach: float) -> np.ndarray | None:
+    """The shortest segment along direction ``u`` whose ``reach`` band holds every point ``v``
+    (centred across them), or None if they are too wide for one."""
+    nrm = np.array([-u[1], u[0]])
+    t, h = (v - ref) @ u, (v - ref) @ nrm
+    if (h.max() - h.min()) / 2.0 > reach - 0.01:
+        return None
+    hc = (h.max() + h.min()) / 2.0
+    s = np.sqrt(np.maximum(reach * reach - (h - hc) ** 2, 0.0))
+    a, b = float(np.min(t + s)), float(np.max(t - s))
+    lo, hi = min(a, b), max(a, b)
+    if hi - lo < 0.1:  # one point reaches it all: a pass of 10 cm
+        lo, hi = (lo + hi) / 2 - 0.05, (lo + hi) / 2 + 0.05
+    c = ref + hc * nrm
+    return np.array([c + lo * u, c + hi * u])
+
+
+def _straight_passes(pieces: Sequence[_Piece], reach: float) -> list[np.ndarray | None]:
+    """For every piece a straight pass whose ``reach`` band covers it, or None where none does.
+
+    The set within ``reach`` of a segment is convex, so a segment that reaches every vertex of the
+    outer ring covers the piece. Tried along the principal axis of the piece (area moments,
+    vectorised over all pieces), then along the direction of its least width (a hull edge).
+    """
+    if not pieces:
+        return []
+    sizes = np.array([len(p.outer) for p in pieces])
+    n = len(pieces)
+    pid = np.repeat(np.arange(n), sizes)
+    last = np.cumsum(sizes) - 1
+    first = last - sizes + 1
+    v = np.vstack([p.outer for p in pieces])
+    ref = v[first]
+    v = v - ref[pid]  # piece-local coordinates keep the moments precise
+    nxt = np.roll(v, -1, axis=0)
+    nxt[last] = v[first]
+    x0, y0, x1, y1 = v[:, 0], v[:, 1], nxt[:, 0], nxt[:, 1]
+    cr = x0 * y1 - x1 * y0
+    area = np.bincount(pid, cr, n) / 2.0
+    area = np.where(np.abs(area) > 1e-12, area, 1e-12)
+    cx = np.bincount(pid, (x0 + x1) * cr, n) / (6 * area)
+    cy = np.bincount(pid, (y0 + y1) * cr, n) / (6 * area)
+    sxx = np.bincount(pid, (x0 * x0 + x0 * x1 + x1 * x1) * cr, n) / 12 - area * cx * cx
+    syy = np.bincount(pid, (y0 * y0 + y0 * y1 + y1 * y1) * cr, n) / 12 - area * cy * cy
+    sxy = np.bincount(pid, (x0 * y1 + 2 * x0 * y0 + 2 * x1 * y1 + x1 * y0) * cr, n) / 24 - area * cx * cy
+    sgn = np.sign(area)  # clockwise rings give negative moments
+    theta = 0.5 * np.arctan2(2 * sxy * sgn, (sxx - syy) * sgn)
+    out: list[np.ndarray | None] = []
+    for i in range(n):
+        vi = v[first[i] : last[i] + 1]
+        c = _covering_segment(vi, np.zeros(2), np.array([math.cos(theta[i]), math.sin(theta[i])]), reach)
+        if c is None:
+            c = _min_width_segment(vi, reach)
+        out.append(None if c is None else c + ref[i])
+    return out
+
+
+def _min_width_segment(v: np.ndarray, reach: float) -> np.ndarray | None:
+    hull = shapely.convex_hull(shapely.multipoints(v))
+    if hull.geom_type != "Polygon":
+        return None
+    hv = np.asarray(hull.exterior.coords)
+    e = np.diff(hv, axis=0)
+    ln = np.hypot(*e.T)
+    e = e[ln > 1e-9] / ln[ln > 1e-9, None]
+    if not len(e):
+        return None
+    h = hv[:-1] @ np.column_stack([-e[:, 1], e[:, 0]]).T  # (hull vertices, directions)
+    i = int(np.argmin(h.max(axis=0) - h.min(axis=0)))
+    return _covering_segment(v, hv[0], e[i], reach)
+
+
+def _densify_rings(polys: Sequence[Polygon], spacing: float):
+    """Boundary samples of every ring: points, ring of each point, first point and size of each
+    ring, polygon of each ring."""
+    pts, ring_of, ring_start, ring_size, ring_poly = [], [], [], [], []
+    n = 0
+    for pi, p in enumerate(polys):
+        for ring in (p.exterior, *p.interiors):
+            c = np.asarray(shapely.segmentize(ring, spacing).coords)[:-1]
+            if len(c) < 3:
+                continue
+            ring_of.append(np.full(len(c), len(ring_size)))
+            pts.append(c)
+            ring_start.append(n)
+            ring_size.append(len(c))
+            ring_poly.append(pi)
+            n += len(c)
+    if not pts:
+        return None
+    return (
+        np.vstack(pts),
+        np.concatenate(ring_of),
+        np.array(ring_start),
+        np.array(ring_size),
+        np.array(ring_poly),
+    )
+
+
+def _medial_graph(polys: Sequence[Polygon], spacing: float):
+    """Voronoi approximation of the medial axes of ``polys`` (one diagram for all).
+
+    Returns (vertex xy, vertex radius, edges (i, j)), the radius being the distance to the
+    nearest boundary sample. A ridge is kept when its two samples are not neighbours on one ring
+    (ridges between neighbours run out to the edge) and both its ends lie inside their polygon.
+    """
+    d = _densify_rings(polys, spacing)
+    if d is None or len(d[0]) < 4:
+        return None
+    pts, ring_of, ring_start, ring_size, ring_poly = d
+    origin = pts.mean(axis=0)  # qhull loses precision on large coordinates (eastings of 3e7 m)
+    vor = Voronoi(pts - origin)
+    rp = vor.ridge_points
+    rv = np.asarray(vor.ridge_vertices, dtype=np.int64)
+    a, b = rp[:, 0], rp[:, 1]
+    gap = np.abs((a - ring_start[ring_of[a]]) - (b - ring_start[ring_of[b]]))
+    adjacent = (ring_of[a] == ring_of[b]) & ((gap == 1) | (gap == ring_size[ring_of[a]] - 1))
+    poly_a = ring_poly[ring_of[a]]
+    ok = (rv >= 0).all(axis=1) & ~adjacent & (poly_a == ring_poly[ring_of[b]])
+    rv, a, poly_a = rv[ok], a[ok], poly_a[ok]
+    if not len(rv):
+        return None
+    verts = vor.vertices + origin
+    inside = np.zeros(len(rv), dtype=bool)
+    for pi, p in enumerate(polys):
+        sel = np.nonzero(poly_a == pi)[0]
+        if len(sel):
+            shapely.prepare(p)
+            v0, v1 = verts[rv[sel, 0]], verts[rv[sel, 1]]
+            inside[sel] = shapely.contains_xy(p, v0[:, 0], v0[:, 1]) & shapely.contains_xy(
+                p, v1[:, 0], v1[:, 1]
+            )
+    rv, a = rv[inside], a[inside]
+    if not len(rv):
+        return None
+    used, inv = np.unique(rv.ravel(), return_inverse=True)
+    edges = inv.reshape(-1, 2)
+    xy = verts[used]
+    rad = np.empty(len(used))
+    rad[edges.ravel()] = np.hypot(*(xy[edges.ravel()] - pts[np.repeat(a, 2)]).T)
+    return xy, rad, edges
+
+
+def _prune(xy: np.ndarray, rad: np.ndarray, edges: np.ndarray, reach: float) -> list[dict[int, float]]:
+    """Cut leaf branches whose discs fit in the ``reach`` disc of the node they hang on.
+
+    ``need[v]`` is the radius around ``v`` a kept node must reach for ``v`` and the pruned discs
+    hanging on it; a leaf ``u`` on ``p`` goes when ``|up| + need[u] <= reach``, and ``need[p]``
+    grows to cover it. A component is never pruned below one edge. Returns the adjacency left.
+    """
+    adj: list[dict[int, float]] = [dict() for _ in range(len(xy))]
+    lens = np.hypot(*(xy[edges[:, 0]] - xy[edges[:, 1]]).T)
+    for (i, j), ln in zip(edges.tolist(), lens.tolist()):
+        if i != j:
+            adj[i][j] = adj[j][i] = ln
+    need = rad.copy()
+    heap = [(need[v] + next(iter(adj[v].values())), v) for v in range(len(adj)) if len(adj[v]) == 1]
+    heapq.heapify(heap)
+    while heap:
+        _, u = heapq.heappop(heap)
+        if len(adj[u]) != 1:
+            continue
+        ((p, ln),) = adj[u].items()
+        if ln + need[u] > reach or len(adj[p]) == 1:
+            continue
+        del adj[p][u]
+        adj[u].clear()
+        need[p] = max(need[p], ln + need[u])
+        if len(adj[p]) == 1:
+            heapq.heappush(heap, (need[p] + next(iter(adj[p].values())), p))
+    return adj
+
+
+def _chains(adj: list[dict[int, float]]) -> list[list[int]]:
+    """Maximal chains of a graph: node runs between nodes of degree other than 2, then cycles."""
+    deg = [len(a) for a in adj]
+    seen: set[tuple[int, int]] = set()
+    chains: list[list[int]] = []
+
+    def walk(start: int, nxt: int) -> list[int]:
+        chain = [start, nxt]
+        seen.add((min(start, nxt), max(start, nxt)))
+        prev, cur = start, nxt
+        while deg[cur] == 2:
+            x, y = adj[cur]
+            nn = y if x == prev else x
+            e = (min(cur, nn), max(cur, nn))
+            if e in seen:
+                break
+            seen.add(e)
+            chain.append(nn)
+            prev, cur = cur, nn
+        return chain
+
+    for cycles in (False, True):
+        for v in range(len(adj)):
+            if deg[v] and (deg[v] == 2) == cycles:
+                for u in sorted(adj[v]):
+                    if (min(u, v), max(u, v)) not in seen:
+                        chains.append(walk(v, u))
+    return chains
+
+
+def _link_order(n: int, links: dict[tuple[int, int], tuple[int, int]]) -> list[list[tuple[int, int]]]:
+    """Order ``n`` linked polylines into runs of (index, entry end); end 0 is the first point.
+
+    ``links`` maps an end to the end it joins, both ways, and holds no cycle.
+    """
+    seen: set[int] = set()
+    out = []
+    for i in range(n):
+        if i in seen:
+            continue
+        c, e, guard = i, 0, 0
+        while (c, e) in links and guard <= n:  # back to the free end of the run
+            c2, f = links[(c, e)]
+            c, e, guard = c2, 1 - f, guard + 1
+        run = []
+        while c not in seen:
+            seen.add(c)
+            run.append((c, e))
+            if (c, 1 - e) not in links:
+                break
+            c, e = links[(c, 1 - e)]
+        out.append(run)
+    return out
+
+
+def _stitch(lines: Sequence[np.ndarray], run: Sequence[tuple[int, int]]) -> np.ndarray:
+    parts: list[np.ndarray] = []
+    for c, e in run:
+        a = lines[c] if e == 0 else lines[c][::-1]
+        if parts and np.hypot(*(a[0] - parts[-1][-1])) < 1e-9:
+            a = a[1:]
+        parts.append(a)
+    return np.vstack(parts)
+
+
+def _end_dir(a: np.ndarray, end: int, probe: float = 2.0) -> np.ndarray:
+    """Unit direction pointing out of polyline ``a`` at ``end`` (0: first point, 1: last),
+    measured over about ``probe`` m."""
+    seq = a if end == 1 else a[::-1]
+    k = len(seq) - 2
+    while k > 0 and np.hypot(*(seq[-1] - seq[k])) < probe:
+        k -= 1
+    d = seq[-1] - seq[k]
+    n = float(np.hypot(*d))
+    return d / n if n > 0 else np.zeros(2)
+
+
+class _Links:
+    """End-to-end links between polylines, refusing any that would close a cycle."""
+
+    def __init__(self, n: int) -> None:
+        self.links: dict[tuple[int, int], tuple[int, int]] = {}
+        self.group = list(range(n))
+
+    def _find(self, i: int) -> int:
+        while self.group[i] != i:
+            self.group[i] = self.group[self.group[i]]
+            i = self.group[i]
+        return i
+
+    def add(self, a: tuple[int, int], b: tuple[int, int]) -> bool:
+        if a in self.links or b in self.links or self._find(a[0]) == self._find(b[0]):
+            return False
+        self.links[a], self.links[b] = b, a
+        self.group[self._find(a[0])] = self._find(b[0])
+        return True
+
+
+def _graph_paths(xy: np.ndarray, adj: list[dict[int, float]]) -> list[np.ndarray]:
+    """Split a pruned medial graph into simple paths; at a junction the two straightest branches go on."""
+    chains = _chains(adj)
+    lines = [xy[c] for c in chains]
+    ends: dict[int, list[tuple[int, int]]] = {}
+    for ci, ch in enumerate(chains):
+        if ch[0] != ch[-1]:
+            for e, node in ((0, ch[0]), (1, ch[-1])):
+                if len(adj[node]) >= 3:
+                    ends.setdefault(node, []).append((ci, e))
+    links = _Links(len(chains))
+    for node in sorted(ends):
+        cs = ends[node]
+        dirs = [_end_dir(lines[c], e) for c, e in cs]
+        pairs = sorted(
+            (float(dirs[x] @ dirs[y]), x, y) for x in range(len(cs)) for y in range(x + 1, len(cs))
+        )
+        for cos, x, y in pairs:
+            if cos > -0.5:  # going on would turn by more than 120 degrees
+                break
+            links.add(cs[x], cs[y])
+    return [_stitch(lines, run) for run in _link_order(len(lines), links.links)]
+
+
+def _medial_passes(polys: Sequence[Polygon], reach: float, *, simplify: float) -> list[np.ndarray]:
+    """Centre lines along the medial axes of ``polys``, pruned as far as ``reach`` discs allow."""
+    g = _medial_graph(polys, max(min(reach / 6.0, 1.0), 0.05)) if polys else None
+    if g is None:
+        return []
+    xy, rad, edges = g
+    out = []
+    for path in _graph_paths(xy, _prune(xy, rad, edges, reach)):
+        line = LineString(path)
+        if simplify > 0:
+            line = line.simplify(simplify, preserve_topology=False)
+        c = _dedupe(np.asarray(line.coords))
+        if len(c) >= 2:
+            out.append(c)
+    return out
+
+
+def _centre_passes(
+    pieces: Sequence[_Piece], reach: float, *, simplify: float
+) -> list[tuple[np.ndarray, float]]:
+    """(pass, dry area it serves) covering thin ``pieces``: straight where one segment reaches the
+    whole piece, else along the pruned medial axis (credited with every piece it crosses)."""
+    straight = _straight_passes(pieces, reach)
+    out = [(c, p.area) for c, p in zip(straight, pieces) if c is not None]
+    rest = [p for c, p in zip(straight, pieces) if c is None]
+    if not rest:
+        return out
+    polys = [p.polygon() for p in rest]
+    lines = _medial_passes(polys, reach, simplify=simplify)
+    served = np.zeros(len(lines))
+    hit = np.zeros(len(rest), dtype=bool)
+    if lines:
+        pi, li = shapely.STRtree([LineString(c) for c in lines]).query(polys, predicate="intersects")
+        np.add.at(served, li, np.array([rest[i].area for i in pi.tolist()]))
+        hit[pi] = True
+    out.extend((c, float(sv)) for c, sv in zip(lines, served))
+    for i in np.nonzero(~hit)[0].tolist():  # too small for its samples: a pass through its middle
+        c = _straight_passes([rest[i]], 1e9)[0]
+        if c is not None:
+            out.append((c, rest[i].area))
+    return out
+
+
+def _chain_passes(
+    passes: list[tuple[np.ndarray, float]],
+    *,
+    gap: float,
+    inside: BaseGeometry | None,
+    max_turn_deg: float = 60.0,
+) -> list[tuple[np.ndarray, float]]:
+    """Join passes end to end where the ends are at most ``gap`` m apart, the link stays in
+    ``inside`` and neither end turns by more than ``max_turn_deg``; shortest links first."""
+    if len(passes) < 2 or gap <= 0:
+        return passes
+    lines = [c for c, _ in passes]
+    ends = np.array([[c[0], c[-1]] for c in lines]).reshape(-1, 2)
+    pairs = cKDTree(ends).query_pairs(gap, output_type="ndarray")
+    pairs = pairs[(pairs[:, 0] // 2) != (pairs[:, 1] // 2)] if len(pairs) else pairs
+    if not len(pairs):
+        return passes
+    order = np.argsort(np.hypot(*(ends[pairs[:, 0]] - ends[pairs[:, 1]]).T), kind="stable")
+    cos_max = math.cos(math.radians(max_turn_deg))
+    cand = []
+    for k in order.tolist():
+        ea, eb = int(pairs[k, 0]), int(pairs[k, 1])
+        a, b = (ea // 2, ea % 2), (eb // 2, eb % 2)
+        da, db = _end_dir(lines[a[0]], a[1]), _end_dir(lines[b[0]], b[1])
+        link = ends[eb] - ends[ea]
+        ln = float(np.hypot(*link))
+        if ln > 1e-6:
+            if da @ link / ln < cos_max or -(db @ link) / ln < cos_max:
+                continue
+        elif -(da @ db) < cos_max:
+            continue
+        cand.append((a, b, LineString([ends[ea], ends[eb]])))
+    if inside is not None and cand:
+        ok = shapely.covered_by(np.array([c[2] for c in cand], dtype=object), inside)
+        cand = [c for c, o in zip(cand, ok) if o]
+    links = _Links(len(lines))
+    for a, b, _ in cand:
+        links.add(a, b)
+    return [
+        (_dedupe(_stitch(lines, run)), float(sum(passes[c][1] for c, _ in run)))
+        for run in _link_order(len(lines), links.links)
+    ]
+
+
+def _inside_parts(c: np.ndarray, geom: BaseGeometry) -> list[np.ndarray]:
+    """The pieces of polyline ``c`` inside ``geom`` (a narrow part's pass can graze its edge)."""
+    line = LineString(c)
+    if geom.covers(line):
+        return [c]
+    cut = line.intersection(geom)
+    return [
+        np.asarray(g.coords)
+        for g in getattr(cut, "geoms", [cut])
+        if g.geom_type == "LineString" and g.length > 0.01
+    ]
+
+
+# --------------------------------------------------------------------------------------------
+# Offset trails
+# --------------------------------------------------------------------------------------------
+
+
+def offset_trails(
+    area: BaseGeometry | None,
+    swath_width: float,
+    *,
+    narrow: str = "skip",
+    field_id: int | str = 0,
+    first_id: int = 0,
+    progress: Progress | None = None,
+) -> TrailResult:
+    """Closed offset loops one swath apart, plus centre-line passes for what they leave dry.
+
+    Parameters
+    ----------
+    area : the sprayable area of one field in metres (Polygon or MultiPolygon; holes are obstacles).
+    swath_width : spray width ``w`` (m).
+    narrow : ``"skip"`` leaves parts narrower than a swath unsprayed, with a warning;
+        ``"centreline"`` gives them a centre-line pass (the swath then sprays past their edges).
+    field_id : names the field in trails and warnings.
+    first_id : id of the first trail; the next ones count up.
+    progress : optional progress and cancel.
+
+    Returns
+    -------
+    TrailResult
+        Loops (closed, ``kind="loop"``, outermost level first, each piece's outer ring before its
+        holes), then centre passes (open, ``kind="centre"``). An area with nothing sprayable gives
+        ``skipped=True`` and a warning; it never raises for that.
+
+    Notes
+    -----
+    See the module docstring for the join types and the coverage model. Dry pieces under
+    ``SPECK_AREA`` (1 m²) are ignored; passes whose ends lie within ``CHAIN_GAP_FACTOR·w`` of
+    each other, with a link that stays half a swath inside the area and turns by under 60
+    degrees, are flown as one; a pass serving less than ``MIN_PASS_SHARE·w²`` of dry ground is
+    not flown. On the fiboa fields that leaves about 0.25 % of the coverable area dry, in wedges
+    of a few m² at the corners of the loops.
+    """
+    w = _check_width(swath_width)
+    if narrow not in NARROW_MODES:
+        raise InputError(f"NARROW_PARTS must be one of {', '.join(NARROW_MODES)} (got {narrow!r}).")
+    st = _start(area, field_id)
+    if isinstance(st, TrailResult):
+        return st
+    frame, base = st.frame, st.base
+    r = w / 2.0
+    eps = 2.0 * ARC_TOLERANCE  # slack between offsets that should coincide (rounding, arcs)
+    est_levels = max(1, int(math.sqrt(st.parts[0].area / math.pi) / w) + 1)  # for progress only
+
+    loops: list[np.ndarray] = []
+    dry: list[_Piece] = []
+    narrow_parts: list[_Piece] = []
+    inner: list = []  # level 0: where a swath centre may go without spraying outside
+    prev: list = []
+    k = 0
+    while True:
+        check_canceled(progress)
+        # R_k is the area shrunk by k swaths (R_0 the area itself); loop k runs r inside R_k.
+        if k == 0:
+            ring_k, level = base, _offset(base, -r, frame, tree=True)
+        else:
+            ring_k = _offset(prev, -r, frame, join=pyclipper.JT_MITER)
+            level = _offset(prev, -w, frame, tree=True, join=pyclipper.JT_MITER)
+        if not ring_k:
+            break
+        comps = _components(level)
+        prev = [q for outer, holes in comps for q in (outer, *holes)]
+        kept, summits = [], []
+        for outer, holes in comps:
+            ring = _ring_trail(outer, frame)
+            if not holes and _length(ring) < MIN_LOOP_FRACTION * w:
+                summits.append(outer)  # a point-like summit: the centre-line stage covers it
+                continue
+            kept.append(outer)
+            kept.extend(holes)
+            loops.append(ring)
+            loops.extend(_ring_trail(h, frame) for h in holes)
+        # What of R_k no loop-k swath reaches: R_k minus its opening by a disc of radius r.
+        reached = _offset(kept, r + eps, frame, arc_tolerance=eps)
+        if k > 0:
+            dry.extend(_piece_list(_boolean(ring_k, reached, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA))
+        else:
+            inner = prev
+            reached_all = _offset(prev, r + eps, frame, arc_tolerance=eps) if summits else reached
+            narrow_parts = _piece_list(
+                _boolean(base, reached_all, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA
+            )
+            if summits:
+                within = _boolean(base, reached_all, pyclipper.CT_INTERSECTION, tree=False)
+                dry.extend(_piece_list(_boolean(within, reached, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA))
+        if progress is not None:
+            progress.set_fraction(min(0.9, 0.9 * (k + 1) / est_levels))
+        k += 1
+
+    trails = [_trail(first_id + i, c, True, field_id, "loop") for i, c in enumerate(loops)]
+    check_canceled(progress)
+    simplify = min(0.1, 0.02 * w)
+    if dry:
+        passes = _chain_passes(
+            _centre_passes(dry, r, simplify=simplify),
+            gap=CHAIN_GAP_FACTOR * w,
+            inside=_paths_geometry(inner, frame),
+        )
+        for c, served in passes:
+            if served >= MIN_PASS_SHARE * w * w:
+                trails.append(_trail(first_id + len(trails), c, False, field_id, "centre"))
+
+    # Narrow parts: what no swath reaches without spraying outside. Corner slivers under w² are not
+    # worth a word; a field with nothing else is reported whole.
+    warnings: list[str] = []
+    whole = not loops and not dry
+    if whole:
+        targets = narrow_parts or [
+            _Piece(
+                np.asarray(p.exterior.coords)[:-1],
+                tuple(np.asarray(h.coords)[:-1] for h in p.interiors),
+                p.area,
+            )
+            for p in st.parts
+        ]
+    else:
+        targets = [p for p in narrow_parts if p.area >= NARROW_WARN_FACTOR * w * w]
+    narrow_area = 0.0
+    if targets and narrow == "skip":
+        narrow_area = st.total_area if whole else float(sum(p.area for p in targets))
+        warnings.append(
+            f"{_narrow_phrase(field_id, whole, st.total_area, targets, w)} and left unsprayed; "
+            "set NARROW_PARTS to 'centre line' to spray it, accepting drift beyond the edges."
+        )
+    elif targets:
+        field_geom = MultiPolygon(st.parts).buffer(0) if len(st.parts) > 1 else st.parts[0]
+        polys = [p.polygon() for p in targets]
+        got = np.zeros(len(targets), dtype=bool)
+        for c, _ in _centre_passes(targets, r, simplify=simplify):
+            for q in _inside_parts(c, field_geom):
+                trails.append(_trail(first_id + len(trails), q, False, field_id, "centre"))
+                got |= shapely.intersects(polys, LineString(q))
+        narrow_area = float(sum(p.area for p, g in zip(targets, got) if not g))
+        warnings.append(
+            f"{_narrow_phrase(field_id, whole, st.total_area, targets, w)} and gets a centre-line "
+            f"pass; the swath sprays up to {r:g} m past the edges there (drift, overspray)."
+            + (f" {_fmt_area(narrow_area)} of it got no pass." if narrow_area > 0 else "")
+        )
+    if progress is not None:
+        progress.set_fraction(1.0)
+    return TrailResult(tuple(trails), tuple(warnings), narrow_area, skipped=False)
+
+
+# --------------------------------------------------------------------------------------------
+# Zigzag (boustrophedon) baseline
+# --------------------------------------------------------------------------------------------
+
+
+def _rot(xy: np.ndarray, theta: float) -> np.ndarray:
+    """Rotate points by ``-theta``: direction ``theta`` becomes the x axis."""
+    c, s = math.cos(theta), math.sin(theta)
+    return np.column_stack([xy[:, 0] * c + xy[:, 1] * s, -xy[:, 0] * s + xy[:, 1] * c])
+
+
+def _unrot(xy: np.ndarray, theta: float) -> np.ndarray:
+    c, s = math.cos(theta), math.sin(theta)
+    return np.column_stack([xy[:, 0] * c - xy[:, 1] * s, xy[:, 0] * s + xy[:, 1] * c])
+
+
+def _scan_levels(ymin: float, ymax: float, w: float) -> np.ndarray:
+    """Pass positions: the first on the low edge, then one swath apart, and a last one on the high
+    edge when the regular ones stop short of it."""
+    d = 1e-3  # off the edges themselves, where a pass would only touch the area
+    lo, hi = ymin + d, ymax - d
+    if hi <= lo:
+        return np.array([(ymin + ymax) / 2.0])
+    ys = lo + w * np.arange(int(math.floor((hi - lo) / w)) + 1)
+    if hi - ys[-1] > 0.05 * w:
+        ys = np.append(ys, hi)
+    return ys
+
+
+def _pass_count(edges: np.ndarray, theta: float, w: float) -> int:
+    """Number of pass pieces at angle ``theta``: scanline crossings of the ring edges, halved."""
+    c, s = math.cos(theta), math.sin(theta)
+    y0 = -edges[:, 0] * s + edges[:, 1] * c
+    y1 = -edges[:, 2] * s + edges[:, 3] * c
+    ys = _scan_levels(float(min(y0.min(), y1.min())), float(max(y0.max(), y1.max())), w)
+    lo, hi = np.minimum(y0, y1), np.maximum(y0, y1)
+    return int((np.searchsorted(ys, hi, "left") - np.searchsorted(ys, lo, "left")).sum()) // 2
+
+
+def _boustrophedon(inner: BaseGeometry, theta: float, w: float, origin: np.ndarray) -> list[np.ndarray]:
+    """Passes at angle ``theta`` clipped to ``inner``, linked end to end boustrophedon style.
+
+    A trail goes on to a pass of the next line when the straight link from its end to that pass's
+    end on the same side stays in ``inner``; otherwise it ends and the pass starts a new trail.
+    """
+    geom = shapely.transform(inner, lambda xy: _rot(xy - origin, theta))
+    minx, miny, maxx, maxy = geom.bounds
+    ys = _scan_levels(miny, maxy, w)
+    xs0, xs1 = np.full(len(ys), minx - 1.0), np.full(len(ys), maxx + 1.0)
+    lines = shapely.linestrings(np.stack([np.column_stack([xs0, ys]), np.column_stack([xs1, ys])], axis=1))
+    rows: list[list[tuple[float, float]]] = []
+    for g in shapely.intersection(lines, geom):
+        segs = []
+        for part in getattr(g, "geoms", [g]):
+            if part.geom_type == "LineString" and part.length > 1e-3:
+                x = np.asarray(part.coords)[:, 0]
+                segs.append((float(x.min()), float(x.max())))
+        rows.append(sorted(segs))
+    slack = geom.buffer(1e-5, quad_segs=2)
+    shapely.prepare(slack)
+    trails: list[list[tuple[float, float]]] = []
+    ends: list[tuple[int, int, float]] = []  # open trails: (index, direction of the last pass, x of its end)
+    for i, segs in enumerate(rows):
+        y = float(ys[i])
+        cand = sorted(
+            (abs((b if d > 0 else a) - xe), ti, d, xe, si)
+            for ti, d, xe in ends
+            for si, (a, b) in enumerate(segs)
+        )
+        ok = []
+        if cand:
+            y0 = float(ys[i - 1])
+            links = [
+                LineString([(xe, y0), (segs[si][1] if d > 0 else segs[si][0], y)]) for _, _, d, xe, si in cand
+            ]
+            ok = shapely.covered_by(np.array(links, dtype=object), slack)
+        used_t: set[int] = set()
+        used_s: set[int] = set()
+        nxt: list[tuple[int, int, float]] = []
+        for (_, ti, d, _, si), good in zip(cand, ok):
+            if good and ti not in used_t and si not in used_s:
+                used_t.add(ti)
+                used_s.add(si)
+                a, b = segs[si]
+                trails[ti] += [(b, y), (a, y)] if d > 0 else [(a, y), (b, y)]
+                nxt.append((ti, -d, a if d > 0 else b))
+        for si, (a, b) in enumerate(segs):
+            if si not in used_s:
+                trails.append([(a, y), (b, y)])
+                nxt.append((len(trails) - 1, 1, b))
+        ends = nxt
+    return [_dedupe(_unrot(np.array(t), theta) + origin) for t in trails]
+
+
+def _route_turns(coords: Sequence[np.ndarray]) -> int:
+    """Turns along a whole route of open trails: those inside them plus two per move to the next."""
+    return sum(trail_metrics(c, False).turns for c in coords) + 2 * max(len(coords) - 1, 0)
+
+
+def _zigzag_angle(
+    inner: BaseGeometry, w: float, origin: np.ndarray, *, shortlist: int = 6, progress: Progress | None = None
+) -> float:
+    """The pass angle (rad, in [0, π)) with the fewest route turns.
+
+    Candidates: every edge direction of the convex hull (a convex area is narrowest across one of
+    them, so the fewest passes run along one) and a sweep in 1-degree steps. All are ranked by
+    the number of pass pieces (fast); the ``shortlist`` best get their trails built and their
+    route turns counted. Ties go to fewer pass pieces, then the shorter route, then the smaller angle.
+    """
+    rows = []
+    for p in polygon_parts(inner):
+        for ring in (p.exterior, *p.interiors):
+            c = np.asarray(ring.coords) - origin
+            rows.append(np.hstack([c[:-1], c[1:]]))
+    edges = np.vstack(rows)
+    hull = np.asarray(shapely.convex_hull(inner).exterior.coords) - origin
+    d = np.diff(hull, axis=0)
+    hull_angles = np.mod(np.arctan2(d[:, 1], d[:, 0]), math.pi)
+    angles = np.unique(np.round(np.concatenate([hull_angles, np.radians(np.arange(0.0, 180.0, 1.0))]), 9))
+    angles = angles[angles < math.pi - 1e-9]
+    counts = np.array([_pass_count(edges, float(t), w) for t in angles])
+    best: tuple | None = None
+    for n_tried, idx in enumerate(np.lexsort((angles, counts))[:shortlist]):
+        check_canceled(progress)
+        t = float(angles[idx])
+        trails = _boustrophedon(inner, t, w, origin)
+        key = (_route_turns(trails), int(counts[idx]), round(sum(_length(c) for c in trails), 6), t)
+        best = key if best is None or key < best else best
+        if progress is not None:
+            progress.set_fraction(0.1 + 0.8 * (n_tried + 1) / shortlist)
+    assert best is not None
+    return best[3]
+
+
+def zigzag_trails(
+    area: BaseGeometry | None,
+    swath_width: float,
+    *,
+    angle: float | None = None,
+    field_id: int | str = 0,
+    first_id: int = 0,
+    progress: Progress | None = None,
+) -> TrailResult:
+    """The zigzag (boustrophedon) baseline: straight passes one swath apart, linked into open trails.
+
+    Parameters
+    ----------
+    area : the sprayable area of one field in metres (holes are obstacles).
+    swath_width : spray width ``w`` (m).
+    angle : pass direction in degrees, counter-clockwise from the x axis (east) of the local
+        frame; None searches the direction with the fewest route turns (turns inside the trails
+        plus two for every move from one trail to the next).
+    field_id, first_id, progress : as in :func:`offset_trails`.
+
+    Returns
+    -------
+    TrailResult
+        Open trails, ``kind="zigzag"``. Pass centres stay half a swath inside the area, so the swath
+        never sprays outside it: the first pass runs ``w/2`` from the edge, the next ones one swath
+        apart, and a last one ``w/2`` from the far edge. A trail goes on to the next pass while the
+        link between the two pass ends stays in that inner area; where a link would leave it or
+        cross an obstacle, a new trail starts. There is no headland loop, so the corners between
+        pass ends and a slanted edge stay dry. Parts narrower than a swath stay dry, with a warning
+        as in :func:`offset_trails`.
+    """
+    w = _check_width(swath_width)
+    st = _start(area, field_id)
+    if isinstance(st, TrailResult):
+        return st
+    frame, base, r = st.frame, st.base, w / 2.0
+    check_canceled(progress)
+    inner_paths = [
+        q for outer, holes in _components(_offset(base, -r, frame, tree=True)) for q in (outer, *holes)
+    ]
+    eps = 2.0 * ARC_TOLERANCE
+    reached = _offset(inner_paths, r + eps, frame, arc_tolerance=eps)
+    narrow_parts = _piece_list(_boolean(base, reached, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA)
+    inner = _paths_geometry(inner_paths, frame)
+    if inner is None or inner.is_empty:
+        return TrailResult(
+            (),
+            (f"{_narrow_phrase(field_id, True, st.total_area, [], w)} and left unsprayed.",),
+            st.total_area,
+            skipped=False,
+        )
+    origin = np.array([frame.ox, frame.oy])
+    if progress is not None:
+        progress.set_fraction(0.1)
+    if angle is not None:
+        theta = math.radians(float(angle)) % math.pi
+    else:
+        theta = _zigzag_angle(inner, w, origin, progress=progress)
+    check_canceled(progress)
+    coords = [c for c in _boustrophedon(inner, theta, w, origin) if len(c) >= 2]
+    trails = [_trail(first_id + i, c, False, field_id, "zigzag") for i, c in enumerate(coords)]
+    big = [p for p in narrow_parts if p.area >= NARROW_WARN_FACTOR * w * w]
+    warnings = (
+        (f"{_narrow_phrase(field_id, False, st.total_area, big, w)} and left unsprayed.",) if big else ()
+    )
+    if progress is not None:
+        progress.set_fraction(1.0)
+    return TrailResult(tuple(trails), warnings, float(sum(p.area for p in big)), skipped=False)
+
+
+# --------------------------------------------------------------------------------------------
+# Metrics
+# --------------------------------------------------------------------------------------------
+
+
+def trail_metrics(
+    coords: Sequence[Point] | np.ndarray, closed: bool, *, turn_threshold_deg: float = 15.0
+) -> TrailMetrics:
+    """Length, turns and total heading change of one trail.
+
+    A turn is a vertex where the heading changes by more than ``turn_threshold_deg``;
+    ``turning_rad`` sums ``|heading change|`` over every vertex. A closed trail includes its closing
+    vertex (whether or not ``coords`` repeats the first point), so a convex loop turns by exactly
+    2π. Repeated points are ignored.
+    """
+    c = _dedupe(np.asarray(coords, dtype=float).reshape(-1, 2))
+    if closed and len(c) > 1 and np.hypot(*(c[0] - c[-1])) <= 1e-9:
+        c = c[:-1]
+    if len(c) < 2:
+        return TrailMetrics(0.0, 0, 0.0)
+    seg = np.vstack([c[1:] - c[:-1], c[:1] - c[-1:]]) if closed else c[1:] - c[:-1]
+    heading = np.arctan2(seg[:, 1], seg[:, 0])
+    change = np.diff(np.concatenate([heading[-1:], heading])) if closed else np.diff(heading)
+    change = np.abs((change + np.pi) % (2 * np.pi) - np.pi)
+    turns = int(np.count_nonzero(change > math.radians(turn_threshold_deg)))
+    return TrailMetrics(float(np.hypot(*seg.T).sum()), turns, float(change.sum()))
+
+
+def _spray_bands(trails: Iterable[Trail], half: float) -> BaseGeometry:
+    """The union of the trails buffered by ``half`` (round joins and caps)."""
+    lines = [LineString(t.coords) for t in trails if len(t.coords) >= 2]
+    if not lines:
+        return Polygon()
+    return shapely.union_all(shapely.buffer(np.array(lines, dtype=object), half, quad_segs=16))
+
+
+def coverage_stats(area: BaseGeometry, trails: Iterable[Trail], swath_width: float) -> CoverageStats:
+    """Coverage of the coverable area, overspray, and sprayed share of the sprayable ``area``.
+
+    With ``bands`` the trails buffered by ``w/2`` (round joins and caps) and
+    ``coverable = geometry.coverable(area, w)``: coverage = area(bands ∩ coverable) /
+    area(coverable); overspray = area(bands outside area) / area(area); raw_share =
+    area(bands ∩ area) / area(area). With no coverable area, coverage is 1.0 (nothing a swath
+    could reach was missed).
+    """
+    w = _check_width(swath_width)
+    parts = _clean_area(area)
+    spray = MultiPolygon(parts)
+    sa = float(spray.area)
+    cov = coverable(spray, w) if parts else Polygon()
+    ca = float(cov.area)
+    bands = _spray_bands(trails, w / 2.0)
+    if bands.is_empty:
+        return CoverageStats(0.0 if ca > 0 else 1.0, 0.0, 0.0, ca, sa)
+    inside = float(bands.intersection(spray).area) if sa > 0 else 0.0
+    return CoverageStats(
+        coverage=float(bands.intersection(cov).area) / ca if ca > 0 else 1.0,
+        overspray=(float(bands.area) - inside) / sa if sa > 0 else 0.0,
+        raw_share=inside / sa if sa > 0 else 0.0,
+        coverable_area=ca,
+        sprayable_area=sa,
+    )
