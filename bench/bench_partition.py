@@ -151,6 +151,7 @@ def run(name: str, loader: Callable[[], Farm], fleet: Fleet, seed: int = 0) -> t
     ok, tile_err = _recheck(res, fleet, total)
     ours = _uav_turns(res, fleet)
     strips = _strip_turns(area, fleet)
+    whole_dry = sum(offset_trails(g, fleet.swath_width, field_id=f).narrow_area for f, g in area)
     single = [r for r in res.ga_runs if r.n > 1]
     first = f"{single[0].seconds:.2f}" if single else "-"
     return (
@@ -171,6 +172,7 @@ def run(name: str, loader: Callable[[], Farm], fleet: Fleet, seed: int = 0) -> t
         f"{max(s.max_radius for s in res.subareas):.0f}/{res.radio_radius:.0f}",
         f"{ok}/{res.n_final}",
         f"{tile_err:.1e}",
+        f"{whole_dry:,.0f}/{res.narrow_area:,.0f}",
         f"{statistics.mean(ours):.0f} ({max(ours)})",
         f"{statistics.mean(strips):.0f} ({max(strips)})",
     )
@@ -193,13 +195,15 @@ def main() -> None:
         (
             "farm", "fields", "km²", "stops", "n paper", "n start", "n final", "clust/grp", "GA runs",
             "1st GA s", "GA s", "total s", "area CV %", "σ(A) m²", "max r/R m", "feasible", "tiling err",
+            "dry m² fields/ours",
             "turns/UAV ours (max)", "turns/UAV strips (max)",
         ),
     )
     print(
         "\nn paper = ceil(A / (K·A_max)); n start adds the whole fields' trail-length bound and per-cluster "
         "rounding; GA s sums every GA run (first run: 200 x 15 on the first group); feasible = sub-areas "
-        "passing the radius check and check_sorties on the witness sorties; turns: offset-trail vertices "
+        "passing the radius check and check_sorties on the witness sorties; dry m²: area the offset trails "
+        "leave unsprayed as narrower than a swath, whole fields vs our sub-areas; turns: offset-trail vertices "
         "turning > 15°, per UAV over the whole farm (ours: UAV k flies sortie k in every sub-area; strips: "
         "UAV k flies strip k)."
     )

@@ -13,11 +13,21 @@ Method
 1. **Clusters.** Two pieces of farm farther apart than ``2·(comm_radius - margin)`` can
    never share a sub-area (no radio disc holds both), so the farm is first split into
    clusters: the connected components of "closer than that" (exact GEOS distances).
-   Each cluster is partitioned on its own. The paper's count
-   ``n = ceil(A / (K·A_max))`` is reported as ``n_initial``; the search starts from
-   ``sum over clusters of ceil(A_c / (K·A_max))``, which is never smaller.
-2. **GA over Voronoi seeds** (paper IV.1-IV.2). A chromosome is ``n`` seed points inside
-   the cluster; its sub-areas are the Voronoi cells of the seeds clipped to the farm.
+   Each cluster is partitioned on its own.
+2. **How many.** The paper's count ``n = ceil(A / (K·A_max))`` is reported as
+   ``n_initial``. Offset trails are a few per cent longer than ``area / swath`` (corners,
+   centre passes), so a cluster starts from ``ceil(need)``, ``need`` the larger of
+   ``A_c / (K·A_max)`` and the offset-trail length of its whole fields over
+   ``K·spray_length``; ``n_start``, the sum over clusters, is never below ``n_initial``.
+3. **Groups.** The paper partitions one farm of seven sub-areas. A cluster needing more
+   than ``max_group`` (8) is first cut by straight lines into groups of at most that many
+   (recursive bisection, areas exactly in the ratio of the halves' counts, along the one of
+   12 directions that cuts the least length of field, compact halves breaking ties). Groups
+   are partitioned apart, so each needs its own slack: such a cluster starts from
+   ``ceil(need / bisect_fill)`` (0.96). This keeps every GA run at the paper's size (about
+   a second) instead of one slow, poorly converging run with 50 seeds on a sparse region.
+4. **GA over Voronoi seeds** (paper IV.1-IV.2). A chromosome is ``n`` seed points inside
+   the group; its sub-areas are the Voronoi cells of the seeds clipped to the farm.
    The fitness is the paper's equation (1)::
 
        fitness = w1 / var(A) + w2 · mean(C)² / var(C) + w3 / max(C)
@@ -26,43 +36,55 @@ Method
    comparable: ``w1 · mean(A)² / var(A)`` and ``w3 · C0 / max(C)``, ``C0 = 2·sqrt(pi·A/n)``
    the perimeter of a disc of the mean area. Since ``mean(A) = A/n`` is the same for every
    chromosome of a run, this is exactly equation (1) with ``w1' = w1·(A/n)²`` and
-   ``w3' = w3·C0``. Each variance ratio is capped at ``1 / VARIANCE_FLOOR`` (a variance
-   of zero, or a coefficient of variation below 1 %, cannot dominate the others).
+   ``w3' = w3·C0``. The variance ratios are floored at the estimator's accuracy
+   (``AREA_CV2_FLOOR``: 1 % CV, ``PERIMETER_CV2_FLOOR``: 4 % CV), which guards
+   ``var = 0`` and keeps the GA from chasing noise. The paper states the partition is
+   searched "based on the area and dimension constraints": equation (1) is divided by
+   ``1 + penalty · violation`` (:func:`constraint_violation`: cells larger than the
+   fleet's area per cycle, or wider than the radio radius; ``penalty=0`` gives
+   equation (1) alone).
    Elites are kept; children come from tournament selection, a crossover that pairs the
    two parents' seeds by an optimal assignment (seeds have no natural order) and takes each
-   pair's seed from either parent, and Gaussian mutation whose step shrinks over the run.
-   A tenth of the first population is Lloyd-relaxed (centroidal Voronoi), which gives the
-   GA compact cells to start from.
-3. **Cheap fitness.** An exact Voronoi clip per chromosome costs tens of milliseconds on a
+   pair's seed from either parent, and Gaussian mutation whose step shrinks over the run;
+   seeds that leave the farm move to the nearest sample. A tenth of the first population
+   is Lloyd-relaxed (centroidal Voronoi), which gives the GA compact cells to start from.
+5. **Cheap fitness.** An exact Voronoi clip per chromosome costs tens of milliseconds on a
    real farm (minutes per run), so the GA scores chromosomes on a sample grid instead:
    square cells of side ``h`` (about ``samples_per_subarea`` cells per sub-area) clipped
    exactly to the farm once; each occupied cell is one sample point (the centroid of its
    clipped part) carrying its exact area, so areas per sub-area are a weighted count of
-   the samples nearest each seed. Perimeters are the farm boundary (segmented at ``h/2``,
-   each piece given to the seed nearest its midpoint) plus the internal Voronoi edges,
-   estimated from label changes between the 8-neighbours of the grid with the discrete
-   Cauchy-Crofton formula ``L = pi/8 · (h·n_axis + h/sqrt(2)·n_diagonal)`` (within -5 %/
-   +3 % of the true length at any angle). Nearest seeds are found for the whole population
-   at once with one matrix product (``|s|² - 2 p·s``). Only the winning chromosome is
-   clipped exactly (``shapely.voronoi_polygons``, cells matched to seeds by containment).
-4. **Feasibility is real.** For each sub-area, trails are generated per piece with
+   the samples nearest each seed (within about 1 % of the exact clip). Perimeters are the
+   farm boundary (segmented at ``h/2``, each piece given to the seed nearest its midpoint)
+   plus the internal Voronoi edges, estimated from label changes between the 8-neighbours
+   of the grid with the discrete Cauchy-Crofton formula
+   ``L = pi/8 · (h·n_axis + h/sqrt(2)·n_diagonal)`` (within -5 %/+3 % of the true length
+   at any angle). A cell's radius is its farthest sample from its area centroid. Nearest
+   seeds are found for the whole population at once with one matrix product
+   (``|s|² - 2 p·s``). Only the winning chromosome is clipped exactly
+   (``shapely.voronoi_polygons``), and fragments of a cut field that no swath fits into
+   join the neighbouring fragment of the same field.
+6. **Feasibility is real.** For each sub-area, trails are generated per piece with
    :func:`trails.offset_trails`, long ones cut with :func:`sorties.split_long_trails`, and
    :func:`sorties.greedy_sorties` must pack them into ``<= K`` sorties from the chosen stop
-   (take-off and landing there). The stop is a row of ``stop_candidates`` (road nodes)
-   whose farthest distance to the sub-area (a vertex of its convex hull) is within the
-   radio radius, tried nearest the sub-area's centroid first; without candidates it is the
-   centre of the sub-area's smallest enclosing circle. Transit legs are straight lines
-   between the stop and points of the sub-area, so they stay inside the convex hull of
-   both, hence inside the radio disc.
-5. **Raising n.** When some sub-area of a cluster is infeasible, the whole cluster is
-   partitioned again with one more seed (up to ``repartitions`` times; the paper's rule).
-   If sub-areas still fail, the attempt with the fewest failures is kept and only its
-   failing sub-areas are split (GA with 2, then 3 seeds, recursively). The search stops
-   with :class:`InfeasibleError` at ``max_subareas`` (default ``max(4·n_start,
+   (take-off and landing there); the sorties are checked again against
+   :meth:`Fleet.sortie_violations` and for flying every trail. The stop is a row of
+   ``stop_candidates`` (road nodes) whose farthest distance to the sub-area (a vertex of
+   its convex hull) is within the radio radius, tried nearest the sub-area's centroid
+   first; without candidates it is the centre of the sub-area's smallest enclosing circle.
+   Transit legs are straight lines between the stop and points of the sub-area, so they
+   stay inside the convex hull of both, hence inside the radio disc.
+7. **Raising n.** When some sub-area of a group is infeasible, the group is partitioned
+   again: with another GA seed at the same count once (``retries``) if only battery
+   limits failed, else with one more sub-area (up to ``repartitions`` times; the paper's
+   rule). If sub-areas still fail, the attempt with the fewest failures is kept and only
+   its failing sub-areas are split (GA with 2, then 3 seeds, recursively). The search
+   stops with :class:`InfeasibleError` at ``max_subareas`` (default ``max(4·n_start,
    n_start + 10)``).
-6. **Unfixable inputs** are reported before any search: a field with a point farther than
+8. **Unfixable inputs** are reported before any search: a field with a point farther than
    the radio radius from every stop candidate, or so far that the flight there and back
-   alone exceeds one battery.
+   alone exceeds one battery (checked on the field boundary every few metres and on a
+   10 m grid inside). A sub-area that fails the radio test during the search is checked
+   again at 5 m before it is split.
 
 Radio margin
 ------------
@@ -152,6 +174,7 @@ class PartitionResult:
     ga_runs: tuple[GaRun, ...]
     timings: dict = field(default_factory=dict, compare=False)
     warnings: tuple[str, ...] = ()
+    narrow_area: float = 0.0  # m² the trails leave dry because it is narrower than one swath
 
     @property
     def fitness_history(self) -> tuple[tuple[float, ...], ...]:
@@ -853,6 +876,7 @@ class _Check:
     sorties: tuple[Sortie, ...] = ()
     reason: str = ""
     warnings: tuple[str, ...] = ()
+    narrow_area: float = 0.0
 
 
 class _Checker:
@@ -862,7 +886,6 @@ class _Checker:
         self,
         fleet: Fleet,
         radius: float,
-        margin: float,
         stops: np.ndarray | None,
         tools: PartitionTools,
         narrow: str,
@@ -870,7 +893,6 @@ class _Checker:
     ) -> None:
         self.fleet = fleet
         self.radius = radius
-        self.margin = margin
         self.stops = stops
         self.tree = cKDTree(stops) if stops is not None else None
         self.tools = tools
@@ -938,11 +960,13 @@ class _Checker:
         fleet = self.fleet
         trails: list[Trail] = []
         warnings: list[str] = []
+        narrow_area = 0.0
         next_id = 1
         for fid, poly in pieces:
             res = self.tools.offset_trails(
                 poly, fleet.swath_width, narrow=self.narrow, field_id=fid, first_id=next_id
             )
+            narrow_area += float(getattr(res, "narrow_area", 0.0))
             trails.extend(res.trails)
             warnings.extend(res.warnings)
             if res.trails:
@@ -950,7 +974,7 @@ class _Checker:
         trails_t = tuple(self.tools.split_long_trails(trails, fleet, first_id=next_id)) if trails else ()
         if not trails_t:
             far = self._farthest(geom, order[0])
-            return _Check(True, pieces, geom, order[0], far, (), (), "", tuple(warnings))
+            return _Check(True, pieces, geom, order[0], far, (), (), "", tuple(warnings), narrow_area)
         ids = {t.trail_id for t in trails_t}
         for stop in order:
             sorties = self.tools.greedy_sorties(trails_t, stop, stop, fleet, subarea_id=0)
@@ -961,7 +985,7 @@ class _Checker:
                 continue
             return _Check(
                 True, pieces, geom, stop, self._farthest(geom, stop), trails_t, tuple(sorties), "",
-                tuple(warnings),
+                tuple(warnings), narrow_area,
             )
         return _Check(
             False, pieces, geom, order[0], radius, trails_t,
@@ -1290,7 +1314,7 @@ def partition_farm(
         )
     t_groups = time.perf_counter() - t0 - t_reach - t_length
 
-    checker = _Checker(fleet, radius, margin, stops, tools, narrow, max(1, int(stop_tries)))
+    checker = _Checker(fleet, radius, stops, tools, narrow, max(1, int(stop_tries)))
     runs: list[GaRun] = []
     timing = {"grid_s": 0.0, "ga_s": 0.0, "clip_s": 0.0}
     state = {"count": n_start}
@@ -1405,6 +1429,7 @@ def partition_farm(
         ga_runs=tuple(runs),
         timings=timing,
         warnings=tuple(notes) + warnings,
+        narrow_area=float(sum(c.narrow_area for _, c in accepted)),
     )
 
 

@@ -108,6 +108,7 @@ def test_rectangle_with_obstacle_tiles_feasible_and_n_at_least_the_papers():
     assert res.n_start >= res.n_initial
     assert_tiles(res, farm)
     assert_feasible(res, SMALL)
+    assert 0.0 <= res.narrow_area <= 1e-3 * farm.area  # the cuts leave no real shards
     assert res.ga_runs and all(len(r.best) == FAST["iterations"] + 1 for r in res.ga_runs)
     assert all(b1 >= b0 - 1e-9 for r in res.ga_runs for b0, b1 in zip(r.best, r.best[1:])), "elites kept"
 
@@ -197,7 +198,7 @@ def test_large_cluster_is_cut_into_groups():
 def test_checker_rejects_what_does_not_fit_and_says_why():
     fleet = Fleet()
     radius = fleet.comm_radius - default_radio_margin(fleet.comm_radius)
-    checker = part._Checker(fleet, radius, 25.0, None, part.default_tools(), "skip", 3)
+    checker = part._Checker(fleet, radius, None, part.default_tools(), "skip", 3)
     big = checker.check([(1, box(0, 0, 400, 300))], "test")  # 120,000 m² > 93,600 m²
     assert not big.ok and big.reason.startswith("battery") and "4 tanks spray 14,400 m" in big.reason
     wide = checker.check([(1, box(0, 0, 1000, 30))], "test")  # 1 km long: no 475 m disc holds it
