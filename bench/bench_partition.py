@@ -204,8 +204,8 @@ def main() -> None:
         "rounding; GA s sums every GA run (first run: 200 x 15 on the first group); feasible = sub-areas "
         "passing the radius check and check_sorties on the witness sorties; dry m²: area the offset trails "
         "leave unsprayed as narrower than a swath, whole fields vs our sub-areas; turns: offset-trail "
-        "vertices turning > 15°, per UAV over the whole farm (ours: UAV k flies sortie k in every sub-area; strips: "
-        "UAV k flies strip k)."
+        "vertices turning > 15°, per UAV over the whole farm (ours: UAV k flies sortie k in every "
+        "sub-area; strips: UAV k flies strip k)."
     )
 
 
