@@ -91,6 +91,12 @@ def local_frame(crs: str | CRS | None, geoms: Iterable[BaseGeometry]) -> LocalFr
         raise InputError("No geometry to choose a local projection from.")
     minx, miny, maxx, maxy = shapely.total_bounds(np.array(geoms, dtype=object))
     cx, cy = (minx + maxx) / 2.0, (miny + maxy) / 2.0
+    if in_crs.is_geographic and not (-180.0 <= minx <= maxx <= 360.0 and -90.0 <= miny <= maxy <= 90.0):
+        raise InputError(
+            f"The layer's CRS is {in_crs.name} (degrees) but its coordinates run from "
+            f"({minx:.6g}, {miny:.6g}) to ({maxx:.6g}, {maxy:.6g}), which are not longitudes and "
+            "latitudes: set the layer's true CRS (Layer Properties > Source) and run again."
+        )
     if not in_crs.is_geographic:
         to_ll = Transformer.from_crs(in_crs, CRS.from_epsg(4326), always_xy=True)
         cx, cy = to_ll.transform(cx, cy)
@@ -113,8 +119,9 @@ def polygon_parts(geom: BaseGeometry | None) -> list[Polygon]:
     return []
 
 
-def as_multipolygon(geom: BaseGeometry | None) -> MultiPolygon:
-    parts = [p for p in polygon_parts(geom) if p.area > MIN_PART_AREA]
+def as_multipolygon(geom: BaseGeometry | None, min_area: float = MIN_PART_AREA) -> MultiPolygon:
+    """The polygon parts of ``geom`` larger than ``min_area`` (m² in the local frame)."""
+    parts = [p for p in polygon_parts(geom) if p.area > min_area]
     return MultiPolygon(parts)
 
 
@@ -142,19 +149,21 @@ def clean_polygon(geom: BaseGeometry | None, label: str) -> CleanResult:
         )
     repaired = False
     note = ""
+    # Layer units may be degrees: drop repair debris relative to the feature's own size.
+    min_area = 1e-9 * max(p.area for p in polygon_parts(geom)) if polygon_parts(geom) else 0.0
     if not geom.is_valid:
         reason = shapely.is_valid_reason(geom)
         fixed = shapely.make_valid(geom)
         repaired = True
         before = sum(p.area for p in polygon_parts(geom))
-        out = as_multipolygon(fixed)
+        out = as_multipolygon(fixed, min_area)
         note = (
             f"{label}: invalid geometry ({reason}) repaired; area "
             f"{before:,.1f} -> {out.area:,.1f} in layer units"
         )
     else:
-        out = as_multipolygon(geom)
-    if out.is_empty or out.area <= MIN_PART_AREA:
+        out = as_multipolygon(geom, min_area)
+    if out.is_empty or out.area <= 0.0:
         raise GeometryError(
             f"{label} has no area left after repair (self-intersecting or collapsed ring): "
             "redraw it (Vertex tool / Check Geometries) and run again."
@@ -233,15 +242,28 @@ def prepare_farm(
         obs.append(res.geometry)
     frame = local_frame(crs, [g for _, g in cleaned])
 
-    def local(g: MultiPolygon) -> MultiPolygon:
+    def local(g: MultiPolygon, label: str) -> MultiPolygon:
         out = frame.to_local(g)
-        return out if out.is_valid else as_multipolygon(shapely.make_valid(out))
+        out = as_multipolygon(out if out.is_valid else shapely.make_valid(out))
+        # Collinear slivers are "valid" (1e-17 deg²) and keep a few cm² after projection:
+        # a part whose mean width (2·area/perimeter) is under 1 cm is no field.
+        out = MultiPolygon([p for p in out.geoms if 2.0 * p.area / p.length >= 0.01])
+        if out.is_empty:  # a sliver of collinear points is "valid" with an area of 1e-17 deg²
+            raise GeometryError(
+                f"{label} has no area left after repair (self-intersecting or collapsed ring): "
+                "redraw it (Vertex tool / Check Geometries) and run again."
+            )
+        return out
 
-    obs_local = as_multipolygon(shapely.union_all([local(o) for o in obs])) if obs else MultiPolygon()
+    obs_local = (
+        as_multipolygon(shapely.union_all([local(o, f"{obstacles_name} feature {fid}")
+                                           for (fid, _), o in zip(obstacles, obs)]))
+        if obs else MultiPolygon()
+    )
     tree = shapely.STRtree(list(obs_local.geoms)) if obs else None
     areas: list[FieldArea] = []
     for fid, g in cleaned:
-        gl = as_multipolygon(local(g))
+        gl = local(g, f"{fields_name} feature {fid}")
         spray = gl
         if tree is not None:
             hits = tree.query(gl, predicate="intersects")

@@ -124,8 +124,19 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
 
         try:
             return self.compute(parameters, context, feedback, FeedbackProgress(feedback))
+        except QgsProcessingException:
+            raise
         except PlanningError as e:
             raise QgsProcessingException(str(e)) from e
+        except Exception as e:  # a bug of ours: say so plainly, keep the traceback for the log
+            import traceback
+
+            if feedback is not None:
+                feedback.pushDebugInfo(traceback.format_exc())
+            raise QgsProcessingException(self.tr(
+                "{} stopped on an internal error ({}: {}). Nothing was written. Please report it "
+                "with the log (Processing > History)."
+            ).format(self.name(), type(e).__name__, e)) from e
 
     def compute(self, parameters, context, feedback, progress: FeedbackProgress) -> dict[str, Any]:
         raise NotImplementedError

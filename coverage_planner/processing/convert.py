@@ -18,7 +18,9 @@ def to_shapely(geom: QgsGeometry | None):
 
 
 def from_shapely(geom) -> QgsGeometry:
-    return QgsGeometry.fromWkb(shapely.to_wkb(geom))
+    g = QgsGeometry()
+    g.fromWkb(shapely.to_wkb(geom))
+    return g
 
 
 def linestring_m(xy: Sequence[tuple[float, float]], m: Sequence[float]) -> QgsGeometry:

@@ -37,7 +37,7 @@ class GenerateTrails(CoveragePlannerAlgorithm):
         self.addParameter(QgsProcessingParameterFeatureSource(
             self.OBSTACLES, self.tr("No-spray obstacles"), [QgsProcessing.SourceType.TypeVectorPolygon],
             optional=True))
-        self.add_number(self.SWATH_WIDTH, "Swath width (m)", 6.5, minimum=0.0)
+        self.add_number(self.SWATH_WIDTH, "Swath width (m)", 6.5)
         self.addParameter(QgsProcessingParameterEnum(
             self.PATTERN, self.tr("Pattern"), options=[self.tr("offset (concentric loops)"),
                                                        self.tr("zigzag (boustrophedon baseline)")],

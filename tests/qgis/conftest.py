@@ -60,7 +60,7 @@ def memory_layer(geom_type: str, crs: str, wkts: list[str], fields: dict[str, li
     from qgis.core import QgsFeature, QgsField, QgsGeometry, QgsVectorLayer
     from qgis.PyQt.QtCore import QVariant
 
-    lyr = QgsVectorLayer(f"{geom_type}?crs={crs}" if crs else geom_type, name, "memory")
+    lyr = QgsVectorLayer(f"{geom_type}?crs={crs}", name, "memory")  # crs="" makes a layer with no CRS
     pr = lyr.dataProvider()
     fields = fields or {}
     for k, vals in fields.items():

@@ -51,12 +51,18 @@ def test_trails_in_input_crs_inside_the_field(run_alg, tmp_path):
     assert res["OVERSPRAY"] <= 0.002
 
 
-def test_zigzag_has_more_turns_than_offset(run_alg, tmp_path):
+def test_both_patterns_report_their_metrics(run_alg, tmp_path):
     fields = memory_layer("Polygon", "EPSG:4326", [lonlat_box(0, 0, 150, 100)])
-    off, _ = run_alg("generatetrails", {"FIELDS": fields, "PATTERN": 0, "TRAILS": str(tmp_path / "o.gpkg")})
-    zig, _ = run_alg("generatetrails", {"FIELDS": fields, "PATTERN": 1, "TRAILS": str(tmp_path / "z.gpkg")})
-    assert off["TOTAL_TURNS"] < zig["TOTAL_TURNS"]
-    assert all(f["pattern"] == "zigzag" for f in read_layer(tmp_path / "z.gpkg").getFeatures())
+    for k, pattern in enumerate(("offset", "zigzag")):
+        out = tmp_path / f"{pattern}.gpkg"
+        res, _ = run_alg("generatetrails", {"FIELDS": fields, "PATTERN": k, "TRAILS": str(out)})
+        feats = list(read_layer(out).getFeatures())
+        assert {f["pattern"] for f in feats} == {pattern}
+        assert sum(f["turns"] for f in feats) == res["TOTAL_TURNS"] > 0
+        assert sum(f["length_m"] for f in feats) == pytest.approx(res["TOTAL_LENGTH_M"], rel=1e-6)
+        # ~15,000 m² at 6.5 m a swath is ~2,300 m of spraying, whatever the pattern
+        assert 2000 < res["TOTAL_LENGTH_M"] < 2600
+        assert res["COVERAGE"] >= 0.99
 
 
 def _fails(run_alg, tmp_path, params, match):

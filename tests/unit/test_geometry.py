@@ -95,3 +95,8 @@ def test_coverable_is_opening_by_half_swath():
     assert cov.area < shape.area
     assert not cov.intersects(box(40, 13, 50, 17))
     assert cov.contains(Point(15, 15))
+
+
+def test_metres_labelled_as_degrees_are_rejected():
+    with pytest.raises(InputError, match="not longitudes and latitudes"):
+        local_frame("EPSG:4326", [box(500000, 4000000, 500100, 4000100)])
