@@ -94,15 +94,15 @@ def _project(coords: Sequence[Point], cum: Sequence[float], point: Point) -> tup
     xy = np.asarray(coords, dtype=float)
     a, b = xy[:-1], xy[1:]
     d = b - a
-    L2 = np.einsum("ij,ij->i", d, d)
+    len2 = np.einsum("ij,ij->i", d, d)
     p = np.asarray(point, dtype=float)
     with np.errstate(invalid="ignore", divide="ignore"):
-        t = np.where(L2 > 0, np.einsum("ij,ij->i", p - a, d) / np.where(L2 > 0, L2, 1.0), 0.0)
+        t = np.where(len2 > 0, np.einsum("ij,ij->i", p - a, d) / np.where(len2 > 0, len2, 1.0), 0.0)
     t = np.clip(t, 0.0, 1.0)
     foot = a + t[:, None] * d
     dist = np.hypot(foot[:, 0] - p[0], foot[:, 1] - p[1])
     i = int(np.argmin(dist))
-    return float(cum[i] + t[i] * math.sqrt(L2[i])), float(dist[i])
+    return float(cum[i] + t[i] * math.sqrt(len2[i])), float(dist[i])
 
 
 def encode_point(trail: Trail, point: Point) -> float:
@@ -248,9 +248,9 @@ def _pack(
     """Fill sorties one after the other with the nearest trail that still fits."""
     left = list(order_pool)
     sorties: list[list[tuple[int, float]]] = []
-    K = fleet.num_uavs
+    n_uavs = fleet.num_uavs
     while left:
-        if len(sorties) == K:
+        if len(sorties) == n_uavs:
             return None
         cur = takeoff
         spray = 0.0
@@ -259,12 +259,12 @@ def _pack(
         while True:
             best = None
             for idx in left:
-                L = trails[idx].length
-                if spray + L > spray_cap:
+                length = trails[idx].length
+                if spray + length > spray_cap:
                     continue
                 for entry, exit_, key in ends[idx]:
                     leg = _d(cur, entry)
-                    if flown + leg + L + _d(exit_, landing) > flight_cap:
+                    if flown + leg + length + _d(exit_, landing) > flight_cap:
                         continue
                     if best is None or leg < best[0]:
                         best = (leg, idx, exit_, key)
@@ -292,11 +292,11 @@ def _balanced_pack(
     flight_cap: float,
 ) -> list[list[tuple[int, float]]] | None:
     """Fallback: longest trail first into the emptiest sortie it fits, then NN order per sortie."""
-    K = fleet.num_uavs
-    bins: list[list[int]] = [[] for _ in range(K)]
-    load = [0.0] * K
+    n_uavs = fleet.num_uavs
+    bins: list[list[int]] = [[] for _ in range(n_uavs)]
+    load = [0.0] * n_uavs
     for idx in sorted(range(len(trails)), key=lambda i: -trails[i].length):
-        for b in sorted(range(K), key=lambda b: load[b]):
+        for b in sorted(range(n_uavs), key=lambda b: load[b]):
             if load[b] + trails[idx].length <= spray_cap:
                 bins[b].append(idx)
                 load[b] += trails[idx].length
@@ -402,15 +402,15 @@ def check_sorties(sorties: Sequence[Sortie], trails: Sequence[Trail], fleet: Fle
     by_id = {t.trail_id: t for t in trails}
     if len(by_id) != len(trails):
         out.append("two trails share an id")
-    K = fleet.num_uavs
-    if len(sorties) > K:
-        out.append(f"{len(sorties)} sorties but the fleet has {K} UAVs (one sortie each per cycle)")
+    n_uavs = fleet.num_uavs
+    if len(sorties) > n_uavs:
+        out.append(f"{len(sorties)} sorties but the fleet has {n_uavs} UAVs (one sortie each per cycle)")
     seen_uav: dict[int, int] = {}
     flown_by: dict[object, list[int]] = {}
     for s in sorties:
         label = f"sub-area {s.subarea_id}, UAV {s.uav}"
-        if not (isinstance(s.uav, int) and 1 <= s.uav <= K):
-            out.append(f"{label}: UAV number must be 1..{K}")
+        if not (isinstance(s.uav, int) and 1 <= s.uav <= n_uavs):
+            out.append(f"{label}: UAV number must be 1..{n_uavs}")
         seen_uav[s.uav] = seen_uav.get(s.uav, 0) + 1
         for msg in fleet.sortie_violations(s.spray_length, s.length):
             out.append(f"{label}: the sortie {msg}")

@@ -1,0 +1,557 @@
+"""Trail assignment and order for one sub-area: MVRP-RKGA (paper Section VI-C, Algorithms 1-2).
+
+A chromosome holds one random key in [0, 1) per trail: the access point's normalised arc
+position on a loop (paper eq. 17-18; see :mod:`coverage_planner.core.sorties`), or the
+direction of an open trail (``< 0.5`` forward). Its fitness is an OR-Tools routing solve
+over the decoded access points (the paper's "MVRP"):
+
+* n_uavs vehicles, all starting at the car's take-off point and ending at its landing point
+  (the car legs are part of every sortie here; the paper leaves them out);
+* one node per trail whose service is the whole trail: a vehicle arrives at the trail's
+  entry and leaves from its exit, so the arc cost into a node ends at its entry and the cost
+  out of it starts at its exit and includes the trail's length;
+* a "flight" dimension (capacity = one battery) and a "spray" dimension (capacity = one
+  tank), in decimetres, every arc rounded UP and every capacity rounded DOWN, so a routing
+  solution is feasible for :meth:`Fleet.sortie_violations` exactly;
+* objective: the longest sortie (global span cost on "flight", weighted so that it dominates)
+  with the total flight as tie-break.
+
+Making one solve cheap (the paper took 14-51 s per sub-area; the target here is ~2 s):
+
+* the distance matrix is built with numpy once per chromosome and handed to OR-Tools as
+  a transit matrix (no Python callbacks during search);
+* every solve is warm-started (``ReadAssignmentFromRoutes``) from the routes of the better
+  parent (the greedy baseline's routes for the first population) and runs greedy-descent local
+  search under a short time limit; a cold ``PATH_CHEAPEST_ARC`` solve is the fallback when the
+  parent's routes no longer fit the limits under the new access points;
+* identical decoded chromosomes (open trails only differ by direction, elites survive) are
+  looked up in a cache instead of solved again;
+* the best chromosome gets one longer polish solve at the end.
+
+The greedy baseline (:func:`greedy_sorties`) seeds the initial population and stays the
+incumbent, so the GA never returns a plan whose longest sortie is longer than the witness's.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+
+from .errors import InfeasibleError, InputError, MissingDependency, PlanCheckError
+from .model import Fleet, Point, Sortie, Trail, UavPlan
+from .progress import Progress, check_canceled
+from .sorties import build_sortie, check_sorties, encode_point, greedy_sorties
+
+#: OR-Tools works in integers: lengths are counted in 1/UNITS_PER_M metres (decimetres).
+UNITS_PER_M = 10
+
+
+@dataclass(frozen=True)
+class _Problem:
+    """What every routing solve of one sub-area shares."""
+
+    trails: tuple[Trail, ...]
+    takeoff: np.ndarray
+    landing: np.ndarray
+    fleet: Fleet
+    closed: np.ndarray  # bool (n,)
+    lengths: np.ndarray  # (n,) m
+    cums: tuple[np.ndarray, ...]  # per trail: cumulative arc length of its vertices
+    xs: tuple[np.ndarray, ...]
+    ys: tuple[np.ndarray, ...]
+    first: np.ndarray  # (n, 2) first vertex
+    last: np.ndarray  # (n, 2) last vertex
+    spray_units: list[int]  # per node (take-off, landing, trails...)
+    flight_cap: int
+    spray_cap: int
+    span_coef: int
+
+
+def _problem(trails: Sequence[Trail], takeoff: Point, landing: Point, fleet: Fleet) -> _Problem:
+    cums, xs, ys = [], [], []
+    for t in trails:
+        c = np.asarray(t.coords, dtype=float)
+        seg = np.hypot(np.diff(c[:, 0]), np.diff(c[:, 1]))
+        cums.append(np.concatenate([[0.0], np.cumsum(seg)]))
+        xs.append(c[:, 0].copy())
+        ys.append(c[:, 1].copy())
+    lengths = np.array([t.length for t in trails], dtype=float)
+    flight_cap = int(math.floor(fleet.flight_length * UNITS_PER_M))
+    spray_cap = int(math.floor(fleet.spray_length * UNITS_PER_M))
+    spray_units = [0, 0] + [int(math.ceil(v * UNITS_PER_M)) for v in lengths]
+    return _Problem(
+        trails=tuple(trails),
+        takeoff=np.asarray(takeoff, dtype=float),
+        landing=np.asarray(landing, dtype=float),
+        fleet=fleet,
+        closed=np.array([t.closed for t in trails], dtype=bool),
+        lengths=lengths,
+        cums=tuple(cums),
+        xs=tuple(xs),
+        ys=tuple(ys),
+        first=np.array([t.coords[0] for t in trails], dtype=float),
+        last=np.array([t.coords[-1] for t in trails], dtype=float),
+        spray_units=spray_units,
+        flight_cap=flight_cap,
+        spray_cap=spray_cap,
+        # Larger than any possible total of arc costs: the longest sortie dominates.
+        span_coef=fleet.num_uavs * flight_cap + 1,
+    )
+
+
+def _decode(pb: _Problem, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Entry and exit points of every trail for a chromosome (paper eq. 18)."""
+    n = len(pb.trails)
+    entry = np.empty((n, 2))
+    for i in range(n):
+        if pb.closed[i]:
+            cum = pb.cums[i]
+            s = keys[i] * cum[-1]
+            entry[i, 0] = np.interp(s, cum, pb.xs[i])
+            entry[i, 1] = np.interp(s, cum, pb.ys[i])
+    fwd = keys < 0.5
+    open_ = ~pb.closed
+    entry[open_ & fwd] = pb.first[open_ & fwd]
+    entry[open_ & ~fwd] = pb.last[open_ & ~fwd]
+    exit_ = entry.copy()
+    exit_[open_ & fwd] = pb.last[open_ & fwd]
+    exit_[open_ & ~fwd] = pb.first[open_ & ~fwd]
+    return entry, exit_
+
+
+def _cache_key(pb: _Problem, keys: np.ndarray) -> bytes:
+    k = np.where(pb.closed, np.round(keys, 7), (keys >= 0.5).astype(float))
+    return k.tobytes()
+
+
+@dataclass
+class _Eval:
+    """A solved chromosome: routes as trail indices per vehicle, and its real lengths (m)."""
+
+    routes: list[list[int]]
+    longest: float
+    total: float
+
+    @property
+    def fitness(self) -> tuple[float, float]:
+        return (self.longest, self.total)
+
+
+_INFEASIBLE = (math.inf, math.inf)
+
+#: Local-search operators switched off in the fitness solves (see ``_Router._params``).
+_UNUSED_OPERATORS = (
+    "use_make_active",
+    "use_make_inactive",
+    "use_make_chain_inactive",
+    "use_swap_active",
+    "use_shortest_path_swap_active",
+    "use_relocate_and_make_active",
+    "use_extended_swap_active",
+    "use_node_pair_swap_active",
+    "use_relocate_pair",
+    "use_light_relocate_pair",
+    "use_exchange_pair",
+    "use_relocate_subtrip",
+    "use_exchange_subtrip",
+    "use_global_cheapest_insertion_path_lns",
+    "use_local_cheapest_insertion_path_lns",
+    "use_relocate_path_global_cheapest_insertion_insert_unperformed",
+    "use_lin_kernighan",
+)
+
+
+class _Router:
+    """One OR-Tools model per chromosome, built from numpy arrays (no Python callbacks)."""
+
+    def __init__(self, pb: _Problem, solve_time_limit_ms: int, solve_improvements: int) -> None:
+        try:
+            from ortools.constraint_solver import pywrapcp, routing_enums_pb2
+        except ImportError as exc:  # pragma: no cover - ortools is a hard requirement
+            raise MissingDependency("ortools") from exc
+        self.pywrapcp = pywrapcp
+        self.enums = routing_enums_pb2
+        self.pb = pb
+        self.time_limit_ms = max(1, int(solve_time_limit_ms))
+        self.improvements = max(1, int(solve_improvements))
+        self.n_solves = 0
+        self.n_warm = 0
+        self.n_cold = 0
+
+    def _params(self, time_limit_ms: int, improvements: int):
+        p = self.pywrapcp.DefaultRoutingSearchParameters()
+        p.first_solution_strategy = self.enums.FirstSolutionStrategy.PATH_CHEAPEST_ARC
+        p.local_search_metaheuristic = self.enums.LocalSearchMetaheuristic.GREEDY_DESCENT
+        # The solution limit (start + accepted improving moves) makes the work per solve, and so
+        # the plan, deterministic; the time limit is only a safety net.
+        p.solution_limit = improvements
+        p.time_limit.FromMilliseconds(time_limit_ms)
+        # Every trail must be flown: operators that make nodes (in)active are useless here, and
+        # the LNS operators cost more than a whole cheap solve.
+        ops = p.local_search_operators
+        off = 2  # OptionalBoolean.BOOL_FALSE
+        for name in _UNUSED_OPERATORS:
+            setattr(ops, name, off)
+        return p
+
+    def solve(
+        self,
+        keys: np.ndarray,
+        hint: list[list[int]] | None,
+        time_limit_ms: int | None = None,
+        improvements: int | None = None,
+    ) -> _Eval | None:
+        pb = self.pb
+        n = len(pb.trails)
+        n_uavs = pb.fleet.num_uavs
+        tl = self.time_limit_ms if time_limit_ms is None else time_limit_ms
+        imp = self.improvements if improvements is None else improvements
+        entry, exit_ = _decode(pb, keys)
+        # Node 0: take-off, node 1: landing, node 2 + i: trail i.
+        frm = np.vstack([pb.takeoff, pb.landing, exit_])
+        to = np.vstack([pb.takeoff, pb.landing, entry])
+        dist = np.hypot(frm[:, None, 0] - to[None, :, 0], frm[:, None, 1] - to[None, :, 1])
+        service = np.concatenate([[0.0, 0.0], pb.lengths])
+        flight_m = dist + service[:, None]
+        units = np.ceil(flight_m * UNITS_PER_M).astype(np.int64)
+        np.fill_diagonal(units, 0)
+
+        mgr = self.pywrapcp.RoutingIndexManager(n + 2, n_uavs, [0] * n_uavs, [1] * n_uavs)
+        model = self.pywrapcp.RoutingModel(mgr)
+        cb = model.RegisterTransitMatrix(units.tolist())
+        model.SetArcCostEvaluatorOfAllVehicles(cb)
+        model.AddDimension(cb, 0, pb.flight_cap, True, "flight")
+        sp = model.RegisterUnaryTransitVector(pb.spray_units)
+        model.AddDimension(sp, 0, pb.spray_cap, True, "spray")
+        model.GetDimensionOrDie("flight").SetGlobalSpanCostCoefficient(pb.span_coef)
+        params = self._params(tl, imp)
+        self.n_solves += 1
+        sol = None
+        if hint is not None:
+            model.CloseModelWithParameters(params)
+            idx_routes = [[mgr.NodeToIndex(2 + i) for i in r] for r in hint]
+            start = model.ReadAssignmentFromRoutes(idx_routes, True)
+            if start is not None:
+                sol = model.SolveFromAssignmentWithParameters(start, params)
+                self.n_warm += 1
+        if sol is None:
+            self.n_cold += 1
+            sol = model.SolveWithParameters(params)
+        if sol is None:
+            return None
+        routes: list[list[int]] = []
+        lens: list[float] = []
+        for v in range(n_uavs):
+            i = model.Start(v)
+            r: list[int] = []
+            length = 0.0
+            prev = 0
+            while not model.IsEnd(i):
+                i = sol.Value(model.NextVar(i))
+                node = mgr.IndexToNode(i)
+                length += flight_m[prev, node]
+                prev = node
+                if not model.IsEnd(i):
+                    r.append(node - 2)
+            routes.append(r)
+            lens.append(length if r else 0.0)
+        return _Eval(routes, max(lens), float(sum(lens)))
+
+
+def _keys_of(sorties: Sequence[Sortie], trails: Sequence[Trail]) -> tuple[np.ndarray, list[list[int]]]:
+    """The chromosome and routes (trail indices per UAV) of a plan."""
+    pos = {t.trail_id: i for i, t in enumerate(trails)}
+    keys = np.zeros(len(trails))
+    routes: list[list[int]] = []
+    for s in sorties:
+        r = []
+        for v in s.visits:
+            i = pos[v.trail_id]
+            keys[i] = encode_point(trails[i], v.entry)
+            r.append(i)
+        routes.append(r)
+    return keys, routes
+
+
+def _eval_of(sorties: Sequence[Sortie], trails: Sequence[Trail]) -> _Eval:
+    _, routes = _keys_of(sorties, trails)
+    lens = [s.length for s in sorties]
+    return _Eval(routes, max(lens), float(sum(lens)))
+
+
+def _sorties_from(
+    pb: _Problem, keys: np.ndarray, routes: list[list[int]], subarea_id: int, takeoff: Point, landing: Point
+) -> tuple[Sortie, ...]:
+    out = []
+    uav = 0
+    for r in routes:
+        if not r:
+            continue
+        uav += 1
+        out.append(
+            build_sortie(subarea_id, uav, takeoff, landing, [(pb.trails[i], float(keys[i])) for i in r])
+        )
+    return tuple(out)
+
+
+def _check_inputs(
+    trails: Sequence[Trail], takeoff: Point, landing: Point, fleet: Fleet, subarea_id: int
+) -> None:
+    """Raise the farmer-readable error for a sub-area no plan can serve."""
+    if not trails:
+        raise InputError(f"sub-area {subarea_id}: there are no trails to plan (is the sub-area empty?).")
+    ids = [t.trail_id for t in trails]
+    if len(set(ids)) != len(ids):
+        raise InputError(f"sub-area {subarea_id}: two trails share an id; trail ids must be unique.")
+    n_uavs = fleet.num_uavs
+    total = float(sum(t.length for t in trails))
+    if total > n_uavs * fleet.spray_length + 1e-6:
+        raise InfeasibleError(
+            f"sub-area {subarea_id}: its trails need {total / 1000:,.2f} km of spraying but {n_uavs} UAVs "
+            f"spray {n_uavs * fleet.spray_length / 1000:,.2f} km in one battery cycle (one tank each); "
+            f"make the sub-area smaller or add UAVs."
+        )
+    for t in trails:
+        if t.length > fleet.spray_length + 1e-6:
+            raise InfeasibleError(
+                f"sub-area {subarea_id}: trail {t.trail_id} is {t.length / 1000:,.2f} km long but one tank "
+                f"sprays {fleet.spray_length / 1000:,.2f} km; split it into arcs first (split_long_trails)."
+            )
+        # The shortest sortie flying only this trail, entered at its best point (vertices and
+        # segment midpoints sampled for loops; both directions for open trails).
+        c = np.asarray(t.coords, dtype=float)
+        to, la = np.asarray(takeoff, float), np.asarray(landing, float)
+        if t.closed:
+            pts = np.vstack([c, (c[:-1] + c[1:]) / 2])
+            legs = np.hypot(*(pts - to).T) + np.hypot(*(pts - la).T)
+            best = float(legs.min())
+        else:
+            best = min(
+                float(np.hypot(*(c[0] - to)) + np.hypot(*(c[-1] - la))),
+                float(np.hypot(*(c[-1] - to)) + np.hypot(*(c[0] - la))),
+            )
+        if t.length + best > fleet.flight_length + 1e-6:
+            raise InfeasibleError(
+                f"sub-area {subarea_id}: trail {t.trail_id} ({t.length:,.0f} m) is too far from the car: "
+                f"a sortie flying only it is about {t.length + best:,.0f} m but one battery flies "
+                f"{fleet.flight_length:,.0f} m; move the take-off/landing point closer."
+            )
+
+
+def plan_subarea(
+    trails: Sequence[Trail],
+    takeoff: Point,
+    landing: Point,
+    fleet: Fleet,
+    *,
+    subarea_id: int = 0,
+    seed: int = 0,
+    population: int = 100,
+    iterations: int = 6,
+    elites: int = 10,
+    crossover_rate: float = 0.7,
+    mutation_rate: float = 0.1,
+    solve_improvements: int = 8,
+    solve_time_limit_ms: int = 200,
+    init_from_greedy: bool = False,
+    elite_improvements: int = 0,
+    polish_improvements: int = 200,
+    polish_time_limit_ms: int = 1000,
+    progress: Progress | None = None,
+) -> UavPlan:
+    """Assign the trails of one sub-area to the UAVs and order them (MVRP-RKGA).
+
+    Parameters
+    ----------
+    trails : the sub-area's trails (each no longer than one tank: see ``split_long_trails``).
+    takeoff, landing : where the car releases and picks up the UAVs (local frame, m).
+    fleet : the fleet; every sortie meets :meth:`Fleet.sortie_violations`.
+    subarea_id : used in the sorties and in messages.
+    seed : seeds every random choice; same inputs and seed give the same plan.
+    population : chromosomes per generation (the paper's GA100: 100).
+    iterations : generations after the initial population.
+    elites : best chromosomes carried unchanged into the next generation.
+    crossover_rate : probability that an offspring's gene comes from its better parent
+        (uniform, biased crossover; the other parent gives the rest).
+    mutation_rate : probability that a gene is redrawn uniformly in [0, 1).
+    solve_improvements : OR-Tools solution limit of one fitness solve (the warm start plus the
+        improving local-search moves it may accept); deterministic, unlike a time limit.
+    solve_time_limit_ms : safety time limit of one fitness solve (normally not reached).
+    init_from_greedy : warm-start every chromosome of the first population from the greedy
+        routes (less diverse); by default only the greedy seed is, the others are solved cold.
+    elite_improvements : solution limit of the extra solve the best chromosome of every
+        generation gets (its routes then warm-start its offspring); 0 switches it off.
+    polish_improvements, polish_time_limit_ms : the same for the final solve of the best
+        chromosome (0 improvements: no polish).
+    progress : optional; reports the fraction done and honours cancel between solves.
+
+    Returns
+    -------
+    UavPlan
+        Sorties (UAVs numbered 1..k, k <= n_uavs; UAVs with nothing to fly stay on the car) and
+        ``stats``: ``ga_s``, ``n_solves``, ``n_cache_hits``, ``n_warm``, ``n_cold``,
+        ``best_fitness`` (longest sortie after each generation, m), ``longest_sortie_m``,
+        ``total_flight_m``, ``transit_ga_m`` (all transit, car legs included),
+        ``inter_trail_ga_m`` (between trails only, the paper's figure),
+        ``greedy_longest_m``, ``greedy_inter_trail_m`` (None when the greedy finds no plan),
+        ``idle_uavs``, ``warnings`` (list of str), ``keys`` (the best chromosome).
+
+    Raises
+    ------
+    InputError
+        No trails, or two trails with one id.
+    InfeasibleError
+        The fleet cannot cover the sub-area in one battery cycle (the message gives the
+        needed and the available lengths).
+    """
+    t_start = time.perf_counter()
+    takeoff = (float(takeoff[0]), float(takeoff[1]))
+    landing = (float(landing[0]), float(landing[1]))
+    trails = tuple(trails)
+    _check_inputs(trails, takeoff, landing, fleet, subarea_id)
+    if population < 2 or elites < 1 or elites >= population:
+        raise InputError(
+            f"GA settings: need population >= 2 and 1 <= elites < population (got {population}, {elites})."
+        )
+    if not (0.0 <= crossover_rate <= 1.0 and 0.0 <= mutation_rate <= 1.0):
+        raise InputError("GA settings: crossover_rate and mutation_rate must be in [0, 1].")
+    rng = np.random.default_rng(seed)
+    pb = _problem(trails, takeoff, landing, fleet)
+    router = _Router(pb, solve_time_limit_ms, solve_improvements)
+    n = len(trails)
+    n_uavs = fleet.num_uavs
+    notes: list[str] = []
+
+    greedy = greedy_sorties(trails, takeoff, landing, fleet, subarea_id=subarea_id)
+    greedy_eval = _eval_of(greedy, trails) if greedy else None
+    cache: dict[bytes, _Eval | None] = {}
+    hits = 0
+
+    def evaluate(keys: np.ndarray, hint: list[list[int]] | None) -> _Eval | None:
+        nonlocal hits
+        ck = _cache_key(pb, keys)
+        if ck in cache:
+            hits += 1
+            return cache[ck]
+        check_canceled(progress)
+        ev = router.solve(keys, hint)
+        cache[ck] = ev
+        return ev
+
+    # Initial population: the greedy witness's keys first, the rest uniform (Alg. 2, line 1).
+    pop = rng.random((population, n))
+    hint0 = None
+    if greedy is not None:
+        gkeys, hint0 = _keys_of(greedy, trails)
+        pop[0] = gkeys
+    evals: list[_Eval | None] = []
+    for j in range(population):
+        evals.append(evaluate(pop[j], hint0 if (j == 0 or init_from_greedy) else None))
+        if progress is not None and j % 10 == 0:
+            progress.set_fraction(0.9 * j / population / (iterations + 1))
+    if greedy_eval is not None and (evals[0] is None or evals[0].fitness > greedy_eval.fitness):
+        evals[0] = greedy_eval  # the witness itself is a valid decoding of its keys
+
+    def fit(e: _Eval | None) -> tuple[float, float]:
+        return e.fitness if e is not None else _INFEASIBLE
+
+    def ranked(p: np.ndarray, ev: list[_Eval | None]) -> tuple[np.ndarray, list[_Eval | None]]:
+        order = sorted(range(len(ev)), key=lambda j: fit(ev[j]))
+        return p[order], [ev[j] for j in order]
+
+    pop, evals = ranked(pop, evals)
+    history = [fit(evals[0])[0]]
+    n_off = population - elites
+    for it in range(iterations):
+        # Parents (Alg. 2, line 4): binary tournaments; the fitter parent gives each gene with
+        # probability crossover_rate (line 5); genes are redrawn with mutation_rate (line 6).
+        a = rng.integers(0, population, size=(n_off, 2))
+        b = rng.integers(0, population, size=(n_off, 2))
+        pa = np.minimum(a[:, 0], a[:, 1])  # population is sorted: lower index is fitter
+        pbi = np.minimum(b[:, 0], b[:, 1])
+        better = np.minimum(pa, pbi)
+        worse = np.maximum(pa, pbi)
+        take = rng.random((n_off, n)) < crossover_rate
+        off = np.where(take, pop[better], pop[worse])
+        mut = rng.random((n_off, n)) < mutation_rate
+        off = np.where(mut, rng.random((n_off, n)), off)
+        off_evals = []
+        for j in range(n_off):
+            parent = evals[better[j]]
+            off_evals.append(evaluate(off[j], parent.routes if parent is not None else hint0))
+            if progress is not None and j % 10 == 0:
+                progress.set_fraction(0.9 * (it + 1 + j / n_off) / (iterations + 1))
+        # Next generation (line 7): elites and offspring, sorted (Alg. 1, line 10).
+        pop, evals = ranked(np.vstack([pop[:elites], off]), evals[:elites] + off_evals)
+        if elite_improvements > 0 and evals[0] is not None:
+            # Memetic step: a longer solve of the best chromosome, so its better routes become
+            # the warm start of its offspring.
+            check_canceled(progress)
+            better_ev = router.solve(pop[0], evals[0].routes, improvements=elite_improvements)
+            if better_ev is not None and better_ev.fitness < evals[0].fitness:
+                evals[0] = better_ev
+                cache[_cache_key(pb, pop[0])] = better_ev
+        history.append(fit(evals[0])[0])
+
+    best_keys, best = pop[0], evals[0]
+    if best is not None and polish_improvements > 0:
+        check_canceled(progress)
+        polished = router.solve(
+            best_keys, best.routes, time_limit_ms=polish_time_limit_ms, improvements=polish_improvements
+        )
+        if polished is not None and polished.fitness < best.fitness:
+            best = polished
+            history.append(best.longest)
+    if best is None:
+        need = float(sum(t.length for t in trails))
+        raise InfeasibleError(
+            f"sub-area {subarea_id}: no assignment of its {n} trails ({need / 1000:,.2f} km of spraying) to "
+            f"{n_uavs} UAVs keeps every sortie within one tank ({fleet.spray_length:,.0f} m) and one battery "
+            f"({fleet.flight_length:,.0f} m, car legs included); make the sub-area smaller or move the car "
+            f"closer."
+        )
+    sorties = _sorties_from(pb, best_keys, best.routes, subarea_id, takeoff, landing)
+    if greedy is not None and greedy_eval is not None and greedy_eval.fitness < fit(best):
+        sorties = greedy  # cannot happen when the seed decodes to the witness, kept as a guard
+        best_keys, _ = _keys_of(greedy, trails)
+        notes.append("the GA found nothing better than the greedy baseline")
+    problems = check_sorties(sorties, trails, fleet)
+    if problems:
+        raise PlanCheckError(
+            f"sub-area {subarea_id}: the assignment failed its check: " + "; ".join(problems)
+        )
+    idle = n_uavs - len(sorties)
+    if idle > 0:
+        msg = f"sub-area {subarea_id}: {idle} of {n_uavs} UAVs have nothing to fly and stay on the car"
+        notes.append(msg)
+        if progress is not None:
+            progress.warn(msg)
+    if progress is not None:
+        progress.set_fraction(1.0)
+    ga_s = time.perf_counter() - t_start
+    stats = {
+        "ga_s": ga_s,
+        "n_solves": router.n_solves,
+        "n_cache_hits": hits,
+        "n_warm": router.n_warm,
+        "n_cold": router.n_cold,
+        "best_fitness": history,
+        "longest_sortie_m": max(s.length for s in sorties),
+        "total_flight_m": float(sum(s.length for s in sorties)),
+        "transit_ga_m": float(sum(s.transit_length for s in sorties)),
+        "inter_trail_ga_m": float(sum(s.inter_trail_length for s in sorties)),
+        "greedy_longest_m": max(s.length for s in greedy) if greedy else None,
+        "greedy_inter_trail_m": float(sum(s.inter_trail_length for s in greedy)) if greedy else None,
+        "idle_uavs": idle,
+        "warnings": notes,
+        "keys": tuple(float(k) for k in best_keys),
+        "seed": seed,
+    }
+    return UavPlan(subarea_id, sorties, stats)
+
+
+__all__ = ["plan_subarea", "UNITS_PER_M"]
