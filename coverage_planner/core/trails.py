@@ -82,6 +82,9 @@ ARC_TOLERANCE = 0.01
 SPECK_AREA = 1.0
 #: A centre pass is flown only if it serves at least this share of ``w²`` of dry ground.
 MIN_PASS_SHARE = 0.25
+#: Smaller passes are still flown, largest first, while more than this share of the coverable area
+#: would stay dry.
+DRY_SHARE = 0.005
 #: Centre passes whose ends are at most this many swaths apart are joined into one.
 CHAIN_GAP_FACTOR = 0.5
 #: A loop shorter than this many swaths is not flown: its region is a point-like summit of the
@@ -678,7 +681,7 @@ def _centre_passes(
     pieces: Sequence[_Piece], reach: float, *, simplify: float
 ) -> list[tuple[np.ndarray, float]]:
     """(pass, dry area it serves) covering thin ``pieces``: straight where one segment reaches the
-    whole piece, else along the pruned medial axis (credited with every piece it crosses)."""
+    whole piece, else along the pruned medial axis (the lines crossing a piece share its area)."""
     straight = _straight_passes(pieces, reach)
     out = [(c, p.area) for c, p in zip(straight, pieces) if c is not None]
     rest = [p for c, p in zip(straight, pieces) if c is None]
@@ -689,8 +692,11 @@ def _centre_passes(
     served = np.zeros(len(lines))
     hit = np.zeros(len(rest), dtype=bool)
     if lines:
+        # a piece's area is shared among the lines crossing it, by length
         pi, li = shapely.STRtree([LineString(c) for c in lines]).query(polys, predicate="intersects")
-        np.add.at(served, li, np.array([rest[i].area for i in pi.tolist()]))
+        ln = np.array([_length(c) for c in lines])[li] + 1e-9
+        per_piece = np.bincount(pi, ln, len(rest))
+        np.add.at(served, li, np.array([rest[i].area for i in pi.tolist()]) * ln / per_piece[pi])
         hit[pi] = True
     out.extend((c, float(sv)) for c, sv in zip(lines, served))
     for i in np.nonzero(~hit)[0].tolist():  # too small for its samples: a pass through its middle
@@ -859,14 +865,16 @@ def offset_trails(
     check_canceled(progress)
     simplify = min(0.1, 0.02 * w)
     if dry:
-        passes = _chain_passes(
-            _centre_passes(dry, r, simplify=simplify),
-            gap=CHAIN_GAP_FACTOR * w,
-            inside=_paths_geometry(inner, frame),
-        )
-        for c, served in passes:
-            if served >= MIN_PASS_SHARE * w * w:
+        passes = _centre_passes(dry, r, simplify=simplify)
+        passes = _chain_passes(passes, gap=CHAIN_GAP_FACTOR * w, inside=_paths_geometry(inner, frame))
+        # Largest first: every pass serving a quarter swath-square or more, then smaller ones (down to
+        # an eighth) while more than DRY_SHARE of the coverable area would stay dry.
+        left = float(sum(p.area for p in dry))
+        budget = DRY_SHARE * (st.total_area - sum(p.area for p in narrow_parts))
+        for c, served in sorted(passes, key=lambda cs: -cs[1]):
+            if served >= MIN_PASS_SHARE * w * w or (left > budget and served >= MIN_PASS_SHARE * w * w / 2):
                 trails.append(_trail(first_id + len(trails), c, False, field_id, "centre"))
+                left -= served
 
     # Narrow parts: what no swath reaches without spraying outside. Corner slivers under w² are not
     # worth a word; a field with nothing else is reported whole.
@@ -938,14 +946,25 @@ def _scan_levels(ymin: float, ymax: float, w: float) -> np.ndarray:
     return ys
 
 
-def _pass_count(edges: np.ndarray, theta: float, w: float) -> int:
-    """Number of pass pieces at angle ``theta``: scanline crossings of the ring edges, halved."""
-    c, s = math.cos(theta), math.sin(theta)
-    y0 = -edges[:, 0] * s + edges[:, 1] * c
-    y1 = -edges[:, 2] * s + edges[:, 3] * c
-    ys = _scan_levels(float(min(y0.min(), y1.min())), float(max(y0.max(), y1.max())), w)
+def _pass_counts(edges: np.ndarray, thetas: np.ndarray, w: float) -> np.ndarray:
+    """Number of pass pieces at every angle of ``thetas``: scanline crossings of the ring edges
+    (``edges`` rows x0, y0, x1, y1), halved; the scanlines are those of :func:`_scan_levels`."""
+    c, s = np.cos(thetas)[None, :], np.sin(thetas)[None, :]
+    y0 = -edges[:, 0:1] * s + edges[:, 1:2] * c
+    y1 = -edges[:, 2:3] * s + edges[:, 3:4] * c
     lo, hi = np.minimum(y0, y1), np.maximum(y0, y1)
-    return int((np.searchsorted(ys, hi, "left") - np.searchsorted(ys, lo, "left")).sum()) // 2
+    ymin, ymax = lo.min(axis=0), hi.max(axis=0)
+    d = 1e-3
+    first, last = ymin + d, ymax - d
+    n = np.floor((last - first) / w).astype(np.int64) + 1  # regular lines first + i·w, i < n
+    extra = last - (first + (n - 1) * w) > 0.05 * w  # a last line on the far edge
+
+    def below(y: np.ndarray) -> np.ndarray:  # regular lines strictly below y
+        return np.clip(np.ceil((y - first) / w), 0, n)
+
+    cnt = below(hi) - below(lo)
+    cnt += extra & (lo <= last) & (last < hi)
+    return (cnt.sum(axis=0) // 2).astype(np.int64)
 
 
 def _boustrophedon(inner: BaseGeometry, theta: float, w: float, origin: np.ndarray) -> list[np.ndarray]:
@@ -1003,20 +1022,17 @@ def _boustrophedon(inner: BaseGeometry, theta: float, w: float, origin: np.ndarr
     return [_dedupe(_unrot(np.array(t), theta) + origin) for t in trails]
 
 
-def _route_turns(coords: Sequence[np.ndarray]) -> int:
-    """Turns along a whole route of open trails: those inside them plus two per move to the next."""
-    return sum(trail_metrics(c, False).turns for c in coords) + 2 * max(len(coords) - 1, 0)
-
-
 def _zigzag_angle(
-    inner: BaseGeometry, w: float, origin: np.ndarray, *, shortlist: int = 6, progress: Progress | None = None
+    inner: BaseGeometry, w: float, origin: np.ndarray, *, shortlist: int = 8, progress: Progress | None = None
 ) -> float:
-    """The pass angle (rad, in [0, π)) with the fewest route turns.
+    """The pass angle (rad, in [0, π)) with the fewest turns.
 
-    Candidates: every edge direction of the convex hull (a convex area is narrowest across one of
-    them, so the fewest passes run along one) and a sweep in 1-degree steps. All are ranked by
-    the number of pass pieces (fast); the ``shortlist`` best get their trails built and their
-    route turns counted. Ties go to fewer pass pieces, then the shorter route, then the smaller angle.
+    A route of S passes turns 2(S − 1) times (two right angles after every pass but the last,
+    within a trail or on the way to the next one), so the search minimises the number of pass
+    pieces S over every edge direction of the convex hull (a convex area is narrowest across one
+    of them) and a sweep in 0.1-degree steps. Among the angles with the fewest passes (the hull
+    directions and the middle of every run of the sweep), the ``shortlist`` first get their trails
+    built; fewer trails, then the shorter route, then the smaller angle win.
     """
     rows = []
     for p in polygon_parts(inner):
@@ -1026,21 +1042,31 @@ def _zigzag_angle(
     edges = np.vstack(rows)
     hull = np.asarray(shapely.convex_hull(inner).exterior.coords) - origin
     d = np.diff(hull, axis=0)
-    hull_angles = np.mod(np.arctan2(d[:, 1], d[:, 0]), math.pi)
-    angles = np.unique(np.round(np.concatenate([hull_angles, np.radians(np.arange(0.0, 180.0, 1.0))]), 9))
-    angles = angles[angles < math.pi - 1e-9]
-    counts = np.array([_pass_count(edges, float(t), w) for t in angles])
+    hull_angles = np.unique(np.round(np.mod(np.arctan2(d[:, 1], d[:, 0]), math.pi), 12))
+    hull_angles = hull_angles[hull_angles < math.pi - 1e-12]
+    sweep = np.radians(np.arange(0.0, 180.0, 0.1))
+    h_counts = _pass_counts(edges, hull_angles, w)
+    s_counts = _pass_counts(edges, sweep, w)
+    fewest = min(int(h_counts.min()), int(s_counts.min()))
+    cands = [float(t) for t, n in zip(hull_angles, h_counts) if n == fewest]
+    runs = []
+    on = np.concatenate([[False], s_counts == fewest, [False]])
+    starts, stops = np.nonzero(on[1:] & ~on[:-1])[0], np.nonzero(~on[1:] & on[:-1])[0]
+    if len(starts) > 1 and on[1] and on[-2]:  # a run across 180 degrees wraps round
+        starts, stops = starts[1:], np.concatenate([stops[1:-1], [stops[0] + len(sweep)]])
+    for a, b in zip(starts.tolist(), stops.tolist()):
+        runs.append((-(b - a), float(sweep[((a + b - 1) // 2) % len(sweep)])))
+    cands += [t for _, t in sorted(runs)]
     best: tuple | None = None
-    for n_tried, idx in enumerate(np.lexsort((angles, counts))[:shortlist]):
+    for i, t in enumerate(cands[:shortlist]):
         check_canceled(progress)
-        t = float(angles[idx])
         trails = _boustrophedon(inner, t, w, origin)
-        key = (_route_turns(trails), int(counts[idx]), round(sum(_length(c) for c in trails), 6), t)
+        key = (len(trails), round(sum(_length(c) for c in trails), 3), t)
         best = key if best is None or key < best else best
         if progress is not None:
-            progress.set_fraction(0.1 + 0.8 * (n_tried + 1) / shortlist)
+            progress.set_fraction(0.1 + 0.8 * (i + 1) / min(shortlist, len(cands)))
     assert best is not None
-    return best[3]
+    return best[2]
 
 
 def zigzag_trails(
@@ -1059,8 +1085,8 @@ def zigzag_trails(
     area : the sprayable area of one field in metres (holes are obstacles).
     swath_width : spray width ``w`` (m).
     angle : pass direction in degrees, counter-clockwise from the x axis (east) of the local
-        frame; None searches the direction with the fewest route turns (turns inside the trails
-        plus two for every move from one trail to the next).
+        frame; None searches the direction with the fewest turns, i.e. the fewest passes (see
+        ``_zigzag_angle``).
     field_id, first_id, progress : as in :func:`offset_trails`.
 
     Returns

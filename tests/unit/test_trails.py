@@ -1,0 +1,462 @@
+"""Trail generation (paper Section V): offset loops, centre passes, zigzag baseline, metrics."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from shapely import affinity
+from shapely.geometry import LineString, MultiPolygon, Point, Polygon, box
+
+from coverage_planner.core.errors import Canceled, InputError
+from coverage_planner.core.geometry import polygon_parts
+from coverage_planner.core.progress import NullProgress
+from coverage_planner.core.trails import (
+    ARC_TOLERANCE,
+    coverage_stats,
+    offset_trails,
+    trail_metrics,
+    zigzag_trails,
+)
+
+W = 6.5
+R = W / 2
+
+
+# ---------------------------------------------------------------- shared invariant checkers
+
+
+def assert_inside(area, trails, tol=1e-6):
+    """No trail leaves the field or enters an obstacle (within ``tol`` m)."""
+    grown = area.buffer(tol)
+    for t in trails:
+        line = LineString(t.coords)
+        assert grown.covers(line), f"trail {t.trail_id} ({t.kind}) leaves the sprayable area"
+
+
+def assert_covers(area, trails, *, coverage=0.99, overspray=0.002):
+    cs = coverage_stats(area, trails, W)
+    assert cs.coverage >= coverage, cs
+    assert cs.overspray <= overspray, cs
+    return cs
+
+
+def loop_levels(area, trails):
+    """Level k of every loop, from its distance to the area boundary (w/2 + k·w)."""
+    boundary = area.boundary
+    out = {}
+    for t in trails:
+        if t.kind != "loop":
+            continue
+        pts = shapely.points(np.asarray(t.coords))
+        d = float(np.min(shapely.distance(pts, boundary)))
+        k = round((d - R) / W)
+        assert abs(d - (R + k * W)) < 0.05, f"loop {t.trail_id} at {d:.3f} m from the edge"
+        out[t.trail_id] = k
+    return out
+
+
+def assert_loops_one_swath_apart(area, trails, tol=0.05):
+    """Every vertex of a level-k loop lies one swath (± tol) from the level k-1 loops; level 0 lies
+    half a swath from the boundary everywhere."""
+    levels = loop_levels(area, trails)
+    by_level: dict[int, list] = {}
+    for t in trails:
+        if t.trail_id in levels:
+            by_level.setdefault(levels[t.trail_id], []).append(t)
+    for k, ts in sorted(by_level.items()):
+        ref = area.boundary if k == 0 else shapely.union_all([LineString(t.coords) for t in by_level[k - 1]])
+        want = R if k == 0 else W
+        for t in ts:
+            d = shapely.distance(shapely.points(np.asarray(t.coords)), ref)
+            assert np.all(np.abs(d - want) < tol), (
+                f"loop {t.trail_id} (level {k}): {d.min():.3f}..{d.max():.3f} m from the level "
+                f"before, want {want}"
+            )
+    return by_level
+
+
+def route_turns(trails):
+    """Turns along a route through all trails: inside them, plus two per move to the next one."""
+    return sum(trail_metrics(t.coords, t.closed).turns for t in trails) + 2 * max(len(trails) - 1, 0)
+
+
+def zigzag_passes(trails):
+    """Pass pieces of zigzag trails: each trail is pass, link, pass, ..., two points per pass."""
+    assert all(len(t.coords) % 2 == 0 for t in trails)
+    return sum(len(t.coords) // 2 for t in trails)
+
+
+# ---------------------------------------------------------------- metrics
+
+
+def test_square_loop_metrics_hand_computed():
+    sq = [(0, 0), (10, 0), (10, 10), (0, 10), (0, 0)]
+    m = trail_metrics(sq, True)
+    assert m.length == pytest.approx(40.0)
+    assert m.turns == 4
+    assert m.turning_rad == pytest.approx(2 * math.pi)
+    # the closing vertex counts whether or not the first point is repeated
+    m2 = trail_metrics(sq[:-1], True)
+    assert (m2.turns, m2.length) == (4, pytest.approx(40.0))
+    assert m2.turning_rad == pytest.approx(2 * math.pi)
+
+
+def test_open_path_metrics_hand_computed():
+    m = trail_metrics([(0, 0), (10, 0), (10, 5)], False)
+    assert (m.length, m.turns, m.turning_rad) == (pytest.approx(15.0), 1, pytest.approx(math.pi / 2))
+    # a U-turn: two right angles
+    u = trail_metrics([(0, 0), (10, 0), (10, 6.5), (0, 6.5)], False)
+    assert u.turns == 2 and u.turning_rad == pytest.approx(math.pi)
+    # gentle 10-degree bends are not turns but count in the heading change
+    pts = [(0.0, 0.0)]
+    for i in range(1, 6):
+        a = math.radians(10 * i)
+        pts.append((pts[-1][0] + math.cos(a), pts[-1][1] + math.sin(a)))
+    g = trail_metrics(pts, False)
+    assert g.turns == 0 and g.turning_rad == pytest.approx(math.radians(40))
+    assert trail_metrics(pts, False, turn_threshold_deg=5).turns == 4
+    # repeated points do not make a turn
+    assert trail_metrics([(0, 0), (5, 0), (5, 0), (10, 0)], False).turns == 0
+
+
+def test_convex_loop_turns_by_two_pi():
+    ang = np.linspace(0, 2 * math.pi, 37)[:-1]
+    circle = np.column_stack([40 * np.cos(ang), 40 * np.sin(ang)])
+    m = trail_metrics(circle, True)
+    assert m.turning_rad == pytest.approx(2 * math.pi)
+    assert m.turns == 0  # 10-degree steps
+    ellipse = np.column_stack([50 * np.cos(ang), 30 * np.sin(ang)])  # sharper at the ends of its long axis
+    m = trail_metrics(ellipse, True)
+    assert m.turning_rad == pytest.approx(2 * math.pi)
+    assert 0 < m.turns < 36
+
+
+# ---------------------------------------------------------------- offset trails: simple shapes
+
+
+def test_rectangle_loops_hand_computed():
+    area = box(0, 0, 100, 60)
+    res = offset_trails(area, W, field_id="A", first_id=5)
+    loops = [t for t in res.trails if t.kind == "loop"]
+    # loops at 3.25, 9.75, ..., 29.25 m from the edge: 5 rectangles of perimeter 320 - 8 d
+    assert len(loops) == 5
+    for k, t in enumerate(loops):
+        d = R + k * W
+        m = trail_metrics(t.coords, True)
+        assert t.closed and t.coords[0] == t.coords[-1]
+        assert m.length == pytest.approx(320 - 8 * d, abs=0.01)
+        assert (m.turns, m.turning_rad) == (4, pytest.approx(2 * math.pi))
+    assert [t.trail_id for t in res.trails] == list(range(5, 5 + len(res.trails)))
+    assert all(t.field_id == "A" for t in res.trails)
+    assert res.warnings == () and res.narrow_area == 0 and not res.skipped
+    assert_inside(area, res.trails)
+    assert_loops_one_swath_apart(area, res.trails)
+    # only the 2.3 m² wedges behind the loop corners stay dry
+    cs = assert_covers(area, res.trails)
+    assert cs.coverage > 0.993
+
+
+def test_rectangle_centre_strip_gets_one_straight_pass():
+    area = box(0, 0, 100, 30)
+    res = offset_trails(area, W)
+    loops = [t for t in res.trails if t.kind == "loop"]
+    centre = [t for t in res.trails if t.kind == "centre"]
+    assert len(loops) == 2  # at 3.25 and 9.75 m; the 4 m strip in the middle is left for a pass
+    assert len(centre) == 1 and not centre[0].closed
+    (x0, y0), (x1, y1) = centre[0].coords[0], centre[0].coords[-1]
+    # the strip is x 13..87, y 13..17: its pass runs on y = 15 as short as its r-band allows,
+    # sqrt(3.25² - 2²) = 2.562 m inside the strip's ends
+    assert y0 == pytest.approx(15, abs=1e-6) and y1 == pytest.approx(15, abs=1e-6)
+    assert sorted([x0, x1]) == [pytest.approx(15.562, abs=0.01), pytest.approx(84.438, abs=0.01)]
+    assert_inside(area, res.trails)
+    assert_covers(area, res.trails, coverage=0.996)
+
+
+def test_l_shape():
+    area = Polygon([(0, 0), (80, 0), (80, 30), (30, 30), (30, 80), (0, 80)])
+    res = offset_trails(area, W)
+    assert_inside(area, res.trails)
+    assert_covers(area, res.trails)
+    assert_loops_one_swath_apart(area, res.trails)
+    first = res.trails[0]
+    m = trail_metrics(first.coords, True)
+    # five convex corners are turns; the reflex corner is a round arc, no turn
+    assert m.turns == 5
+    assert m.turning_rad == pytest.approx(3 * math.pi, abs=1e-3)  # 5 x 90 deg + the 90 deg arc
+    assert m.length == pytest.approx(2 * (73.5 + 73.5) - 2 * R + 0.5 * math.pi * R, abs=0.05)
+
+
+def test_field_with_hole_loops_round_the_obstacle():
+    field, hole = box(0, 0, 120, 120), box(50, 50, 70, 70)
+    area = field.difference(hole)
+    res = offset_trails(area, W, field_id=2)
+    assert_inside(area, res.trails)
+    assert_covers(area, res.trails)
+    by_level = assert_loops_one_swath_apart(area, res.trails)
+    # level 0: the field's outer loop and one loop round the obstacle, a rounded square with no turn
+    assert len(by_level[0]) == 2
+    around = [t for t in by_level[0] if LineString(t.coords).distance(hole) < R + 0.1]
+    outer = [t for t in by_level[0] if Polygon(t.coords).contains(field.buffer(-R - 0.01))]
+    assert len(around) == 1 and len(outer) == 1
+    m = trail_metrics(around[0].coords, True)
+    assert m.turns == 0 and m.turning_rad == pytest.approx(2 * math.pi, abs=1e-6)
+    assert m.length == pytest.approx(4 * 20 + 2 * math.pi * R, abs=0.05)
+    assert LineString(around[0].coords).distance(hole) == pytest.approx(R, abs=0.011)
+    for t in res.trails:
+        assert not LineString(t.coords).intersects(hole.buffer(R - 0.02))
+
+
+def test_pinched_area_gives_each_piece_its_own_loops():
+    left, right = box(0, 0, 60, 60), box(80, 0, 140, 60)
+    area = left.union(box(60, 25, 80, 35)).union(right)  # joined by a 10 m neck
+    res = offset_trails(area, W)
+    assert_inside(area, res.trails)
+    # small squares lose about 1 % in the 2.3 m² wedges behind the loop corners (16 per square)
+    assert_covers(area, res.trails, coverage=0.985)
+    by_level = assert_loops_one_swath_apart(area, res.trails)
+    assert len(by_level[0]) == 1  # one loop round the whole area, through the neck
+    for k in range(1, max(by_level) + 1):  # the neck closes at level 1: a loop on each side
+        sides = sorted("L" if Polygon(t.coords).within(left) else "R" for t in by_level[k])
+        assert sides == ["L", "R"], (k, sides)
+
+
+def test_strip_narrower_than_a_swath_is_left_with_a_warning():
+    strip = box(0, 0, 100, 4)
+    res = offset_trails(strip, W, field_id=7)
+    assert res.trails == ()
+    assert not res.skipped
+    assert res.narrow_area == pytest.approx(400)
+    (msg,) = res.warnings
+    assert "field 7" in msg and "400 m²" in msg and "narrower than one swath" in msg
+
+
+def test_strip_gets_a_centre_line_with_narrow_centreline():
+    strip = box(0, 0, 100, 4)
+    res = offset_trails(strip, W, field_id=7, narrow="centreline")
+    assert len(res.trails) == 1
+    t = res.trails[0]
+    assert t.kind == "centre" and not t.closed
+    assert all(abs(y - 2) < 1e-6 for _, y in t.coords)
+    assert_inside(strip, res.trails)
+    cs = coverage_stats(strip, res.trails, W)
+    assert cs.raw_share > 0.999  # the whole strip is sprayed ...
+    assert cs.overspray > 0.5  # ... and the swath sprays past both edges
+    (msg,) = res.warnings
+    assert "field 7" in msg and "400 m²" in msg and "overspray" in msg
+    assert res.narrow_area == 0
+
+
+def test_narrow_appendix_warned_but_field_sprayed():
+    area = box(0, 0, 60, 60).union(box(60, 28, 100, 31))  # a 3 m x 40 m ditch bank
+    res = offset_trails(area, W, field_id="P-07")
+    (msg,) = res.warnings
+    assert "field P-07" in msg and "1 part of" in msg
+    assert 110 <= res.narrow_area <= 125
+    assert any(t.kind == "loop" for t in res.trails)
+    assert_inside(area, res.trails)
+    assert_covers(area, res.trails, coverage=0.985)
+    # with centre lines the appendix gets one more pass, inside the field, and overspray rises
+    res2 = offset_trails(area, W, field_id="P-07", narrow="centreline")
+    bank = box(61, 28, 100, 31)
+    extra = [t for t in res2.trails if t.kind == "centre" and LineString(t.coords).intersects(bank)]
+    assert len(extra) == 1 and extra[0].length > 30
+    assert_inside(area, res2.trails)
+    cs1, cs2 = coverage_stats(area, res.trails, W), coverage_stats(area, res2.trails, W)
+    assert cs2.raw_share > cs1.raw_share + 0.02
+    assert cs2.overspray > cs1.overspray + 0.01
+
+
+def test_corner_slivers_do_not_warn():
+    # a triangle's sharp corners cannot be reached, but they are slivers, not narrow parts
+    area = Polygon([(0, 0), (100, 0), (50, 80)])
+    res = offset_trails(area, W)
+    assert res.warnings == ()
+    assert_covers(area, res.trails)
+
+
+@pytest.mark.parametrize("fn", [offset_trails, zigzag_trails])
+def test_obstacle_covering_the_field_skips_it(fn):
+    field = box(0, 0, 50, 50)
+    sprayable = field.difference(box(-5, -5, 60, 60))
+    res = fn(sprayable, W, field_id=3)
+    assert res.skipped and res.trails == ()
+    (msg,) = res.warnings
+    assert "field 3" in msg and "obstacles cover the whole field" in msg
+    assert fn(None, W, field_id=3).skipped
+    assert fn(MultiPolygon(), W, field_id=3).skipped
+
+
+def test_multipolygon_field_gets_trails_in_every_part():
+    area = MultiPolygon([box(0, 0, 50, 40), box(60, 0, 110, 40)])  # across a ditch
+    res = offset_trails(area, W)
+    assert_inside(area, res.trails)
+    assert_covers(area, res.trails)
+    for part in area.geoms:
+        assert any(Polygon(t.coords).within(part) for t in res.trails if t.closed)
+
+
+def test_bad_parameters_raise_input_errors():
+    with pytest.raises(InputError, match="SWATH_WIDTH"):
+        offset_trails(box(0, 0, 10, 10), 0)
+    with pytest.raises(InputError, match="SWATH_WIDTH"):
+        zigzag_trails(box(0, 0, 10, 10), float("nan"))
+    with pytest.raises(InputError, match="NARROW_PARTS"):
+        offset_trails(box(0, 0, 10, 10), W, narrow="spray")
+
+
+def test_deterministic():
+    area = Polygon([(0, 0), (130, 10), (140, 90), (60, 120), (-10, 70)]).difference(box(40, 40, 55, 60))
+    a, b = offset_trails(area, W), offset_trails(area, W)
+    assert a == b and [t.coords for t in a.trails] == [t.coords for t in b.trails]
+    z1, z2 = zigzag_trails(area, W), zigzag_trails(area, W)
+    assert [t.coords for t in z1.trails] == [t.coords for t in z2.trails]
+
+
+class _CancelAfter(NullProgress):
+    def __init__(self, n: int) -> None:
+        super().__init__()
+        self.calls = 0
+        self.n = n
+
+    def canceled(self) -> bool:
+        self.calls += 1
+        return self.calls > self.n
+
+
+def test_progress_reaches_one_and_cancel_is_honoured():
+    area = box(0, 0, 200, 150)
+    p = NullProgress()
+    offset_trails(area, W, progress=p)
+    assert p.fraction == 1.0
+    with pytest.raises(Canceled):
+        offset_trails(area, W, progress=_CancelAfter(3))
+    with pytest.raises(Canceled):
+        zigzag_trails(area, W, progress=_CancelAfter(2))
+
+
+def test_large_utm_coordinates_keep_their_precision():
+    # fiboa de_sh uses EPSG:4647, whose eastings carry the zone: 3.2e7 m
+    area = affinity.translate(box(0, 0, 100, 30), 32_426_000, 6_004_000)
+    res = offset_trails(area, W)
+    assert [t.kind for t in res.trails] == ["loop", "loop", "centre"]
+    assert res.trails[2].length == pytest.approx(68.876, abs=0.01)
+    assert_covers(area, res.trails, coverage=0.996)
+
+
+# ---------------------------------------------------------------- zigzag
+
+
+def test_zigzag_rectangle_hand_computed():
+    area = box(0, 0, 100, 30)
+    res = zigzag_trails(area, W, field_id=4, first_id=1)
+    assert len(res.trails) == 1
+    t = res.trails[0]
+    assert t.kind == "zigzag" and not t.closed and t.trail_id == 1 and t.field_id == 4
+    ys = sorted({round(y, 3) for _, y in t.coords})
+    # passes along the long side, w/2 from the edges and one swath apart, the last on the far edge
+    assert ys == pytest.approx([3.251, 9.751, 16.251, 22.751, 26.749], abs=1e-3)
+    m = trail_metrics(t.coords, False)
+    assert m.turns == 8 and m.turning_rad == pytest.approx(4 * math.pi)
+    assert_inside(area, res.trails)
+    cs = coverage_stats(area, res.trails, W)
+    assert cs.overspray <= 1e-6 and cs.coverage > 0.99
+
+
+def test_zigzag_given_angle():
+    area = box(0, 0, 100, 30)
+    res = zigzag_trails(area, W, angle=90)
+    xs = {round(x, 3) for t in res.trails for x, _ in t.coords}
+    assert len(xs) >= 15  # passes across the short side now
+    assert route_turns(res.trails) > route_turns(zigzag_trails(area, W).trails)
+
+
+def test_zigzag_splits_round_obstacles_and_stays_inside():
+    area = box(0, 0, 150, 100).difference(box(60, 30, 90, 70))
+    res = zigzag_trails(area, W)
+    assert_inside(area, res.trails)
+    hole = box(60, 30, 90, 70)
+    for t in res.trails:  # round the obstacle's corners the pass centres keep r, within the arc tolerance
+        assert LineString(t.coords).distance(hole) >= R - ARC_TOLERANCE - 0.002  # and mm rounding
+    assert coverage_stats(area, res.trails, W).overspray <= 1e-6
+
+
+ZIGZAG_SHAPES = {
+    "rectangle": affinity.rotate(box(0, 0, 140, 60), 23),
+    "l-shape": Polygon([(0, 0), (80, 0), (80, 30), (30, 30), (30, 80), (0, 80)]),
+    "convex": Polygon([(0, 0), (120, 15), (150, 70), (90, 110), (10, 80)]),
+    "with-hole": Polygon([(0, 0), (150, -20), (170, 90), (20, 100)]).difference(box(60, 30, 90, 60)),
+}
+
+
+@pytest.mark.parametrize("name", sorted(ZIGZAG_SHAPES))
+def test_zigzag_angle_beats_100_random_angles(name):
+    """Fields2Cover's swath-generator check: the chosen angle costs no more than 100 random ones.
+
+    The cost is the number of passes S: a route of S passes turns 2(S - 1) times.
+    """
+    area = ZIGZAG_SHAPES[name]
+    chosen = zigzag_trails(area, W).trails
+    best = zigzag_passes(chosen)
+    assert route_turns(chosen) <= 2 * (best - 1)
+    rng = np.random.default_rng(20)
+    worse = 0
+    for a in rng.uniform(0, 180, 100):
+        other = zigzag_passes(zigzag_trails(area, W, angle=float(a)).trails)
+        assert best <= other, (name, a)
+        worse += other > best
+    assert worse >= 50  # the search matters: most random angles need more passes
+
+
+# ---------------------------------------------------------------- property tests
+
+
+@st.composite
+def fields_with_obstacles(draw):
+    """A star-shaped field of 5-10 corners (50-130 m from its centre) with up to two obstacles."""
+    n = draw(st.integers(5, 10))
+    ang = np.sort(np.array(draw(st.lists(st.floats(0, 2 * math.pi), min_size=n, max_size=n))))
+    assume_spread = np.diff(np.concatenate([ang, ang[:1] + 2 * math.pi]))
+    if assume_spread.max() > math.pi * 0.9:  # keep the centre inside
+        ang = np.linspace(0, 2 * math.pi, n, endpoint=False) + ang[0]
+    rad = np.array(draw(st.lists(st.floats(50, 130), min_size=n, max_size=n)))
+    field = Polygon(np.column_stack([rad * np.cos(ang), rad * np.sin(ang)]) + (500_000, 5_000_000))
+    field = max(polygon_parts(shapely.make_valid(field)), key=lambda p: p.area)
+    holes = []
+    for _ in range(draw(st.integers(0, 2))):
+        c = np.array(field.centroid.coords[0]) + draw(st.tuples(st.floats(-45, 45), st.floats(-45, 45)))
+        hw, hh = draw(st.floats(2, 12)), draw(st.floats(2, 12))
+        h = affinity.rotate(box(c[0] - hw, c[1] - hh, c[0] + hw, c[1] + hh), draw(st.floats(0, 180)))
+        if field.buffer(-4).contains(h) and all(h.distance(o) > 3 for o in holes):
+            holes.append(h)
+    area = field
+    for h in holes:
+        area = area.difference(h)
+    return area, holes
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(fields_with_obstacles())
+def test_offset_trails_properties(case):
+    area, holes = case
+    res = offset_trails(area, W)
+    assert not res.skipped
+    assert_inside(area, res.trails)
+    for h in holes:
+        for t in res.trails:
+            assert not LineString(t.coords).crosses(h) and not h.contains(Point(t.coords[0]))
+    assert_covers(area, res.trails, coverage=0.99, overspray=0.002)
+    assert_loops_one_swath_apart(area, res.trails)
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(fields_with_obstacles())
+def test_zigzag_properties(case):
+    area, holes = case
+    res = zigzag_trails(area, W)
+    assert_inside(area, res.trails)
+    assert coverage_stats(area, res.trails, W).overspray <= 0.002
