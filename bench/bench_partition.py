@@ -29,6 +29,7 @@ import shapely
 from pyproj import Transformer
 from shapely.geometry import shape
 
+from bench.bench_car import _table  # the benches' one table printer
 from coverage_planner.core.geometry import polygon_parts, prepare_farm
 from coverage_planner.core.model import Fleet, Trail
 from coverage_planner.core.partition import PartitionResult, partition_farm, strip_baseline
@@ -123,15 +124,6 @@ def _recheck(res: PartitionResult, fleet: Fleet, area_total: float) -> tuple[int
             ok += 1
     union = shapely.union_all([s.geometry for s in res.subareas])
     return ok, abs(union.area - area_total) / area_total
-
-
-def _table(rows: list[tuple], head: tuple[str, ...]) -> None:
-    cells = [tuple(str(c) for c in r) for r in [head, *rows]]
-    widths = [max(len(r[i]) for r in cells) for i in range(len(head))]
-    for k, r in enumerate(cells):
-        print("  ".join(c.rjust(w) for c, w in zip(r, widths)))
-        if k == 0:
-            print("  ".join("-" * w for w in widths))
 
 
 def run(name: str, loader: Callable[[], Farm], fleet: Fleet, seed: int = 0) -> tuple | None:

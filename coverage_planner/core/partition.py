@@ -61,8 +61,9 @@ Method
    at any angle). A cell's radius is its farthest sample from its area centroid. Nearest
    seeds are found for the whole population at once with one matrix product
    (``|s|² - 2 p·s``). Only the winning chromosome is clipped exactly
-   (``shapely.voronoi_polygons``), and fragments of a cut field that no swath fits into
-   join the neighbouring fragment of the same field.
+   (``shapely.voronoi_polygons``); then fragments of a cut field that no swath fits into,
+   or smaller than ``snap_fraction`` of the field, join the neighbouring fragment of the
+   same field when that keeps the balance (:func:`_tidy_cuts`).
 6. **Feasibility is real.** For each sub-area, trails are generated per piece with
    :func:`trails.offset_trails`, long ones cut with :func:`sorties.split_long_trails`, and
    :func:`sorties.greedy_sorties` must pack them into ``<= K`` sorties from the chosen stop
@@ -757,14 +758,21 @@ def _exact_partition(pieces: Sequence[Piece], seeds: np.ndarray) -> list[list[tu
     return out
 
 
-def _absorb_slivers(
-    cells: list[list[tuple[int, Polygon]]], swath_width: float
+def _tidy_cuts(
+    cells: list[list[tuple[int, Polygon]]],
+    piece_areas: Sequence[float],
+    swath_width: float,
+    area_cap: float,
+    snap_fraction: float,
 ) -> list[list[tuple[int, Polygon]]]:
-    """Give fragments of a cut field that no swath fits into to the neighbour sharing most border.
+    """Give small fragments of a cut field to the neighbouring fragment of the same field.
 
-    A Voronoi edge that grazes a field leaves a shard narrower than one swath: offset trails
-    would skip it (unsprayed) or fly a short centre line. It joins the neighbouring fragment
-    of the same field piece it shares the longest border with, when there is one.
+    A Voronoi edge that grazes a field leaves a shard narrower than one swath (offset trails
+    would leave it dry) or a small corner (a few short loops and their turns). A fragment
+    joins the fragment of the same field it shares the longest border with when it is
+    narrower than a swath everywhere, smaller than ``4·w²``, or (``snap_fraction``) smaller
+    than that share of its field, and, except for shards, when the receiving sub-area stays
+    within ``area_cap`` and no larger than the largest sub-area was.
     """
     min_area = 4.0 * swath_width**2
     by_piece: dict[int, list[tuple[int, int]]] = {}
@@ -772,30 +780,35 @@ def _absorb_slivers(
         for fi, (k, _) in enumerate(cell):
             by_piece.setdefault(k, []).append((ci, fi))
     geoms = {(ci, fi): g for ci, cell in enumerate(cells) for fi, (_, g) in enumerate(cell)}
+    cell_area = [sum(g.area for _, g in cell) for cell in cells]
+    # Snapping may not make the largest sub-area larger: the GA's balance is kept.
+    area_cap = min(area_cap, max(cell_area, default=0.0))
     gone: set[tuple[int, int]] = set()
-    for frags in by_piece.values():
+    for k, frags in by_piece.items():
         if len(frags) < 2:
             continue
         for key in sorted(frags, key=lambda f: geoms[f].area):
-            g = geoms[key]
-            small = g.area < min_area or g.buffer(-swath_width / 2.0).is_empty
-            if not small:
+            if key in gone:
                 continue
-            best, best_len = None, 0.0
+            g = geoms[key]
+            shard = g.area < min_area or g.buffer(-swath_width / 2.0).is_empty
+            if not (shard or g.area < snap_fraction * piece_areas[k]):
+                continue
+            options = []
             for other in frags:
                 if other == key or other in gone or other[0] == key[0]:
                     continue
                 shared = g.boundary.intersection(geoms[other].boundary).length
-                if shared > best_len + 1e-9:
-                    best, best_len = other, shared
-            if best is None:
-                continue
-            merged = shapely.union_all([geoms[best], g])
-            parts = polygon_parts(merged)
-            if len(parts) != 1:
-                continue
-            geoms[best] = parts[0]
-            gone.add(key)
+                if shared > 1e-9 and (shard or cell_area[other[0]] + g.area <= area_cap):
+                    options.append((shared, other))
+            for _, best in sorted(options, key=lambda t: -t[0]):
+                parts = polygon_parts(shapely.union_all([geoms[best], g]))
+                if len(parts) == 1:
+                    geoms[best] = parts[0]
+                    cell_area[best[0]] += g.area
+                    cell_area[key[0]] -= g.area
+                    gone.add(key)
+                    break
     out: list[list[tuple[int, Polygon]]] = []
     for ci, cell in enumerate(cells):
         kept = [(k, geoms[(ci, fi)]) for fi, (k, _) in enumerate(cell) if (ci, fi) not in gone]
@@ -1112,6 +1125,7 @@ def _validate(
     penalty: float,
     max_group: int,
     bisect_fill: float,
+    snap_fraction: float,
 ) -> tuple[float, float, float]:
     def whole(name: str, v: Any, lo: int) -> None:
         if not isinstance(v, int | np.integer) or isinstance(v, bool) or v < lo:
@@ -1123,6 +1137,8 @@ def _validate(
     whole("repartitions", repartitions, 0)
     whole("retries", retries, 0)
     whole("max_group", max_group, 1)
+    if not (isinstance(snap_fraction, int | float) and 0.0 <= snap_fraction < 1.0):
+        raise InputError(f"snap_fraction must be at least 0 and less than 1 (got {snap_fraction!r}).")
     if not (isinstance(bisect_fill, int | float) and 0.5 <= bisect_fill <= 1.0):
         raise InputError(f"bisect_fill must be between 0.5 and 1 (got {bisect_fill!r}).")
     if not (isinstance(penalty, int | float) and math.isfinite(penalty) and penalty >= 0):
@@ -1193,6 +1209,7 @@ def partition_farm(
     penalty: float = 100.0,
     max_group: int = 8,
     bisect_fill: float = 0.96,
+    snap_fraction: float = 0.3,
     tools: PartitionTools | None = None,
     progress: Progress | None = None,
 ) -> PartitionResult:
@@ -1233,6 +1250,11 @@ def partition_farm(
     bisect_fill : a cluster that is cut into groups starts from ``need / bisect_fill``
         sub-areas, ``need`` the larger of its area over ``K·A_max`` and its whole fields'
         trail length over ``K·spray_length``, so that every group has some slack.
+    snap_fraction : after the exact clip, a fragment of a cut field smaller than this share
+        of the field joins the neighbouring fragment of the same field (fewer cut fields:
+        fewer short loops, turns and dry shards), if that keeps every sub-area within the
+        area cap and no larger than the largest one; fragments narrower than a swath always
+        join. 0 keeps the Voronoi cells as they are.
     tools : the trail and sortie functions of the feasibility check (default: the planner's).
     progress : reports a fraction per GA generation; cancel is honoured.
 
@@ -1253,7 +1275,7 @@ def partition_farm(
     w = _validate(
         population, iterations, weights, elite_fraction, mutation_rate, crossover_rate, mutation_scale,
         cvt_fraction, samples_per_subarea, repartitions, retries, narrow, penalty, max_group,
-        bisect_fill,
+        bisect_fill, snap_fraction,
     )
     margin = default_radio_margin(fleet.comm_radius) if radio_margin is None else float(radio_margin)
     if not (math.isfinite(margin) and 0 <= margin < fleet.comm_radius):
@@ -1336,7 +1358,7 @@ def partition_farm(
         runs.append(GaRun(label, n, dt, len(smp.xy), tuple(bh), tuple(mh)))
         tg = time.perf_counter()
         cells = _exact_partition(pcs, best + smp.origin)
-        cells = _absorb_slivers(cells, fleet.swath_width)
+        cells = _tidy_cuts(cells, [p.area for _, p in pcs], fleet.swath_width, a_cap, snap_fraction)
         timing["clip_s"] += time.perf_counter() - tg
         return [[(pcs[k][0], g) for k, g in cell] for cell in cells]
 

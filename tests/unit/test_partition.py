@@ -269,6 +269,7 @@ def test_bad_fleet_is_a_fleet_error(kwargs):
         dict(radio_margin=600.0),
         dict(penalty=-1.0),
         dict(max_group=0),
+        dict(snap_fraction=1.0),
         dict(stop_candidates=np.zeros((3, 3))),
         dict(stop_candidates=np.zeros((0, 2))),
     ],
@@ -384,6 +385,26 @@ def test_sample_grid_estimates_areas_and_perimeters():
         for c, r in zip(cells, radii[0]):
             _, mec = min_enclosing_circle(shapely.get_coordinates(c.convex_hull))
             assert mec - smp.h <= r <= 2.0 * mec + smp.h
+
+
+def test_tidy_cuts_joins_small_fragments_without_unbalancing():
+    field = box(0, 0, 100, 100)  # piece 0, cut at x = 90 by a Voronoi edge
+    big, small = box(0, 0, 90, 100), box(90, 0, 100, 100)
+    other = box(100, 0, 200, 100)  # piece 1, wholly in the second cell
+    cells = [[(0, big)], [(0, small), (1, other)]]
+    areas = [field.area, other.area]
+    out = part._tidy_cuts(cells, areas, 6.5, area_cap=1e9, snap_fraction=0.3)
+    assert [[k for k, _ in c] for c in out] == [[0], [1]]
+    assert out[0][0][1].equals(field)
+    # Not when the receiving sub-area would become the largest (balance kept) ...
+    cells2 = [[(0, big)], [(0, small), (1, box(100, 0, 185, 100))]]
+    out2 = part._tidy_cuts(cells2, [field.area, 8500.0], 6.5, area_cap=1e9, snap_fraction=0.3)
+    assert [[k for k, _ in c] for c in out2] == [[0], [0, 1]]
+    # ... nor with snapping off, but a shard narrower than a swath always joins.
+    assert [[k for k, _ in c] for c in part._tidy_cuts(cells, areas, 6.5, 1e9, 0.0)] == [[0], [0, 1]]
+    shard = [[(0, box(0, 0, 97, 100))], [(0, box(97, 0, 100, 100)), (1, other)]]
+    out3 = part._tidy_cuts(shard, areas, 6.5, area_cap=1e9, snap_fraction=0.0)
+    assert [[k for k, _ in c] for c in out3] == [[0], [1]]
 
 
 def _brute_circle(pts):
