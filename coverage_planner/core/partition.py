@@ -1344,7 +1344,7 @@ def partition_farm(
     def split(
         pcs: Sequence[Piece], n: int, label: str, key: tuple[int, ...], sub: Progress | None, a_cap: float
     ) -> list[list[Piece]]:
-        """GA partition of ``pcs`` into (at most) ``n`` cells, exact clip, slivers absorbed."""
+        """GA partition of ``pcs`` into (at most) ``n`` cells, exact clip, small fragments tidied."""
         if n <= 1:
             return [list(pcs)]
         tg = time.perf_counter()
@@ -1424,7 +1424,7 @@ def partition_farm(
         done_area += g_area
         prog.set_fraction(done_area / total_area)
 
-    # Stable order: cluster, then west to east, south to north by centroid.
+    # Stable order: group (clusters in order), then west to east, south to north by centroid.
     accepted.sort(
         key=lambda t: (t[0], round(t[1].geometry.centroid.x, 3), round(t[1].geometry.centroid.y, 3))
     )
