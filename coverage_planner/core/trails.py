@@ -15,15 +15,19 @@ Offset loops
     the join type: Clipper applies a join only where the offset edges diverge, i.e. at a reflex
     corner of the area (a notch in the edge, and every corner of an obstacle). The first loop
     uses a **round** join there (arc tolerance 1 cm, so an arc step turns by under 10 degrees
-    and is never counted as a turn): the loop is then exactly ``r`` from the boundary everywhere
+    and is never counted as a turn): the loop is then ``r`` from the boundary everywhere (an arc's
+    chords cut it by at most the 1 cm tolerance, so a swath may graze an obstacle corner by 1 cm)
     and its swath meets the edge without a gap. A mitre would also keep the loop inside (it lies
     farther from the corner), but leaves a dry wedge of ``(tan(φ/2) − φ/2)·r²`` between every two
     loops at a corner turning by φ (2.3 m² at a right-angled obstacle corner, per loop) and adds a
-    sharp turn; on the fiboa de_sh fields plain loops cover 0.9902 of the coverable area with
-    round joins and 0.9890 with mitres. Each further loop is the **mitred** offset of the previous
-    loop by one swath. Its reflex vertices are the arc steps of the first loop (under 10 degrees),
-    where a mitre is within millimetres of a round join, so successive loops stay exactly one swath
-    apart, and the vertex count stays that of the first loop instead of growing with every arc.
+    sharp turn; on the fiboa de_sh fields plain loops (every loop offset from the boundary) cover
+    0.9902 of the coverable area with round joins and 0.9890 with mitres. Each further loop is the
+    **mitred** offset of the previous loop by one swath: its reflex vertices are the 9-degree arc
+    steps of the first loop, where a mitre lies within 2 cm of a round join. Successive loops thus
+    stay exactly one swath apart (their edges are parallel at ``w``); round an obstacle a loop far
+    out is a polygon with the first loop's steps, circumscribing the exact circle (0.3 % of its
+    radius out at the vertices); and the vertex count stays that of the first loop instead of
+    growing with every arc (offsetting the boundary afresh for every loop takes 1.5 times as long).
 
 Centre-line passes
     Loops one swath apart leave two kinds of dry ground: strips along the ridge of the field, where
@@ -36,10 +40,9 @@ Centre-line passes
     piece's medial axis, taken from a Voronoi diagram of its densified boundary (scipy) and pruned
     *without losing coverage*: a leaf branch is cut only when the discs it carries fit in the
     ``r`` disc of the node it hangs on. Every dry piece lies at least one swath inside the area, so
-    its pass never sprays outside. Passes whose ends nearly meet are flown as one; pieces under
-    ``SPECK_AREA`` (1 m²) are slivers where two swaths meet and are ignored, and a pass serving
-    less than ``MIN_PASS_SHARE·w²`` (10.6 m² at 6.5 m) is not flown, so a wedge of a few m² behind
-    each loop corner does not each become a trail of a metre (see ``offset_trails``).
+    its pass never sprays outside. Passes whose ends nearly meet are flown as one. Small passes
+    are flown only while they matter (see ``offset_trails``), so that the 2.3 m² wedge behind
+    every right-angled loop corner does not each become a trail of a metre.
 
 Narrow parts
     What no swath reaches without spraying outside (the area minus its opening by a disc of
@@ -166,6 +169,8 @@ def _clean_area(area: BaseGeometry | None) -> list[Polygon]:
     """The polygons of ``area`` (valid, non-empty), largest first."""
     if area is None or area.is_empty:
         return []
+    if area.has_z:
+        area = shapely.force_2d(area)
     if not area.is_valid:
         area = shapely.make_valid(area)
     parts = [p for p in polygon_parts(area) if p.area > 1e-6]
@@ -798,12 +803,14 @@ def offset_trails(
 
     Notes
     -----
-    See the module docstring for the join types and the coverage model. Dry pieces under
-    ``SPECK_AREA`` (1 m²) are ignored; passes whose ends lie within ``CHAIN_GAP_FACTOR·w`` of
-    each other, with a link that stays half a swath inside the area and turns by under 60
-    degrees, are flown as one; a pass serving less than ``MIN_PASS_SHARE·w²`` of dry ground is
-    not flown. On the fiboa fields that leaves about 0.25 % of the coverable area dry, in wedges
-    of a few m² at the corners of the loops.
+    See the module docstring for the join types and the coverage model. Which dry pieces get a
+    pass: pieces under ``SPECK_AREA`` (1 m²) are ignored; passes whose ends lie within
+    ``CHAIN_GAP_FACTOR·w`` of each other, with a link that stays half a swath inside the area and
+    turns by under 60 degrees, are flown as one; then, largest first, every pass serving at least
+    ``MIN_PASS_SHARE·w²`` (10.6 m² at 6.5 m) is flown, and smaller ones down to half that while
+    more than ``DRY_SHARE`` (0.5 %) of the coverable area would stay dry. What stays dry is mostly
+    the 2.3 m² wedges behind the right-angled corners of the loops: on the fiboa de_sh and dk
+    fields 0.24 % and 0.29 % of the coverable area, on 60 m square fields about 1 %.
     """
     w = _check_width(swath_width)
     if narrow not in NARROW_MODES:
@@ -1032,7 +1039,8 @@ def _zigzag_angle(
     pieces S over every edge direction of the convex hull (a convex area is narrowest across one
     of them) and a sweep in 0.1-degree steps. Among the angles with the fewest passes (the hull
     directions and the middle of every run of the sweep), the ``shortlist`` first get their trails
-    built; fewer trails, then the shorter route, then the smaller angle win.
+    built; fewer trails win, then a hull direction (passes parallel to a field edge leave no dry
+    sawtooth along it), then the shorter route, then the smaller angle.
     """
     rows = []
     for p in polygon_parts(inner):
@@ -1048,7 +1056,7 @@ def _zigzag_angle(
     h_counts = _pass_counts(edges, hull_angles, w)
     s_counts = _pass_counts(edges, sweep, w)
     fewest = min(int(h_counts.min()), int(s_counts.min()))
-    cands = [float(t) for t, n in zip(hull_angles, h_counts) if n == fewest]
+    cands = [(float(t), 0) for t, n in zip(hull_angles, h_counts) if n == fewest]
     runs = []
     on = np.concatenate([[False], s_counts == fewest, [False]])
     starts, stops = np.nonzero(on[1:] & ~on[:-1])[0], np.nonzero(~on[1:] & on[:-1])[0]
@@ -1056,17 +1064,17 @@ def _zigzag_angle(
         starts, stops = starts[1:], np.concatenate([stops[1:-1], [stops[0] + len(sweep)]])
     for a, b in zip(starts.tolist(), stops.tolist()):
         runs.append((-(b - a), float(sweep[((a + b - 1) // 2) % len(sweep)])))
-    cands += [t for _, t in sorted(runs)]
+    cands += [(t, 1) for _, t in sorted(runs)]
     best: tuple | None = None
-    for i, t in enumerate(cands[:shortlist]):
+    for i, (t, swept) in enumerate(cands[:shortlist]):
         check_canceled(progress)
         trails = _boustrophedon(inner, t, w, origin)
-        key = (len(trails), round(sum(_length(c) for c in trails), 3), t)
+        key = (len(trails), swept, round(sum(_length(c) for c in trails), 3), t)
         best = key if best is None or key < best else best
         if progress is not None:
             progress.set_fraction(0.1 + 0.8 * (i + 1) / min(shortlist, len(cands)))
     assert best is not None
-    return best[2]
+    return best[3]
 
 
 def zigzag_trails(

@@ -339,6 +339,15 @@ def test_progress_reaches_one_and_cancel_is_honoured():
         zigzag_trails(area, W, progress=_CancelAfter(2))
 
 
+def test_z_coordinates_and_invalid_rings_are_tolerated():
+    flat = offset_trails(box(0, 0, 80, 40), W)
+    with_z = offset_trails(Polygon([(0, 0, 5), (80, 0, 5), (80, 40, 6), (0, 40, 6)]), W)
+    assert [t.coords for t in with_z.trails] == [t.coords for t in flat.trails]
+    bowtie = Polygon([(0, 0), (60, 60), (60, 0), (0, 60)])  # self-intersecting: repaired, not refused
+    res = offset_trails(bowtie, W)
+    assert res.trails and not res.skipped
+
+
 def test_large_utm_coordinates_keep_their_precision():
     # fiboa de_sh uses EPSG:4647, whose eastings carry the zone: 3.2e7 m
     area = affinity.translate(box(0, 0, 100, 30), 32_426_000, 6_004_000)
