@@ -21,9 +21,16 @@ Making one solve cheap (the paper took 14-51 s per sub-area; the target here is 
 * the distance matrix is built with numpy once per chromosome and handed to OR-Tools as
   a transit matrix (no Python callbacks during search);
 * every solve is warm-started (``ReadAssignmentFromRoutes``) from the routes of the better
-  parent (the greedy baseline's routes for the first population) and runs greedy-descent local
-  search under a short time limit; a cold ``PATH_CHEAPEST_ARC`` solve is the fallback when the
-  parent's routes no longer fit the limits under the new access points;
+  parent and runs greedy-descent local search for a fixed number of improving moves (an
+  OR-Tools solution limit: deterministic, unlike a time limit); a cold cheapest-insertion
+  solve is the fallback when the parent's routes no longer fit the limits under the new
+  access points (the first population is solved cold, apart from the greedy seed, for
+  diversity);
+* every trail may be dropped at a prohibitive penalty, so a solution always exists and no
+  solve falls into OR-Tools' exhaustive search on a tight sub-area; a chromosome whose best
+  routes leave trails out ranks below every complete plan;
+* local-search operators that cannot help here (node pairs, making nodes inactive, the LNS
+  operators) are switched off;
 * identical decoded chromosomes (open trails only differ by direction, elites survive) are
   looked up in a cache instead of solved again;
 * the best chromosome gets one longer polish solve at the end.
@@ -69,6 +76,7 @@ class _Problem:
     flight_cap: int
     spray_cap: int
     span_coef: int
+    drop_penalty: int
 
 
 def _problem(trails: Sequence[Trail], takeoff: Point, landing: Point, fleet: Fleet) -> _Problem:
@@ -100,6 +108,7 @@ def _problem(trails: Sequence[Trail], takeoff: Point, landing: Point, fleet: Fle
         spray_cap=spray_cap,
         # Larger than any possible total of arc costs: the longest sortie dominates.
         span_coef=fleet.num_uavs * flight_cap + 1,
+        drop_penalty=(fleet.num_uavs * flight_cap + 1) * (flight_cap + 1),
     )
 
 
@@ -130,27 +139,30 @@ def _cache_key(pb: _Problem, keys: np.ndarray) -> bytes:
 
 @dataclass
 class _Eval:
-    """A solved chromosome: routes as trail indices per vehicle, and its real lengths (m)."""
+    """A solved chromosome: routes as trail indices per vehicle, and its real lengths (m).
+
+    ``missing`` counts the trails the solve could not fit into any sortie (the routing model
+    lets it drop a trail at a prohibitive penalty, so that a solve never searches in vain);
+    only ``missing == 0`` is a plan, the count lets the GA climb towards one.
+    """
 
     routes: list[list[int]]
     longest: float
     total: float
+    missing: int = 0
 
     @property
-    def fitness(self) -> tuple[float, float]:
-        return (self.longest, self.total)
+    def fitness(self) -> tuple[float, float, float]:
+        return (float(self.missing), self.longest, self.total)
 
 
-_INFEASIBLE = (math.inf, math.inf)
+_INFEASIBLE = (math.inf, math.inf, math.inf)
 
 #: Local-search operators switched off in the fitness solves (see ``_Router._params``).
 _UNUSED_OPERATORS = (
-    "use_make_active",
     "use_make_inactive",
     "use_make_chain_inactive",
-    "use_swap_active",
     "use_shortest_path_swap_active",
-    "use_relocate_and_make_active",
     "use_extended_swap_active",
     "use_node_pair_swap_active",
     "use_relocate_pair",
@@ -184,14 +196,19 @@ class _Router:
 
     def _params(self, time_limit_ms: int, improvements: int):
         p = self.pywrapcp.DefaultRoutingSearchParameters()
-        p.first_solution_strategy = self.enums.FirstSolutionStrategy.PATH_CHEAPEST_ARC
+        # Cold solves (no usable warm start) build their first routes by cheapest insertion:
+        # unlike PATH_CHEAPEST_ARC it never backtracks, so on a tight sub-area it fails in a
+        # millisecond instead of searching until the time limit (which would also make the
+        # result depend on the machine's speed).
+        p.first_solution_strategy = self.enums.FirstSolutionStrategy.LOCAL_CHEAPEST_INSERTION
         p.local_search_metaheuristic = self.enums.LocalSearchMetaheuristic.GREEDY_DESCENT
         # The solution limit (start + accepted improving moves) makes the work per solve, and so
         # the plan, deterministic; the time limit is only a safety net.
         p.solution_limit = improvements
         p.time_limit.FromMilliseconds(time_limit_ms)
-        # Every trail must be flown: operators that make nodes (in)active are useless here, and
-        # the LNS operators cost more than a whole cheap solve.
+        # Dropping a trail never pays (its penalty dominates): operators that make nodes inactive
+        # are useless; the pair operators have no pairs to move; the LNS operators cost more
+        # than a whole cheap solve.
         ops = p.local_search_operators
         off = 2  # OptionalBoolean.BOOL_FALSE
         for name in _UNUSED_OPERATORS:
@@ -228,6 +245,11 @@ class _Router:
         sp = model.RegisterUnaryTransitVector(pb.spray_units)
         model.AddDimension(sp, 0, pb.spray_cap, True, "spray")
         model.GetDimensionOrDie("flight").SetGlobalSpanCostCoefficient(pb.span_coef)
+        # Every trail may be dropped at a penalty larger than any plan's cost, so a solution
+        # always exists: a solve never falls back to an exhaustive search, and an infeasible
+        # chromosome shows as trails left out.
+        for i in range(n):
+            model.AddDisjunction([mgr.NodeToIndex(2 + i)], pb.drop_penalty)
         params = self._params(tl, imp)
         self.n_solves += 1
         sol = None
@@ -259,7 +281,8 @@ class _Router:
                     r.append(node - 2)
             routes.append(r)
             lens.append(length if r else 0.0)
-        return _Eval(routes, max(lens), float(sum(lens)))
+        missing = n - sum(len(r) for r in routes)
+        return _Eval(routes, max(lens), float(sum(lens)), missing)
 
 
 def _keys_of(sorties: Sequence[Sortie], trails: Sequence[Trail]) -> tuple[np.ndarray, list[list[int]]]:
@@ -351,11 +374,11 @@ def plan_subarea(
     subarea_id: int = 0,
     seed: int = 0,
     population: int = 100,
-    iterations: int = 6,
+    iterations: int = 3,
     elites: int = 10,
     crossover_rate: float = 0.7,
     mutation_rate: float = 0.1,
-    solve_improvements: int = 8,
+    solve_improvements: int = 10,
     solve_time_limit_ms: int = 200,
     init_from_greedy: bool = False,
     elite_improvements: int = 0,
@@ -456,7 +479,7 @@ def plan_subarea(
     if greedy_eval is not None and (evals[0] is None or evals[0].fitness > greedy_eval.fitness):
         evals[0] = greedy_eval  # the witness itself is a valid decoding of its keys
 
-    def fit(e: _Eval | None) -> tuple[float, float]:
+    def fit(e: _Eval | None) -> tuple[float, float, float]:
         return e.fitness if e is not None else _INFEASIBLE
 
     def ranked(p: np.ndarray, ev: list[_Eval | None]) -> tuple[np.ndarray, list[_Eval | None]]:
@@ -464,7 +487,10 @@ def plan_subarea(
         return p[order], [ev[j] for j in order]
 
     pop, evals = ranked(pop, evals)
-    history = [fit(evals[0])[0]]
+    def longest(e: _Eval | None) -> float:
+        return e.longest if e is not None and e.missing == 0 else math.inf
+
+    history = [longest(evals[0])]
     n_off = population - elites
     for it in range(iterations):
         # Parents (Alg. 2, line 4): binary tournaments; the fitter parent gives each gene with
@@ -495,7 +521,7 @@ def plan_subarea(
             if better_ev is not None and better_ev.fitness < evals[0].fitness:
                 evals[0] = better_ev
                 cache[_cache_key(pb, pop[0])] = better_ev
-        history.append(fit(evals[0])[0])
+        history.append(longest(evals[0]))
 
     best_keys, best = pop[0], evals[0]
     if best is not None and polish_improvements > 0:
@@ -505,11 +531,13 @@ def plan_subarea(
         )
         if polished is not None and polished.fitness < best.fitness:
             best = polished
-            history.append(best.longest)
-    if best is None:
+            history.append(longest(best))
+    if best is None or best.missing > 0:
         need = float(sum(t.length for t in trails))
+        left = f" (the best found leaves {best.missing} out)" if best is not None else ""
         raise InfeasibleError(
-            f"sub-area {subarea_id}: no assignment of its {n} trails ({need / 1000:,.2f} km of spraying) to "
+            f"sub-area {subarea_id}: no assignment of its {n} trails{left} ({need / 1000:,.2f} km of "
+            f"spraying) to "
             f"{n_uavs} UAVs keeps every sortie within one tank ({fleet.spray_length:,.0f} m) and one battery "
             f"({fleet.flight_length:,.0f} m, car legs included); make the sub-area smaller or move the car "
             f"closer."
