@@ -136,6 +136,26 @@ def test_convex_loop_turns_by_two_pi():
     assert 0 < m.turns < 36
 
 
+def test_coverage_stats_hand_computed():
+    from coverage_planner.core.model import Trail
+
+    area = box(0, 0, 100, 20)
+    inside = Trail(1, ((10.0, 10.0), (90.0, 10.0)), False, kind="centre")
+    band = 80 * W + math.pi * R * R  # a stadium: the pass's swath with round ends
+    coverable_area = 2000 - 4 * (1 - math.pi / 4) * R * R  # the corners no swath reaches
+    cs = coverage_stats(area, [inside], W)
+    assert cs.sprayable_area == pytest.approx(2000)
+    assert cs.coverable_area == pytest.approx(coverable_area, rel=1e-3)
+    assert cs.coverage == pytest.approx(band / coverable_area, rel=1e-3)
+    assert cs.raw_share == pytest.approx(band / 2000, rel=1e-3)
+    assert cs.overspray == pytest.approx(0, abs=1e-9)
+    # a pass along the edge sprays half its swath outside
+    edge = Trail(2, ((10.0, 0.0), (90.0, 0.0)), False, kind="centre")
+    cs = coverage_stats(area, [edge], W)
+    assert cs.overspray == pytest.approx(band / 2 / 2000, rel=1e-3)
+    assert coverage_stats(area, [], W).coverage == 0.0
+
+
 # ---------------------------------------------------------------- offset trails: simple shapes
 
 
