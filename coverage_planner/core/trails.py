@@ -903,7 +903,7 @@ def offset_trails(
         narrow_area = st.total_area if whole else float(sum(p.area for p in targets))
         warnings.append(
             f"{_narrow_phrase(field_id, whole, st.total_area, targets, w)} and left unsprayed; "
-            "set NARROW_PARTS to 'centre line' to spray it, accepting drift beyond the edges."
+            "choose 'spray a centre line' for NARROW_PARTS to spray it, accepting drift beyond the edges."
         )
     elif targets:
         field_geom = MultiPolygon(st.parts).buffer(0) if len(st.parts) > 1 else st.parts[0]
