@@ -9,7 +9,8 @@ and ``r = w/2`` the half swath.
 Offset loops
     The first closed loop runs ``r`` inside the field edge and around every obstacle; each next
     loop one swath further in, until nothing is left; where the area pinches into pieces, each
-    piece gets its own loops. Offsets are computed with pyclipper in integer millimetres.
+    piece gets its own loops. Offsets are computed with pyclipper in integer millimetres (a feature
+    narrower than that grid, such as a zero-width slit in a boundary, is closed).
 
     *Join type.* At a convex corner an inward offset is an exact sharp (mitred) corner whatever
     the join type: Clipper applies a join only where the offset edges diverge, i.e. at a reflex

@@ -446,12 +446,11 @@ def test_zigzag_angle_beats_100_random_angles(name):
 
 @st.composite
 def fields_with_obstacles(draw):
-    """A star-shaped field of 5-10 corners (50-130 m from its centre) with up to two obstacles."""
+    """A star-shaped field of 5-10 corners (50-130 m from its centre, at least ~8 degrees apart, so no
+    needle thinner than Clipper's 1 mm grid) with up to two obstacles."""
     n = draw(st.integers(5, 10))
-    ang = np.sort(np.array(draw(st.lists(st.floats(0, 2 * math.pi), min_size=n, max_size=n))))
-    assume_spread = np.diff(np.concatenate([ang, ang[:1] + 2 * math.pi]))
-    if assume_spread.max() > math.pi * 0.9:  # keep the centre inside
-        ang = np.linspace(0, 2 * math.pi, n, endpoint=False) + ang[0]
+    gaps = np.array(draw(st.lists(st.floats(0.3, 1.5), min_size=n, max_size=n)))
+    ang = draw(st.floats(0, 2 * math.pi)) + np.cumsum(gaps) * (2 * math.pi / gaps.sum())
     rad = np.array(draw(st.lists(st.floats(50, 130), min_size=n, max_size=n)))
     field = Polygon(np.column_stack([rad * np.cos(ang), rad * np.sin(ang)]) + (500_000, 5_000_000))
     field = max(polygon_parts(shapely.make_valid(field)), key=lambda p: p.area)
