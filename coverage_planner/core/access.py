@@ -41,6 +41,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from dataclasses import dataclass, field, replace
 from typing import Sequence
 
@@ -60,7 +61,8 @@ class SortieRefine:
     """What the refinement did to one sortie."""
 
     uav: int
-    status: str  # solver status (optimal, optimal_inaccurate, ...) or "skipped"
+    status: str  # SCIP's status: optimal, gaplimit, timelimit, ... (or the solver error)
+    gap: float  # SCIP's final relative gap (inf when it found no solution)
     n_binaries: int
     objective_before: float  # squared-distance objective, m²
     objective_after: float  # of the solver's access points (before the acceptance test), m²
@@ -240,8 +242,8 @@ def _miqp_sortie(
     open_direction: bool,
     mip_gap: float,
     prune: bool,
-) -> tuple[str, list, float, int, int]:
-    """Solve the reduced MIQP of one sortie: (status, choices, objective, binaries, edges pruned)."""
+) -> tuple[str, float, list, float, int, int]:
+    """Solve the reduced MIQP of one sortie: (SCIP status, gap, choices, objective, binaries, pruned)."""
     try:
         import cvxpy as cp
     except ImportError as exc:  # pragma: no cover - cvxpy is a hard requirement
@@ -325,12 +327,13 @@ def _miqp_sortie(
     prob = cp.Problem(cp.Minimize(cp.sum(terms)), cons)
     params = {"limits/time": max(0.05, float(time_limit_s)), "limits/gap": float(mip_gap)}
     try:
-        _solve_with_start(prob, starts, params)
+        info = _solve_with_start(prob, starts, params)
     except cp.error.SolverError as exc:
-        return f"solver error: {exc}", [], math.nan, n_bin, n_pruned
-    status = str(prob.status)
+        return f"solver error: {exc}", math.inf, [], math.nan, n_bin, n_pruned
+    status = str(info.get("status", prob.status))
+    gap = float(info.get("gap", math.inf))
     if prob.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE):
-        return status, [], math.nan, n_bin, n_pruned
+        return status, gap, [], math.nan, n_bin, n_pruned
     choices = []
     for kind, h in handles:
         if kind == "loop":
@@ -340,19 +343,20 @@ def _miqp_sortie(
             choices.append(not (float(h.value) > 0.5))
         else:
             choices.append(bool(h))
-    return status, choices, float(prob.value), n_bin, n_pruned
+    return status, gap, choices, float(prob.value), n_bin, n_pruned
 
 
 def _solve_with_start(
     prob, starts: list[tuple[object, np.ndarray]], scip_params: dict, verbose: bool = False
-) -> None:
+) -> dict:
     """Solve ``prob`` with SCIP through cvxpy, handing SCIP the start solution's binaries.
 
     cvxpy's SCIP interface has no warm start, so this goes through cvxpy's documented
     low-level path (``get_problem_data`` / ``solve_via_data`` / ``unpack_results``) with a
     subclass of its SCIP interface that adds the binaries as a *partial* solution; SCIP's
     ``completesol`` heuristic completes it, so the search starts from an incumbent no worse
-    than the GA's access points and the gap limit can stop it early.
+    than the GA's access points and the gap limit can stop it early. Returns SCIP's own
+    status (``optimal``, ``gaplimit``, ``timelimit``, ...) and final relative gap.
     """
     import cvxpy as cp
     from cvxpy.reductions.inverse_data import InverseData
@@ -370,6 +374,8 @@ def _solve_with_start(
             base = offsets[var.id]
             hint += [(base + k, float(v)) for k, v in enumerate(vals)]
 
+    info: dict = {}
+
     class _ScipWithStart(SCIP):
         def _solve(self, model, variables, constraints, data, dims):  # noqa: ANN001 - cvxpy's signature
             if hint:
@@ -377,10 +383,17 @@ def _solve_with_start(
                 for i, val in hint:
                     model.setSolVal(sol, variables[i], val)
                 model.addSol(sol)
-            return super()._solve(model, variables, constraints, data, dims)
+            out = super()._solve(model, variables, constraints, data, dims)
+            info["status"] = model.getStatus()
+            info["gap"] = model.getGap() if model.getNSols() > 0 else math.inf
+            return out
 
     raw = _ScipWithStart().solve_via_data(data, False, verbose, {"scip_params": dict(scip_params)})
-    prob.unpack_results(raw, chain, inverse)
+    with warnings.catch_warnings():
+        # cvxpy warns "may be inaccurate" on a gap or time limit; the caller reports SCIP's status.
+        warnings.simplefilter("ignore", UserWarning)
+        prob.unpack_results(raw, chain, inverse)
+    return info
 
 
 def _same_point(p: Point, q: Point) -> bool:
@@ -438,7 +451,7 @@ def refine_access_points(
         t_s = time.perf_counter()
         share = max(0.05, (deadline - t_s) / (len(plan.sorties) - k))
         obj_before = squared_objective(s)
-        status, choices, obj_after, n_bin, n_pruned = _miqp_sortie(
+        status, gap, choices, obj_after, n_bin, n_pruned = _miqp_sortie(
             s, tmap, share, open_direction, mip_gap, prune
         )
         n_bin_total += n_bin
@@ -446,8 +459,8 @@ def refine_access_points(
         solve_s = time.perf_counter() - t_s
         if not choices:
             out_sorties.append(s)
-            rep.append(SortieRefine(s.uav, status, n_bin, obj_before, math.nan, s.length, s.length, False,
-                                    f"SCIP gave no solution ({status})", solve_s))
+            rep.append(SortieRefine(s.uav, status, gap, n_bin, obj_before, math.nan, s.length, s.length,
+                                    False, f"SCIP gave no solution ({status})", solve_s))
             continue
         new = _sortie_with(s, tmap, choices)
         why = ""
@@ -463,7 +476,7 @@ def refine_access_points(
                 why = "the new sortie fails its check: " + "; ".join(bad)
         kept = not why
         out_sorties.append(new if kept else s)
-        rep.append(SortieRefine(s.uav, status, n_bin, obj_before, obj_after, s.length,
+        rep.append(SortieRefine(s.uav, status, gap, n_bin, obj_before, obj_after, s.length,
                                 (new if kept else s).length, kept, why, solve_s))
         if progress is not None:
             progress.set_fraction((k + 1) / len(plan.sorties))
