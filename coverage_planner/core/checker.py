@@ -1,0 +1,150 @@
+"""The plan checker: the last stage of the pipeline, independent of how the plan was found.
+
+It re-measures the plan from its parts (trails, sorties, the timeline, the road graph) with
+the one fleet rule, and the pipeline refuses to return a plan that fails any check.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString
+from shapely.geometry.base import BaseGeometry
+
+from .model import LENGTH_TOL, Fleet, Trail, UavPlan
+
+#: Coverage of the coverable area below this fails the plan.
+MIN_COVERAGE = 0.99
+#: Overspray (share of the sprayable area sprayed outside it) above this fails the plan.
+MAX_OVERSPRAY = 0.002
+#: The car is "on the road" within this distance (m) of a road edge.
+ROAD_TOL = 0.05
+#: A trail may leave the sprayable area by this much (m): arc chords of round joins.
+TRAIL_TOL = 0.02
+
+
+@dataclass(frozen=True)
+class CheckItem:
+    name: str
+    ok: bool
+    value: str
+    limit: str
+    detail: str = ""
+
+
+@dataclass(frozen=True)
+class PlanCheck:
+    items: tuple[CheckItem, ...]
+    coverage: float
+    overspray: float
+    raw_share: float
+
+    @property
+    def ok(self) -> bool:
+        return all(i.ok for i in self.items)
+
+    def failures(self) -> list[str]:
+        return [f"{i.name}: {i.value} (limit {i.limit}){'; ' + i.detail if i.detail else ''}"
+                for i in self.items if not i.ok]
+
+
+def _car_off_road(route_xy: np.ndarray, graph) -> tuple[float, int]:
+    """Largest distance (m) of the car route (vertices and segment midpoints) from the roads."""
+    u, v, _ = graph.edges()
+    if len(route_xy) == 0 or len(u) == 0:
+        return (np.inf if len(route_xy) else 0.0), 0
+    segs = shapely.linestrings(np.stack([graph.xy[u], graph.xy[v]], axis=1))
+    tree = shapely.STRtree(segs)
+    pts = [route_xy]
+    if len(route_xy) > 1:
+        pts.append((route_xy[:-1] + route_xy[1:]) / 2.0)
+    allp = shapely.points(np.vstack(pts))
+    _, dist = tree.query_nearest(allp, return_distance=True, all_matches=False)
+    worst = int(np.argmax(dist))
+    return float(dist[worst]), worst
+
+
+def check_plan(
+    *,
+    sprayable: BaseGeometry,
+    trails: Sequence[Trail],
+    plans: Mapping[int, UavPlan],
+    timeline,
+    graph,
+    fleet: Fleet,
+    min_coverage: float = MIN_COVERAGE,
+    max_overspray: float = MAX_OVERSPRAY,
+) -> PlanCheck:
+    """Every promise of a plan, re-measured. See the module docstring."""
+    from .sorties import check_sorties
+    from .trails import coverage_stats
+
+    items: list[CheckItem] = []
+    cs = coverage_stats(sprayable, trails, fleet.swath_width)
+    items.append(CheckItem("coverage of the coverable area", cs.coverage >= min_coverage - 1e-12,
+                           f"{cs.coverage:.4f}", f"≥ {min_coverage:.3f}"))
+    items.append(CheckItem("overspray", cs.overspray <= max_overspray + 1e-12, f"{cs.overspray:.5f}",
+                           f"≤ {max_overspray:.4f}"))
+
+    by_sub: dict[int, list[Trail]] = {}
+    trail_sub: dict[int, int] = {}
+    for sid, plan in plans.items():
+        for s in plan.sorties:
+            for vis in s.visits:
+                trail_sub.setdefault(vis.trail_id, sid)
+    tmap = {t.trail_id: t for t in trails}
+    for t in trails:
+        by_sub.setdefault(trail_sub.get(t.trail_id, -1), []).append(t)
+    unflown = by_sub.pop(-1, [])
+    problems: list[str] = []
+    if unflown:
+        problems.append(f"{len(unflown)} trail(s) flown by no UAV (e.g. trail {unflown[0].trail_id})")
+    for sid, plan in plans.items():
+        for msg in check_sorties(plan.sorties, by_sub.get(sid, []), fleet):
+            problems.append(f"sub-area {sid}: {msg}")
+    extra = set(trail_sub) - set(tmap)
+    if extra:
+        problems.append(f"sorties fly trails that are not in the plan: {sorted(extra)[:5]}")
+    items.append(CheckItem("every trail flown once, by one UAV, within both limits", not problems,
+                           f"{len(problems)} problem(s)", "0", "; ".join(problems[:5])))
+
+    n_sorties = sum(len(p.sorties) for p in plans.values())
+    worst_spray = max((s.spray_length for p in plans.values() for s in p.sorties), default=0.0)
+    worst_flight = max((s.length for p in plans.values() for s in p.sorties), default=0.0)
+    items.append(CheckItem("longest spray of a sortie", worst_spray <= fleet.spray_length + LENGTH_TOL,
+                           f"{worst_spray:,.0f} m", f"≤ {fleet.spray_length:,.0f} m (one tank)",
+                           f"{n_sorties} sorties"))
+    items.append(CheckItem("longest flight of a sortie", worst_flight <= fleet.flight_length + LENGTH_TOL,
+                           f"{worst_flight:,.0f} m", f"≤ {fleet.flight_length:,.0f} m (one battery)"))
+
+    worst_radio = max((r.worst_m for r in timeline.radio), default=0.0)
+    bad_radio = [r for r in timeline.radio if not r.ok]
+    items.append(CheckItem("UAV-car distance at every moment", not bad_radio, f"{worst_radio:,.0f} m",
+                           f"≤ {fleet.comm_radius:,.0f} m",
+                           "; ".join(f"sub-area {r.subarea_id}, UAV {r.uav}: {r.worst_m:,.0f} m at "
+                                     f"{r.at_s / 60:.1f} min" for r in bad_radio[:5])))
+    items.append(CheckItem("battery and tank (timeline)", not timeline.battery,
+                           f"{len(timeline.battery)} violation(s)", "0", "; ".join(timeline.battery[:5])))
+
+    route = np.asarray(timeline.car_route, dtype=float).reshape(-1, 3)
+    off, _ = _car_off_road(route[:, :2], graph)
+    items.append(CheckItem("car on the roads", off <= ROAD_TOL, f"{off:.3f} m off", f"≤ {ROAD_TOL} m"))
+    times_ok = bool(np.all(np.diff(route[:, 2]) >= -1e-9)) if len(route) > 1 else True
+    for ts in timeline.sorties:
+        if np.any(np.diff(np.asarray(ts.times)) < -1e-9):
+            times_ok = False
+    items.append(CheckItem("times never run backwards", times_ok, "yes" if times_ok else "no", "monotone"))
+
+    outside = 0.0
+    spray_grown = sprayable.buffer(TRAIL_TOL)
+    shapely.prepare(spray_grown)
+    for t in trails:
+        line = LineString(t.coords)
+        if not spray_grown.contains(line):
+            outside = max(outside, line.difference(spray_grown).length)
+    items.append(CheckItem("trails inside the sprayable area", outside == 0.0, f"{outside:.2f} m outside",
+                           f"0 m (tolerance {TRAIL_TOL} m)"))
+    return PlanCheck(tuple(items), cs.coverage, cs.overspray, cs.raw_share)
