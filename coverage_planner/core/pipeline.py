@@ -25,10 +25,13 @@ FeatureIn = tuple[Any, BaseGeometry | None]
 
 @dataclass(frozen=True)
 class Row:
-    """One output feature: geometry in the input CRS and its attributes."""
+    """One output feature: geometry in the input CRS and its attributes.
+
+    ``m`` carries one measure per vertex of a LineString (seconds since mission start)."""
 
     geometry: BaseGeometry
     attributes: dict[str, Any]
+    m: tuple[float, ...] | None = None
 
 
 @dataclass
@@ -193,6 +196,7 @@ def plan_mission(
     Raises a :class:`PlanningError` subclass with an actionable message, or
     :class:`PlanCheckError` when the finished plan fails a check (it is never returned).
     """
+    import dataclasses
     import math
     import time
 
@@ -204,6 +208,7 @@ def plan_mission(
     settings = settings or MissionSettings()
     fleet = settings.fleet or Fleet()
     carspec = settings.car or CarSpec()
+    settings = dataclasses.replace(settings, fleet=fleet, car=carspec)
     progress = progress or NullProgress()
     timings: dict[str, float] = {}
     t_all = time.perf_counter()
@@ -305,3 +310,102 @@ def plan_mission(
     progress.set_fraction(1.0)
     return MissionResult(farm, graph, part, plans, ga_plans, refine, stops, tour, tl, chk, settings,
                          depot_xy, warnings, timings)
+
+
+def _line_rows_coords(frame, xy) -> list[tuple[float, float]]:
+    return frame.points_to_input(xy)
+
+
+def _polyline_length(xy) -> float:
+    import math
+
+    return float(sum(math.dist(a, b) for a, b in zip(xy[:-1], xy[1:])))
+
+
+def car_legs(res: MissionResult) -> list[dict[str, Any]]:
+    """The car's route cut into legs that cover the whole mission, in time order.
+
+    Legs alternate: the drive to a sub-area (``from_subarea`` the previous one, None for
+    the depot), then the spell at it (take-off stop, drive to the landing stop, service),
+    and finally the drive back to the depot. Parked spells are repeated points with
+    increasing time.
+    """
+    route = list(res.timeline.car_route)
+    bounds: list[tuple[float, float, Any, Any]] = []
+    prev = None
+    t_prev = route[0][2] if route else 0.0
+    for st in res.timeline.subareas:
+        sid = st.subarea_id
+        bounds.append((t_prev, st.car_arrive_s, prev, sid))
+        bounds.append((st.car_arrive_s, st.service_end_s, sid, sid))
+        prev, t_prev = sid, st.service_end_s
+    bounds.append((t_prev, route[-1][2] if route else t_prev, prev, None))
+    legs = []
+    for k, (a, b, frm, to) in enumerate(bounds, start=1):
+        pts = [p for p in route if a - 1e-9 <= p[2] <= b + 1e-9]
+        if not pts:
+            # a zero-length drive: the car is already where the leg ends
+            here = min(route, key=lambda p: abs(p[2] - a))
+            pts = [(here[0], here[1], a)]
+        if len(pts) == 1:
+            pts = [pts[0], (pts[0][0], pts[0][1], b)]
+        xy = [(p[0], p[1]) for p in pts]
+        legs.append({"leg": k, "from_subarea": frm, "to_subarea": to, "xy": xy,
+                     "t": [p[2] for p in pts], "length_m": _polyline_length(xy)})
+    return legs
+
+
+def mission_rows(res: MissionResult) -> dict[str, list[Row]]:
+    """The output layers of ``planmission`` (see the README's output contract), input CRS."""
+    from shapely.geometry import LineString, Point, shape
+    from shapely.geometry import mapping as _mapping
+
+    frame = res.farm.frame
+    order = {sid: i + 1 for i, sid in enumerate(res.tour.order)}
+    out: dict[str, list[Row]] = {k: [] for k in ("SUBAREAS", "TRAILS", "UAV_PATHS", "CAR_ROUTE", "STOPS")}
+    for sa in res.partition.subareas:
+        geom = frame.to_input(shape(_mapping(sa.geometry)))
+        out["SUBAREAS"].append(Row(geom, {"subarea_id": sa.subarea_id, "visit_order": order[sa.subarea_id],
+                                          "area_m2": round(sa.area, 2), "n_trails": len(sa.trails)}))
+    for sid in res.tour.order:
+        for s in res.plans[sid].sorties:
+            for seq, v in enumerate(s.visits, start=1):
+                xy = _line_rows_coords(frame, v.path)
+                out["TRAILS"].append(Row(LineString(xy), {
+                    "trail_id": v.trail_id, "subarea_id": sid, "uav": s.uav, "seq": seq,
+                    "length_m": round(v.spray_length, 3)}))
+    for ts in res.timeline.sorties:
+        xy = _line_rows_coords(frame, ts.coords)
+        out["UAV_PATHS"].append(Row(LineString(xy), {
+            "subarea_id": ts.subarea_id, "uav": ts.uav, "start_s": round(ts.times[0], 3),
+            "end_s": round(ts.times[-1], 3), "length_m": round(ts.length, 3),
+            "spray_m": round(ts.spray_length, 3)}, m=tuple(ts.times)))
+    for leg in car_legs(res):
+        xy = _line_rows_coords(frame, leg["xy"])
+        out["CAR_ROUTE"].append(Row(LineString(xy), {
+            "leg": leg["leg"], "from_subarea": leg["from_subarea"], "to_subarea": leg["to_subarea"],
+            "length_m": round(leg["length_m"], 3)}, m=tuple(leg["t"])))
+    for stop in res.timeline.stops:
+        (x, y), = frame.points_to_input([stop.point])
+        out["STOPS"].append(Row(Point(x, y), {"subarea_id": stop.subarea_id, "kind": stop.kind,
+                                              "arrive_s": round(stop.arrive_s, 3),
+                                              "depart_s": round(stop.depart_s, 3)}))
+    return out
+
+
+def mission_summary(res: MissionResult) -> dict[str, Any]:
+    """The figures `make demo`, the log and the report lead with."""
+    sorties = [s for p in res.plans.values() for s in p.sorties]
+    transit = sum(s.transit_length for s in sorties)
+    flown = sum(s.length for s in sorties)
+    return {
+        "SUBAREA_COUNT": len(res.partition.subareas),
+        "SORTIE_COUNT": len(sorties),
+        "MISSION_TIME_S": round(res.timeline.mission_s, 1),
+        "MISSION_LOWER_BOUND_S": round(res.timeline.lower_bound_s, 1),
+        "COVERAGE": round(res.check.coverage, 5),
+        "OVERSPRAY": round(res.check.overspray, 6),
+        "TRANSIT_SHARE": round(transit / flown, 4) if flown else 0.0,
+        "CAR_DISTANCE_M": round(res.timeline.car_distance_m, 1),
+        "PLANNING_TIME_S": round(res.timings.get("total_s", 0.0), 2),
+    }
