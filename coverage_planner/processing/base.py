@@ -113,6 +113,54 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
             p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
         self.addParameter(p)
 
+    # The fleet model's parameters: one set of names for every algorithm (defaults: DJI T16).
+    FLEET_PARAMS = (
+        ("NUM_UAVS", "Number of UAVs (K)", 4, True),
+        ("SPEED", "UAV speed (m/s)", 6.0, False),
+        ("SWATH_WIDTH", "Swath width (m)", 6.5, False),
+        ("SPRAY_TIME", "Spraying time per tank (min)", 10.0, False),
+        ("FLIGHT_TIME", "Flight time per battery, to and from the car included (min)", 15.0, False),
+        ("COMM_RADIUS", "Radio range UAV-car (m)", 500.0, False),
+    )
+    CAR_PARAMS = (
+        ("CAR_SPEED", "Car speed (m/s)", 8.0, False),
+        ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", 5.0, False),
+    )
+
+    def add_fleet_parameters(self, *, car: bool = False) -> None:
+        for name, label, default, integer in self.FLEET_PARAMS + (self.CAR_PARAMS if car else ()):
+            self.add_number(name, label, default, integer=integer)
+
+    def add_seed_parameter(self) -> None:
+        self.add_number("SEED", "Random seed (same inputs and seed give the same plan)", 0, integer=True)
+
+    def fleet_from(self, parameters, context):
+        """The core's Fleet from the parameters; bad values raise a clear QgsProcessingException."""
+        from ..core.errors import FleetError
+        from ..core.model import Fleet
+
+        try:
+            return Fleet(
+                num_uavs=self.parameterAsInt(parameters, "NUM_UAVS", context),
+                speed=self.parameterAsDouble(parameters, "SPEED", context),
+                swath_width=self.parameterAsDouble(parameters, "SWATH_WIDTH", context),
+                spray_time=self.parameterAsDouble(parameters, "SPRAY_TIME", context),
+                flight_time=self.parameterAsDouble(parameters, "FLIGHT_TIME", context),
+                comm_radius=self.parameterAsDouble(parameters, "COMM_RADIUS", context),
+            )
+        except FleetError as e:
+            raise QgsProcessingException(str(e)) from e
+
+    def car_from(self, parameters, context):
+        from ..core.errors import FleetError
+        from ..core.model import CarSpec
+
+        try:
+            return CarSpec(car_speed=self.parameterAsDouble(parameters, "CAR_SPEED", context),
+                           service_time=self.parameterAsDouble(parameters, "SERVICE_TIME", context))
+        except FleetError as e:
+            raise QgsProcessingException(str(e)) from e
+
     # -- running -------------------------------------------------------------------
     def processAlgorithm(self, parameters: dict[str, Any], context, feedback) -> dict[str, Any]:  # noqa: N802
         missing = missing_packages(self.NEEDS)
@@ -140,6 +188,30 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
 
     def compute(self, parameters, context, feedback, progress: FeedbackProgress) -> dict[str, Any]:
         raise NotImplementedError
+
+    # -- writing layers ------------------------------------------------------------
+    def write_rows(self, parameters, name: str, context, spec, wkb_type, crs, rows) -> str:
+        """Writes core rows (see core.pipeline.Row) to the sink ``name``; returns its destination.
+
+        Call only once everything is computed, so that a failure leaves nothing half-written.
+        """
+        from qgis.core import QgsFeature, QgsFeatureSink
+
+        from .convert import attribute_values, from_shapely, linestring_m, make_fields
+
+        fields = make_fields(spec)
+        sink, dest = self.parameterAsSink(parameters, name, context, fields, wkb_type, crs)
+        if sink is None:
+            raise QgsProcessingException(self.invalidSinkError(parameters, name))
+        for row in rows:
+            f = QgsFeature(fields)
+            if row.m is not None:
+                f.setGeometry(linestring_m(list(row.geometry.coords), row.m))
+            else:
+                f.setGeometry(from_shapely(row.geometry))
+            f.setAttributes(attribute_values(spec, row.attributes))
+            sink.addFeature(f, QgsFeatureSink.Flag.FastInsert)
+        return dest
 
     # -- reading layers ------------------------------------------------------------
     def read_polygons(self, parameters, name: str, context, *, dest_crs=None, optional: bool = False,
@@ -173,6 +245,37 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
             if feedback is not None and feedback.isCanceled():
                 break
             out.append((f.id(), to_shapely(f.geometry())))
+        return out, crs, layer_name
+
+    def read_features(self, parameters, name: str, context, *, want, want_label: str, dest_crs=None,
+                      attributes: tuple[str, ...] = (), optional: bool = False):
+        """(fid, shapely geometry, {attribute: value}) triples of any source, reprojected to ``dest_crs``.
+
+        Returns ``([], None, name)`` for an optional parameter left empty.
+        """
+        source = self.parameterAsSource(parameters, name, context)
+        if source is None:
+            if optional:
+                return [], None, name
+            raise QgsProcessingException(self.tr("{}: the layer could not be read.").format(name))
+        layer_name = source.sourceName() or name
+        check_source_type(source, name, layer_name, want, want_label, self.tr)
+        crs = source.sourceCrs()
+        if not crs.isValid():
+            raise QgsProcessingException(self.tr(
+                "{} ('{}') has no CRS: set it in Layer Properties > Source and run again."
+            ).format(name, layer_name))
+        req = QgsFeatureRequest()
+        if dest_crs is not None and dest_crs != crs:
+            req.setDestinationCrs(dest_crs, context.transformContext())
+        from .convert import to_shapely
+
+        names = [f.name() for f in source.fields()]
+        out = []
+        for f in source.getFeatures(req):
+            attrs = {a: (f[a] if a in names else None) for a in attributes}
+            attrs = {k: (None if v is None or (hasattr(v, "isNull") and v.isNull()) else v) for k, v in attrs.items()}
+            out.append((f.id(), to_shapely(f.geometry()), attrs))
         return out, crs, layer_name
 
 

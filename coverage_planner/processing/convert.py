@@ -59,3 +59,11 @@ TRAIL_FIELDS: tuple[tuple[str, type], ...] = (
     ("trail_id", int), ("field_fid", int), ("pattern", str), ("kind", str),
     ("length_m", float), ("turns", int), ("turning_rad", float),
 )
+
+# The output contract of planmission (other tools read these layers: do not change).
+SUBAREA_FIELDS = (("subarea_id", int), ("visit_order", int), ("area_m2", float), ("n_trails", int))
+MISSION_TRAIL_FIELDS = (("trail_id", int), ("subarea_id", int), ("uav", int), ("seq", int), ("length_m", float))
+UAV_PATH_FIELDS = (("subarea_id", int), ("uav", int), ("start_s", float), ("end_s", float), ("length_m", float),
+                   ("spray_m", float))
+CAR_ROUTE_FIELDS = (("leg", int), ("from_subarea", int), ("to_subarea", int), ("length_m", float))
+STOP_FIELDS = (("subarea_id", int), ("kind", str), ("arrive_s", float), ("depart_s", float))

@@ -26,6 +26,7 @@ class CoveragePlannerProvider(QgsProcessingProvider):
 
     def loadAlgorithms(self) -> None:  # noqa: N802
         from .generate_trails import GenerateTrails
+        from .plan_mission import PlanMission
 
-        for alg in (GenerateTrails(),):
+        for alg in (GenerateTrails(), PlanMission()):
             self.addAlgorithm(alg)

@@ -1,0 +1,186 @@
+"""coverageplanner:planmission — the whole plan in one call (paper Sections IV–VII)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingParameterDefinition,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterField,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterString,
+    QgsWkbTypes,
+)
+
+from .base import CoveragePlannerAlgorithm, crs_string
+
+REQUIRED_ALL = ("numpy", "shapely", "pyclipper", "scipy", "pyproj", "ortools", "cvxpy", "pyscipopt")
+
+
+class MissionParameters:
+    """Parameters and settings shared by planmission and the stage algorithms."""
+
+    ADVANCED = (
+        ("PARTITION_POPULATION", "Partition GA: population", 200, True),
+        ("PARTITION_ITERATIONS", "Partition GA: iterations", 15, True),
+        ("UAV_POPULATION", "UAV plan GA (RKGA): population", 100, True),
+        ("UAV_ITERATIONS", "UAV plan GA (RKGA): iterations", 3, True),
+        ("SOLVE_TIME_LIMIT_MS", "OR-Tools routing: time limit per solve (ms)", 200, True),
+        ("MIQP_TIME_LIMIT_S", "Access-point MIQP (SCIP): time limit per sub-area (s)", 3.0, False),
+    )
+
+    @staticmethod
+    def add_advanced(alg: CoveragePlannerAlgorithm, names: tuple[str, ...] | None = None) -> None:
+        for name, label, default, integer in MissionParameters.ADVANCED:
+            if names is None or name in names:
+                alg.add_number(name, label, default, integer=integer, advanced=True)
+
+    @staticmethod
+    def settings(alg: CoveragePlannerAlgorithm, parameters, context, *, drivable=None):
+        from ..core.pipeline import MissionSettings
+
+        def num(name, integer):
+            v = (alg.parameterAsInt if integer else alg.parameterAsDouble)(parameters, name, context)
+            if v <= 0:
+                raise QgsProcessingException(alg.tr("{} must be greater than 0 (got {}).").format(name, v))
+            return v
+
+        return MissionSettings(
+            fleet=alg.fleet_from(parameters, context),
+            car=alg.car_from(parameters, context),
+            seed=alg.parameterAsInt(parameters, "SEED", context),
+            partition_population=num("PARTITION_POPULATION", True),
+            partition_iterations=num("PARTITION_ITERATIONS", True),
+            uav_population=num("UAV_POPULATION", True),
+            uav_iterations=num("UAV_ITERATIONS", True),
+            solve_time_limit_ms=num("SOLVE_TIME_LIMIT_MS", True),
+            miqp_time_limit_s=num("MIQP_TIME_LIMIT_S", False),
+            drivable=drivable,
+        )
+
+
+def add_roads_parameters(alg: CoveragePlannerAlgorithm, *, optional: bool = False) -> None:
+    alg.addParameter(QgsProcessingParameterFeatureSource(
+        "ROADS", alg.tr("Roads (e.g. OSM lines with a highway attribute)"),
+        [QgsProcessing.SourceType.TypeVectorLine], optional=optional))
+    alg.addParameter(QgsProcessingParameterField(
+        "HIGHWAY_FIELD", alg.tr("Road class attribute"), "highway", "ROADS", optional=True))
+    p = QgsProcessingParameterString(
+        "DRIVABLE", alg.tr("Road classes the car may drive (comma-separated; empty: OSM's drivable classes)"),
+        "", optional=True)
+    p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
+    alg.addParameter(p)
+
+
+def read_roads(alg: CoveragePlannerAlgorithm, parameters, context, dest_crs, *, optional: bool = False):
+    """(line, highway) pairs of ROADS in ``dest_crs``, the drivable list, and the layer name."""
+    field = alg.parameterAsString(parameters, "HIGHWAY_FIELD", context) or "highway"
+    feats, crs, name = alg.read_features(
+        parameters, "ROADS", context, want=QgsWkbTypes.GeometryType.LineGeometry, want_label="line",
+        dest_crs=dest_crs, attributes=(field,), optional=optional)
+    if crs is None:
+        return None, None, name
+    if not feats:
+        raise QgsProcessingException(alg.tr(
+            "ROADS ('{}') has no features: load the farm's road layer (e.g. OSM lines) or draw the farm tracks."
+        ).format(name))
+    text = alg.parameterAsString(parameters, "DRIVABLE", context).strip()
+    drivable = tuple(c.strip() for c in text.split(",") if c.strip()) or None
+    roads = [(g, a.get(field)) for _, g, a in feats]
+    return roads, drivable, name
+
+
+class PlanMission(CoveragePlannerAlgorithm):
+    NAME = "planmission"
+    DISPLAY = "Plan the whole mission"
+    NEEDS = REQUIRED_ALL
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            "FIELDS", self.tr("Fields"), [QgsProcessing.SourceType.TypeVectorPolygon]))
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            "OBSTACLES", self.tr("No-spray obstacles"), [QgsProcessing.SourceType.TypeVectorPolygon], optional=True))
+        add_roads_parameters(self)
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            "DEPOT", self.tr("Depot (car start and end; default: the road nearest the farm's centre)"),
+            [QgsProcessing.SourceType.TypeVectorPoint], optional=True))
+        self.add_fleet_parameters(car=True)
+        self.add_seed_parameter()
+        MissionParameters.add_advanced(self)
+        for name, label, typ in (
+            ("SUBAREAS", "Sub-areas", QgsProcessing.SourceType.TypeVectorPolygon),
+            ("TRAILS", "Trails", QgsProcessing.SourceType.TypeVectorLine),
+            ("UAV_PATHS", "UAV paths (one per sortie, M = s since start)", QgsProcessing.SourceType.TypeVectorLine),
+            ("CAR_ROUTE", "Car route (M = s since start)", QgsProcessing.SourceType.TypeVectorLine),
+            ("STOPS", "Car stops", QgsProcessing.SourceType.TypeVectorPoint),
+        ):
+            self.addParameter(QgsProcessingParameterFeatureSink(name, self.tr(label), typ))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            "REPORT", self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
+
+    def compute(self, parameters, context, feedback, progress):
+        from ..core.pipeline import mission_rows, mission_summary, plan_mission
+        from ..core.report import mission_report
+        from .convert import (
+            CAR_ROUTE_FIELDS,
+            MISSION_TRAIL_FIELDS,
+            STOP_FIELDS,
+            SUBAREA_FIELDS,
+            UAV_PATH_FIELDS,
+        )
+
+        fields, crs, fields_name = self.read_polygons(parameters, "FIELDS", context, feedback=feedback)
+        if not fields:
+            raise QgsProcessingException(self.tr(
+                "FIELDS ('{}') has no features: add at least one field polygon.").format(fields_name))
+        obstacles, _, _ = self.read_polygons(parameters, "OBSTACLES", context, dest_crs=crs, optional=True)
+        roads, drivable, _ = read_roads(self, parameters, context, crs)
+        depot_feats, depot_crs, depot_name = self.read_features(
+            parameters, "DEPOT", context, want=QgsWkbTypes.GeometryType.PointGeometry, want_label="point",
+            dest_crs=crs, optional=True)
+        depot = None
+        if depot_crs is not None:
+            pts = [g for _, g, _ in depot_feats if g is not None]
+            if not pts:
+                raise QgsProcessingException(self.tr(
+                    "DEPOT ('{}') has no point: add the yard where the car starts, or leave DEPOT empty."
+                ).format(depot_name))
+            if len(pts) > 1:
+                progress.warn(self.tr("DEPOT has {} points; the first is used.").format(len(pts)))
+            depot = pts[0]
+        settings = MissionParameters.settings(self, parameters, context, drivable=drivable)
+        res = plan_mission(fields, obstacles, roads, depot, crs=crs_string(crs), settings=settings, progress=progress)
+        rows = mission_rows(res)
+        summary = mission_summary(res)
+        report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
+        html = mission_report(res, inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description()})
+        # All computed and checked: only now write, so a failure leaves nothing half-written.
+        out = {
+            "SUBAREAS": self.write_rows(parameters, "SUBAREAS", context, SUBAREA_FIELDS,
+                                        QgsWkbTypes.Type.MultiPolygon, crs, rows["SUBAREAS"]),
+            "TRAILS": self.write_rows(parameters, "TRAILS", context, MISSION_TRAIL_FIELDS,
+                                      QgsWkbTypes.Type.LineString, crs, rows["TRAILS"]),
+            "UAV_PATHS": self.write_rows(parameters, "UAV_PATHS", context, UAV_PATH_FIELDS,
+                                         QgsWkbTypes.Type.LineStringM, crs, rows["UAV_PATHS"]),
+            "CAR_ROUTE": self.write_rows(parameters, "CAR_ROUTE", context, CAR_ROUTE_FIELDS,
+                                         QgsWkbTypes.Type.LineStringM, crs, rows["CAR_ROUTE"]),
+            "STOPS": self.write_rows(parameters, "STOPS", context, STOP_FIELDS, QgsWkbTypes.Type.Point, crs,
+                                     rows["STOPS"]),
+        }
+        if report_path:
+            Path(report_path).write_text(html, encoding="utf-8")
+            out["REPORT"] = report_path
+        for w in res.warnings:
+            progress.warn(w)
+        feedback.pushInfo(self.tr(
+            "{} sub-areas, {} sorties; mission {:.2f} h (lower bound {:.2f} h); coverage {:.4f}; transit share "
+            "{:.3f}; planned in {:.1f} s; plan checker: all checks passed."
+        ).format(summary["SUBAREA_COUNT"], summary["SORTIE_COUNT"], summary["MISSION_TIME_S"] / 3600,
+                 summary["MISSION_LOWER_BOUND_S"] / 3600, summary["COVERAGE"], summary["TRANSIT_SHARE"],
+                 summary["PLANNING_TIME_S"]))
+        out.update(summary)
+        return out
