@@ -180,6 +180,33 @@ def _roads_local(roads: Sequence[tuple[BaseGeometry | None, Any]], frame) -> lis
     return out
 
 
+def _check_fields_reachable(farm, graph, comp: int, fleet) -> None:
+    """Fields near roads the car cannot reach from the depot: say so, rather than "too far"."""
+    import numpy as np
+
+    from .errors import RoadError
+    from .partition import default_radio_margin
+
+    radius = fleet.comm_radius - default_radio_margin(fleet.comm_radius)
+    stranded = []
+    for fa in farm.fields:
+        if fa.sprayable.is_empty:
+            continue
+        pts = np.vstack([np.asarray(p.exterior.coords) for p in fa.sprayable.geoms])
+        _, d_here = graph.snap(pts, parking_only=True, component=comp)
+        _, d_any = graph.snap(pts, parking_only=True)
+        if float(d_here.max()) > radius and float(d_any.max()) <= radius:
+            stranded.append(f"field {fa.fid} (the nearest road the car can reach from the depot is "
+                            f"{float(d_here.min()):,.0f} m away)")
+    if stranded:
+        raise RoadError(
+            "The car cannot reach every field from the depot: the roads next to "
+            + "; ".join(stranded)
+            + " are on a piece of the road network not connected to the depot's. Join the pieces in ROADS "
+            "(a missing track or a junction without a shared vertex), or plan those fields separately."
+        )
+
+
 def plan_mission(
     fields: Sequence[FeatureIn],
     obstacles: Sequence[FeatureIn],
@@ -249,6 +276,7 @@ def plan_mission(
     candidates = graph.xy[graph.parking & (graph.component == comp)]
     if len(candidates) == 0:
         raise RoadError("The depot's piece of the road network has no place where the car may park.")
+    _check_fields_reachable(farm, graph, comp, fleet)
 
     # 1. partition (with trails and a feasibility witness per sub-area)
     t = time.perf_counter()
