@@ -18,8 +18,22 @@ The MIQP (:func:`refine_access_points`)
 
     The objective is a sum over UAVs with no variable shared between UAVs, so the MIQP splits
     exactly into one independent MIQP per sortie; each is solved by SCIP through cvxpy under
-    its share of the time limit. Collinear runs of a loop's vertices are merged first (one
-    binary per straight side; the same feasible set).
+    its share of the time limit. What makes it affordable (measured in ``bench/bench_uav.py``):
+
+    * collinear runs of a loop's vertices are merged (one binary per straight side; the same
+      feasible set);
+    * a cheap start: the GA's access points improved by coordinate descent (each loop's point
+      moved to the point of the loop nearest the midpoint of its neighbours, each open trail
+      turned the shorter way); SCIP gets its binaries as a partial solution, so it starts
+      from an incumbent no worse than the GA's plan;
+    * exact pruning: an edge whose lower bound (every leg at least the distance between the
+      sets it joins, the two legs at the edge at least the edge's distances to its neighbours)
+      exceeds the start's objective cannot hold the optimum and gets no binary;
+    * SCIP stops at a relative gap (``mip_gap``) or the time limit; its incumbent is near
+      optimal long before it can prove it, so a short limit costs little;
+    * a sortie of more than ``window`` trails is refined in overlapping windows (a rolling
+      horizon: each window is the same MIQP with the access points around it fixed), because
+      SCIP's time grows steeply with the chain's length; windows are only locally optimal.
 
 Acceptance
     The objective is a proxy (squared distance), so a sortie's new access points are kept only
@@ -71,6 +85,7 @@ class SortieRefine:
     kept: bool  # True when the new access points were kept
     reason: str = ""
     solve_s: float = 0.0
+    windows: int = 1  # MIQPs solved for this sortie (1: the whole sortie at once)
 
 
 @dataclass(frozen=True)
@@ -172,10 +187,18 @@ def _nearest_on_ring(ring: np.ndarray, p: np.ndarray) -> np.ndarray:
     return foot[i]
 
 
-def _descent(sortie: Sortie, rings: list[np.ndarray | None], tmap: dict[object, Trail], sweeps: int = 4):
+def _descent(
+    sortie: Sortie,
+    rings: list[np.ndarray | None],
+    tmap: dict[object, Trail],
+    *,
+    flip_open: bool = True,
+    sweeps: int = 4,
+):
     """A cheap feasible point: each loop's access point moved in turn to the point of the loop
-    nearest the midpoint of its neighbours (the exact minimiser of its two squared legs).
-    Returns the points (entry, exit per visit) and their squared objective: the MIQP's upper bound."""
+    nearest the midpoint of its neighbours (the exact minimiser of its two squared legs), each
+    open trail turned the way its two legs are shorter, for a few sweeps. Returns the points
+    (entry, exit per visit) and their squared objective: the MIQP's start and upper bound."""
     ent = [np.asarray(v.entry, dtype=float) for v in sortie.visits]
     ext = [np.asarray(v.exit, dtype=float) for v in sortie.visits]
     to = np.asarray(sortie.takeoff, dtype=float)
@@ -184,10 +207,16 @@ def _descent(sortie: Sortie, rings: list[np.ndarray | None], tmap: dict[object, 
     for _ in range(sweeps):
         for j in range(m):
             ring = rings[j]
-            if ring is None:
-                continue
             prev = to if j == 0 else ext[j - 1]
             nxt = la if j == m - 1 else ent[j + 1]
+            if ring is None:
+                if flip_open:
+                    a, b = ent[j], ext[j]
+                    keep = np.sum((a - prev) ** 2) + np.sum((nxt - b) ** 2)
+                    flip = np.sum((b - prev) ** 2) + np.sum((nxt - a) ** 2)
+                    if flip < keep:
+                        ent[j], ext[j] = b, a
+                continue
             x = _nearest_on_ring(ring, (prev + nxt) / 2.0)
             ent[j] = x
             ext[j] = x
@@ -242,6 +271,7 @@ def _miqp_sortie(
     open_direction: bool,
     mip_gap: float,
     prune: bool,
+    abs_gap: float = 1.0,
 ) -> tuple[str, float, list, float, int, int]:
     """Solve the reduced MIQP of one sortie: (SCIP status, gap, choices, objective, binaries, pruned)."""
     try:
@@ -253,7 +283,7 @@ def _miqp_sortie(
     rings = [_simplified_ring(tmap[v.trail_id]) if tmap[v.trail_id].closed else None for v in sortie.visits]
     keep: list[np.ndarray | None] = [None if r is None else np.arange(len(r) - 1) for r in rings]
     n_pruned = 0
-    d_ent, _, d_obj = _descent(sortie, rings, tmap)
+    d_ent, _, d_obj = _descent(sortie, rings, tmap, flip_open=open_direction)
     ga_obj = squared_objective(sortie)
     if d_obj <= ga_obj:
         start_ent, ub = d_ent, d_obj
@@ -325,7 +355,11 @@ def _miqp_sortie(
         terms.append(cp.sum_squares(entries[k] - exits[k - 1]))
     terms.append(cp.sum_squares(la - exits[-1]))
     prob = cp.Problem(cp.Minimize(cp.sum(terms)), cons)
-    params = {"limits/time": max(0.05, float(time_limit_s)), "limits/gap": float(mip_gap)}
+    params = {
+        "limits/time": max(0.05, float(time_limit_s)),
+        "limits/gap": float(mip_gap),
+        "limits/absgap": float(abs_gap),
+    }
     try:
         info = _solve_with_start(prob, starts, params)
     except cp.error.SolverError as exc:
@@ -344,6 +378,60 @@ def _miqp_sortie(
         else:
             choices.append(bool(h))
     return status, gap, choices, float(prob.value), n_bin, n_pruned
+
+
+def _refine_sortie(
+    sortie: Sortie,
+    tmap: dict[object, Trail],
+    budget_s: float,
+    open_direction: bool,
+    mip_gap: float,
+    prune: bool,
+    window: int,
+    abs_gap: float,
+) -> tuple[str, float, Sortie | None, int, int, int]:
+    """The MIQP of one sortie, or of overlapping windows of it when it is long.
+
+    A sortie of at most ``window`` trails is one MIQP. A longer one is swept once from the
+    take-off to the landing in windows of ``window`` consecutive trails that overlap by half:
+    each window is the same MIQP with the access points just outside it held fixed (a
+    sub-sortie whose "take-off" and "landing" are those points), so it only changes the legs in
+    and around the window and the total objective never grows. Returns (SCIP statuses, the
+    gap, the new sortie or None, binaries, pruned edges, windows); the gap is SCIP's for a
+    single MIQP and ``inf`` for windows (their optimality is only local).
+    """
+    m = len(sortie.visits)
+    if m <= window:
+        status, gap, choices, _, n_bin, n_pr = _miqp_sortie(
+            sortie, tmap, budget_s, open_direction, mip_gap, prune, abs_gap
+        )
+        return status, gap, (_sortie_with(sortie, tmap, choices) if choices else None), n_bin, n_pr, 1
+    step = max(1, window // 2)
+    starts = list(range(0, m - window + 1, step))
+    if starts[-1] != m - window:
+        starts.append(m - window)
+    cur = sortie
+    statuses: set[str] = set()
+    n_bin = n_pr = 0
+    t_end = time.perf_counter() + budget_s
+    improved = False
+    for w, k in enumerate(starts):
+        share = max(0.05, (t_end - time.perf_counter()) / (len(starts) - w))
+        prev = cur.takeoff if k == 0 else cur.visits[k - 1].exit
+        nxt = cur.landing if k + window == m else cur.visits[k + window].entry
+        sub = Sortie(cur.subarea_id, cur.uav, prev, nxt, cur.visits[k : k + window])
+        st, _, choices, _, nb, npr = _miqp_sortie(sub, tmap, share, open_direction, mip_gap, prune, abs_gap)
+        statuses.add(st)
+        n_bin += nb
+        n_pr += npr
+        if not choices:
+            continue
+        new_sub = _sortie_with(sub, tmap, choices)
+        if squared_objective(new_sub) < squared_objective(sub) - 1e-9:
+            cur = Sortie(cur.subarea_id, cur.uav, cur.takeoff, cur.landing,
+                         cur.visits[:k] + new_sub.visits + cur.visits[k + window :])
+            improved = True
+    return ",".join(sorted(statuses)), math.inf, (cur if improved else None), n_bin, n_pr, len(starts)
 
 
 def _solve_with_start(
@@ -405,9 +493,11 @@ def refine_access_points(
     trails: Sequence[Trail],
     fleet: Fleet,
     *,
-    time_limit_s: float = 3.0,
+    time_limit_s: float = 1.0,
     mip_gap: float = 1e-3,
+    abs_gap: float = 1.0,
     prune: bool = True,
+    window: int = 12,
     open_direction: bool = True,
     progress: Progress | None = None,
 ) -> tuple[UavPlan, RefineReport]:
@@ -420,7 +510,11 @@ def refine_access_points(
     fleet : the fleet; every returned sortie meets :meth:`Fleet.sortie_violations`.
     time_limit_s : SCIP time for the whole sub-area, shared among its sorties.
     mip_gap : SCIP's relative gap limit (``limits/gap``); 1e-3 stops within 0.1 % of the optimum.
+    abs_gap : SCIP's absolute gap limit (``limits/absgap``, m²): 1 m² is a few centimetres of
+        leg; it matters for windows, whose objective can be small.
     prune : drop the edges a lower bound proves cannot hold the optimum (exact; see ``_prune``).
+    window : a sortie of more trails is refined in overlapping windows of this many trails
+        (see ``_refine_sortie``): SCIP's time grows steeply with the chain's length.
     open_direction : let the MIQP turn open trails round (one binary each).
     progress : optional; fraction per sortie, cancel checked between sorties.
 
@@ -451,18 +545,19 @@ def refine_access_points(
         t_s = time.perf_counter()
         share = max(0.05, (deadline - t_s) / (len(plan.sorties) - k))
         obj_before = squared_objective(s)
-        status, gap, choices, obj_after, n_bin, n_pruned = _miqp_sortie(
-            s, tmap, share, open_direction, mip_gap, prune
+        status, gap, new, n_bin, n_pruned, n_win = _refine_sortie(
+            s, tmap, share, open_direction, mip_gap, prune, window, abs_gap
         )
         n_bin_total += n_bin
         n_pruned_total += n_pruned
         solve_s = time.perf_counter() - t_s
-        if not choices:
+        if new is None:
             out_sorties.append(s)
-            rep.append(SortieRefine(s.uav, status, gap, n_bin, obj_before, math.nan, s.length, s.length,
-                                    False, f"SCIP gave no solution ({status})", solve_s))
+            why = f"SCIP gave no better solution ({status})"
+            rep.append(SortieRefine(s.uav, status, gap, n_bin, obj_before, obj_before, s.length, s.length,
+                                    False, why, solve_s, n_win))
             continue
-        new = _sortie_with(s, tmap, choices)
+        obj_after = squared_objective(new)
         why = ""
         viol = fleet.sortie_violations(new.spray_length, new.length)
         if viol:
@@ -477,7 +572,7 @@ def refine_access_points(
         kept = not why
         out_sorties.append(new if kept else s)
         rep.append(SortieRefine(s.uav, status, gap, n_bin, obj_before, obj_after, s.length,
-                                (new if kept else s).length, kept, why, solve_s))
+                                (new if kept else s).length, kept, why, solve_s, n_win))
         if progress is not None:
             progress.set_fraction((k + 1) / len(plan.sorties))
     miqp_s = time.perf_counter() - t0

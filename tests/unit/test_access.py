@@ -68,7 +68,7 @@ def _chain_case():
 
 def test_miqp_matches_the_exact_dp_within_the_discretisation():
     trails, s = _chain_case()
-    out, rep = refine_access_points(_plan([s]), trails, FLEET, mip_gap=1e-7)
+    out, rep = refine_access_points(_plan([s]), trails, FLEET, mip_gap=1e-7, abs_gap=0.0, time_limit_s=10.0)
     r = rep.sorties[0]
     assert r.status in ("optimal", "gaplimit") and r.gap <= 1e-7
     ex = exact_access_points(_plan([s]), trails, spacing=0.25)
@@ -84,8 +84,8 @@ def test_miqp_matches_the_exact_dp_within_the_discretisation():
 
 def test_pruning_does_not_change_the_optimum():
     trails, s = _chain_case()
-    _, with_p = refine_access_points(_plan([s]), trails, FLEET, mip_gap=1e-7, prune=True)
-    _, without = refine_access_points(_plan([s]), trails, FLEET, mip_gap=1e-7, prune=False)
+    _, with_p = refine_access_points(_plan([s]), trails, FLEET, mip_gap=1e-7, abs_gap=0.0, prune=True)
+    _, without = refine_access_points(_plan([s]), trails, FLEET, mip_gap=1e-7, abs_gap=0.0, prune=False)
     assert with_p.n_pruned > 0 and without.n_pruned == 0
     assert with_p.n_binaries < without.n_binaries
     assert with_p.sorties[0].objective_after == pytest.approx(without.sorties[0].objective_after, rel=1e-6)
@@ -125,7 +125,7 @@ def test_refined_plan_is_valid_and_never_longer(ga_case):
 
 def test_gap_to_the_exact_optimum_on_the_ga_plan(ga_case):
     trails, plan = ga_case
-    _, rep = refine_access_points(plan, trails, FLEET, time_limit_s=6.0)
+    _, rep = refine_access_points(plan, trails, FLEET, time_limit_s=6.0, abs_gap=0.0)
     ex = exact_access_points(plan, trails, spacing=0.5)
     for r, dp in zip(rep.sorties, ex.per_sortie):
         # SCIP's primal <= dual bound * (1 + gap) <= optimum * (1 + gap) <= DP value * (1 + gap)
@@ -149,7 +149,7 @@ def test_exact_euclidean_dp_is_the_shortest_transit_for_the_order():
     (ns,) = ex.plan.sorties
     assert ns.transit_length == pytest.approx(ex.value, rel=1e-9)
     assert ns.transit_length <= s.transit_length
-    out, _ = refine_access_points(_plan([s]), trails, FLEET, mip_gap=1e-7)
+    out, _ = refine_access_points(_plan([s]), trails, FLEET, mip_gap=1e-7, abs_gap=0.0)
     # the MIQP optimises a proxy: it cannot beat the Euclidean optimum by more than the grid
     assert out.sorties[0].transit_length >= ex.value - ex.bound - 1e-6
     assert check_sorties(ex.plan.sorties, trails, FLEET) == []
