@@ -239,12 +239,14 @@ def _offset(
     tree: bool = False,
     join: int = pyclipper.JT_ROUND,
     arc_tolerance: float = ARC_TOLERANCE,
+    end: int = pyclipper.ET_CLOSEDPOLYGON,
 ):
-    """Offset closed paths by ``delta`` m (negative shrinks); a PolyTree with ``tree=True``."""
+    """Offset closed paths by ``delta`` m (negative shrinks); a PolyTree with ``tree=True``.
+    ``end=pyclipper.ET_OPENROUND`` offsets open paths instead (their band, with round caps)."""
     if not paths:
         return None if tree else []
     off = pyclipper.PyclipperOffset(10.0, arc_tolerance * frame.scale)
-    off.AddPaths(paths, join, pyclipper.ET_CLOSEDPOLYGON)
+    off.AddPaths(paths, join, end)
     return (off.Execute2 if tree else off.Execute)(delta * frame.scale)
 
 
@@ -770,6 +772,95 @@ def _inside_parts(c: np.ndarray, geom: BaseGeometry) -> list[np.ndarray]:
 
 
 # --------------------------------------------------------------------------------------------
+# The first loop and the fill passes (both patterns)
+# --------------------------------------------------------------------------------------------
+
+
+def _level_loops(comps, frame: _Frame, w: float) -> tuple[list, list, list[np.ndarray]]:
+    """(paths flown, summit outers, loop coordinates) of one offset level's components.
+
+    A component without holes whose loop is shorter than ``MIN_LOOP_FRACTION·w`` is a point-like
+    summit: no loop; the centre-line stage covers it with the dry ground around it.
+    """
+    kept, summits, rings = [], [], []
+    for outer, holes in comps:
+        ring = _ring_trail(outer, frame)
+        if not holes and _length(ring) < MIN_LOOP_FRACTION * w:
+            summits.append(outer)
+            continue
+        kept.append(outer)
+        kept.extend(holes)
+        rings.append(ring)
+        rings.extend(_ring_trail(h, frame) for h in holes)
+    return kept, summits, rings
+
+
+@dataclass(frozen=True)
+class _FirstLoop:
+    """The first closed loop of a field, ``r`` inside its edge and round every obstacle.
+
+    Attributes
+    ----------
+    inner : Clipper paths of the area shrunk by ``r``: where a swath centre may go without
+        spraying outside.
+    rings : the loops flown (closed coordinate arrays), each component's outer ring before its holes.
+    narrow_parts : what no swath reaches without spraying outside (the area minus its opening).
+    summit_dry : the ground round point-like summits that get no loop (for centre passes).
+    """
+
+    inner: list
+    rings: list[np.ndarray]
+    narrow_parts: list[_Piece]
+    summit_dry: list[_Piece]
+
+
+def _first_loop(st: _Start, w: float) -> _FirstLoop:
+    """Level 0 of the offset pattern, also the headland of the zigzag pattern."""
+    frame, base, r = st.frame, st.base, w / 2.0
+    eps = 2.0 * ARC_TOLERANCE
+    comps = _components(_offset(base, -r, frame, tree=True))
+    inner = [q for outer, holes in comps for q in (outer, *holes)]
+    kept, summits, rings = _level_loops(comps, frame, w)
+    reached = _offset(kept, r + eps, frame, arc_tolerance=eps)
+    reached_all = _offset(inner, r + eps, frame, arc_tolerance=eps) if summits else reached
+    narrow_parts = _piece_list(_boolean(base, reached_all, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA)
+    summit_dry: list[_Piece] = []
+    if summits:
+        within = _boolean(base, reached_all, pyclipper.CT_INTERSECTION, tree=False)
+        summit_dry = _piece_list(_boolean(within, reached, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA)
+    return _FirstLoop(inner, rings, narrow_parts, summit_dry)
+
+
+def _simplify_tolerance(w: float) -> float:
+    """How far (m) a centre line may be simplified: 2 % of a swath, at most 10 cm."""
+    return min(0.1, 0.02 * w)
+
+
+def _fill_passes(
+    dry: Sequence[_Piece], w: float, inside: BaseGeometry | None, budget: float
+) -> list[np.ndarray]:
+    """Centre passes for the dry pieces that matter, largest first.
+
+    Passes whose ends lie within ``CHAIN_GAP_FACTOR·w`` of each other, with a link inside ``inside``
+    that turns by under 60 degrees, are flown as one; then every pass serving at least
+    ``MIN_PASS_SHARE·w²`` of dry ground is flown, and smaller ones down to half that while more than
+    ``budget`` m² would stay dry.
+    """
+    if not dry:
+        return []
+    r = w / 2.0
+    passes = _centre_passes(dry, r, simplify=_simplify_tolerance(w))
+    passes = _chain_passes(passes, gap=CHAIN_GAP_FACTOR * w, inside=inside)
+    left = float(sum(p.area for p in dry))
+    out = []
+    for c, served in sorted(passes, key=lambda cs: -cs[1]):
+        if served >= MIN_PASS_SHARE * w * w or (left > budget and served >= MIN_PASS_SHARE * w * w / 2):
+            out.append(c)
+            left -= served
+    return out
+
+
+# --------------------------------------------------------------------------------------------
 # Offset trails
 # --------------------------------------------------------------------------------------------
 
@@ -819,70 +910,42 @@ def offset_trails(
     st = _start(area, field_id)
     if isinstance(st, TrailResult):
         return st
-    frame, base = st.frame, st.base
+    frame = st.frame
     r = w / 2.0
     eps = 2.0 * ARC_TOLERANCE  # slack between offsets that should coincide (rounding, arcs)
     est_levels = max(1, int(math.sqrt(st.parts[0].area / math.pi) / w) + 1)  # for progress only
 
-    loops: list[np.ndarray] = []
-    dry: list[_Piece] = []
-    narrow_parts: list[_Piece] = []
-    inner: list = []  # level 0: where a swath centre may go without spraying outside
-    prev: list = []
-    k = 0
+    check_canceled(progress)
+    first = _first_loop(st, w)
+    loops: list[np.ndarray] = list(first.rings)
+    dry: list[_Piece] = list(first.summit_dry)
+    narrow_parts = first.narrow_parts
+    prev = first.inner
+    if progress is not None:
+        progress.set_fraction(min(0.9, 0.9 / est_levels))
+    k = 1
     while True:
         check_canceled(progress)
         # R_k is the area shrunk by k swaths (R_0 the area itself); loop k runs r inside R_k.
-        if k == 0:
-            ring_k, level = base, _offset(base, -r, frame, tree=True)
-        else:
-            ring_k = _offset(prev, -r, frame, join=pyclipper.JT_MITER)
-            level = _offset(prev, -w, frame, tree=True, join=pyclipper.JT_MITER)
+        ring_k = _offset(prev, -r, frame, join=pyclipper.JT_MITER)
         if not ring_k:
             break
-        comps = _components(level)
+        comps = _components(_offset(prev, -w, frame, tree=True, join=pyclipper.JT_MITER))
         prev = [q for outer, holes in comps for q in (outer, *holes)]
-        kept, summits = [], []
-        for outer, holes in comps:
-            ring = _ring_trail(outer, frame)
-            if not holes and _length(ring) < MIN_LOOP_FRACTION * w:
-                summits.append(outer)  # a point-like summit: the centre-line stage covers it
-                continue
-            kept.append(outer)
-            kept.extend(holes)
-            loops.append(ring)
-            loops.extend(_ring_trail(h, frame) for h in holes)
+        kept, _, rings = _level_loops(comps, frame, w)
+        loops.extend(rings)
         # What of R_k no loop-k swath reaches: R_k minus its opening by a disc of radius r.
         reached = _offset(kept, r + eps, frame, arc_tolerance=eps)
-        if k > 0:
-            dry.extend(_piece_list(_boolean(ring_k, reached, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA))
-        else:
-            inner = prev
-            reached_all = _offset(prev, r + eps, frame, arc_tolerance=eps) if summits else reached
-            narrow_parts = _piece_list(
-                _boolean(base, reached_all, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA
-            )
-            if summits:
-                within = _boolean(base, reached_all, pyclipper.CT_INTERSECTION, tree=False)
-                dry.extend(_piece_list(_boolean(within, reached, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA))
+        dry.extend(_piece_list(_boolean(ring_k, reached, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA))
         if progress is not None:
             progress.set_fraction(min(0.9, 0.9 * (k + 1) / est_levels))
         k += 1
 
     trails = [_trail(first_id + i, c, True, field_id, "loop") for i, c in enumerate(loops)]
     check_canceled(progress)
-    simplify = min(0.1, 0.02 * w)
-    if dry:
-        passes = _centre_passes(dry, r, simplify=simplify)
-        passes = _chain_passes(passes, gap=CHAIN_GAP_FACTOR * w, inside=_paths_geometry(inner, frame))
-        # Largest first: every pass serving a quarter swath-square or more, then smaller ones (down to
-        # an eighth) while more than DRY_SHARE of the coverable area would stay dry.
-        left = float(sum(p.area for p in dry))
-        budget = DRY_SHARE * (st.total_area - sum(p.area for p in narrow_parts))
-        for c, served in sorted(passes, key=lambda cs: -cs[1]):
-            if served >= MIN_PASS_SHARE * w * w or (left > budget and served >= MIN_PASS_SHARE * w * w / 2):
-                trails.append(_trail(first_id + len(trails), c, False, field_id, "centre"))
-                left -= served
+    budget = DRY_SHARE * (st.total_area - sum(p.area for p in narrow_parts))
+    for c in _fill_passes(dry, w, _paths_geometry(first.inner, frame) if dry else None, budget):
+        trails.append(_trail(first_id + len(trails), c, False, field_id, "centre"))
 
     # Narrow parts: what no swath reaches without spraying outside. Corner slivers under w² are not
     # worth a word; a field with nothing else is reported whole.
@@ -910,7 +973,7 @@ def offset_trails(
         field_geom = MultiPolygon(st.parts).buffer(0) if len(st.parts) > 1 else st.parts[0]
         polys = [p.polygon() for p in targets]
         got = np.zeros(len(targets), dtype=bool)
-        for c, _ in _centre_passes(targets, r, simplify=simplify):
+        for c, _ in _centre_passes(targets, r, simplify=_simplify_tolerance(w)):
             for q in _inside_parts(c, field_geom):
                 trails.append(_trail(first_id + len(trails), q, False, field_id, "centre"))
                 got |= shapely.intersects(polys, LineString(q))
@@ -954,18 +1017,21 @@ def _scan_levels(ymin: float, ymax: float, w: float) -> np.ndarray:
     return ys
 
 
-def _pass_counts(edges: np.ndarray, thetas: np.ndarray, w: float) -> np.ndarray:
+def _pass_counts(edges: np.ndarray, thetas: np.ndarray, w: float, inset: float = 0.0) -> np.ndarray:
     """Number of pass pieces at every angle of ``thetas``: scanline crossings of the ring edges
-    (``edges`` rows x0, y0, x1, y1), halved; the scanlines are those of :func:`_scan_levels`."""
+    (``edges`` rows x0, y0, x1, y1), halved; the scanlines are those of :func:`_scan_levels` over
+    the edges' extent across the passes, less ``inset`` on either side."""
     c, s = np.cos(thetas)[None, :], np.sin(thetas)[None, :]
     y0 = -edges[:, 0:1] * s + edges[:, 1:2] * c
     y1 = -edges[:, 2:3] * s + edges[:, 3:4] * c
     lo, hi = np.minimum(y0, y1), np.maximum(y0, y1)
-    ymin, ymax = lo.min(axis=0), hi.max(axis=0)
+    ymin, ymax = lo.min(axis=0) + inset, hi.max(axis=0) - inset
     d = 1e-3
     first, last = ymin + d, ymax - d
-    n = np.floor((last - first) / w).astype(np.int64) + 1  # regular lines first + i·w, i < n
-    extra = last - (first + (n - 1) * w) > 0.05 * w  # a last line on the far edge
+    thin = last <= first  # a single line through the middle
+    first = np.where(thin, (ymin + ymax) / 2.0, first)
+    n = np.where(thin, 1, np.floor((last - first) / w).astype(np.int64) + 1)  # lines first + i·w, i < n
+    extra = ~thin & (last - (first + (n - 1) * w) > 0.05 * w)  # a last line on the far edge
 
     def below(y: np.ndarray) -> np.ndarray:  # regular lines strictly below y
         return np.clip(np.ceil((y - first) / w), 0, n)
@@ -975,15 +1041,25 @@ def _pass_counts(edges: np.ndarray, thetas: np.ndarray, w: float) -> np.ndarray:
     return (cnt.sum(axis=0) // 2).astype(np.int64)
 
 
-def _boustrophedon(inner: BaseGeometry, theta: float, w: float, origin: np.ndarray) -> list[np.ndarray]:
-    """Passes at angle ``theta`` clipped to ``inner``, linked end to end boustrophedon style.
+def _boustrophedon(
+    region: BaseGeometry,
+    theta: float,
+    w: float,
+    origin: np.ndarray,
+    *,
+    links: BaseGeometry | None = None,
+    inset: float = 0.0,
+) -> list[np.ndarray]:
+    """Passes at angle ``theta`` clipped to ``region``, linked end to end boustrophedon style.
 
-    A trail goes on to a pass of the next line when the straight link from its end to that pass's
-    end on the same side stays in ``inner``; otherwise it ends and the pass starts a new trail.
+    The passes lie one swath apart, the first and last ``inset`` inside ``region``'s extent across
+    them (see :func:`_scan_levels`). A trail goes on to a pass of the next line when the straight
+    link from its end to that pass's end on the same side stays in ``links`` (default ``region``);
+    otherwise it ends and the pass starts a new trail.
     """
-    geom = shapely.transform(inner, lambda xy: _rot(xy - origin, theta))
+    geom = shapely.transform(region, lambda xy: _rot(xy - origin, theta))
     minx, miny, maxx, maxy = geom.bounds
-    ys = _scan_levels(miny, maxy, w)
+    ys = _scan_levels(miny + inset, maxy - inset, w)
     xs0, xs1 = np.full(len(ys), minx - 1.0), np.full(len(ys), maxx + 1.0)
     lines = shapely.linestrings(np.stack([np.column_stack([xs0, ys]), np.column_stack([xs1, ys])], axis=1))
     rows: list[list[tuple[float, float]]] = []
@@ -994,7 +1070,8 @@ def _boustrophedon(inner: BaseGeometry, theta: float, w: float, origin: np.ndarr
                 x = np.asarray(part.coords)[:, 0]
                 segs.append((float(x.min()), float(x.max())))
         rows.append(sorted(segs))
-    slack = geom.buffer(1e-5, quad_segs=2)
+    link_geom = geom if links is None else shapely.transform(links, lambda xy: _rot(xy - origin, theta))
+    slack = link_geom.buffer(1e-5, quad_segs=2)
     shapely.prepare(slack)
     trails: list[list[tuple[float, float]]] = []
     ends: list[tuple[int, int, float]] = []  # open trails: (index, direction of the last pass, x of its end)
@@ -1008,10 +1085,10 @@ def _boustrophedon(inner: BaseGeometry, theta: float, w: float, origin: np.ndarr
         ok = []
         if cand:
             y0 = float(ys[i - 1])
-            links = [
+            link_lines = [
                 LineString([(xe, y0), (segs[si][1] if d > 0 else segs[si][0], y)]) for _, _, d, xe, si in cand
             ]
-            ok = shapely.covered_by(np.array(links, dtype=object), slack)
+            ok = shapely.covered_by(np.array(link_lines, dtype=object), slack)
         used_t: set[int] = set()
         used_s: set[int] = set()
         nxt: list[tuple[int, int, float]] = []
@@ -1031,31 +1108,39 @@ def _boustrophedon(inner: BaseGeometry, theta: float, w: float, origin: np.ndarr
 
 
 def _zigzag_angle(
-    inner: BaseGeometry, w: float, origin: np.ndarray, *, shortlist: int = 8, progress: Progress | None = None
+    region: BaseGeometry,
+    w: float,
+    origin: np.ndarray,
+    *,
+    links: BaseGeometry | None = None,
+    inset: float = 0.0,
+    shortlist: int = 8,
+    progress: Progress | None = None,
 ) -> float:
-    """The pass angle (rad, in [0, π)) with the fewest turns.
+    """The pass angle (rad, in [0, π)) with the fewest turns for passes in ``region``.
 
     A route of S passes turns 2(S − 1) times (two right angles after every pass but the last,
     within a trail or on the way to the next one), so the search minimises the number of pass
     pieces S over every edge direction of the convex hull (a convex area is narrowest across one
     of them) and a sweep in 0.1-degree steps. Among the angles with the fewest passes (the hull
     directions and the middle of every run of the sweep), the ``shortlist`` first get their trails
-    built; fewer trails win, then a hull direction (passes parallel to a field edge leave no dry
-    sawtooth along it), then the shorter route, then the smaller angle.
+    built (``links`` and ``inset`` as in :func:`_boustrophedon`); fewer trails win, then a hull
+    direction (passes parallel to a field edge leave no dry sawtooth along it), then the shorter
+    route, then the smaller angle.
     """
     rows = []
-    for p in polygon_parts(inner):
+    for p in polygon_parts(region):
         for ring in (p.exterior, *p.interiors):
             c = np.asarray(ring.coords) - origin
             rows.append(np.hstack([c[:-1], c[1:]]))
     edges = np.vstack(rows)
-    hull = np.asarray(shapely.convex_hull(inner).exterior.coords) - origin
+    hull = np.asarray(shapely.convex_hull(region).exterior.coords) - origin
     d = np.diff(hull, axis=0)
     hull_angles = np.unique(np.round(np.mod(np.arctan2(d[:, 1], d[:, 0]), math.pi), 12))
     hull_angles = hull_angles[hull_angles < math.pi - 1e-12]
     sweep = np.radians(np.arange(0.0, 180.0, 0.1))
-    h_counts = _pass_counts(edges, hull_angles, w)
-    s_counts = _pass_counts(edges, sweep, w)
+    h_counts = _pass_counts(edges, hull_angles, w, inset)
+    s_counts = _pass_counts(edges, sweep, w, inset)
     fewest = min(int(h_counts.min()), int(s_counts.min()))
     cands = [(float(t), 0) for t, n in zip(hull_angles, h_counts) if n == fewest]
     runs = []
@@ -1069,11 +1154,11 @@ def _zigzag_angle(
     best: tuple | None = None
     for i, (t, swept) in enumerate(cands[:shortlist]):
         check_canceled(progress)
-        trails = _boustrophedon(inner, t, w, origin)
+        trails = _boustrophedon(region, t, w, origin, links=links, inset=inset)
         key = (len(trails), swept, round(sum(_length(c) for c in trails), 3), t)
         best = key if best is None or key < best else best
         if progress is not None:
-            progress.set_fraction(0.1 + 0.8 * (i + 1) / min(shortlist, len(cands)))
+            progress.set_fraction(0.1 + 0.7 * (i + 1) / min(shortlist, len(cands)))
     assert best is not None
     return best[3]
 
@@ -1083,11 +1168,13 @@ def zigzag_trails(
     swath_width: float,
     *,
     angle: float | None = None,
+    headland: bool = True,
     field_id: int | str = 0,
     first_id: int = 0,
     progress: Progress | None = None,
 ) -> TrailResult:
-    """The zigzag (boustrophedon) baseline: straight passes one swath apart, linked into open trails.
+    """The zigzag (boustrophedon) baseline: a headland loop, then straight passes one swath apart,
+    linked into open trails, as spraying contractors and Fields2Cover fly a field.
 
     Parameters
     ----------
@@ -1096,32 +1183,42 @@ def zigzag_trails(
     angle : pass direction in degrees, counter-clockwise from the x axis (east) of the local
         frame; None searches the direction with the fewest turns, i.e. the fewest passes (see
         ``_zigzag_angle``).
+    headland : True (default): one headland swath round the field edge and every obstacle, and
+        the passes in the area inside it; False: passes only, reaching to the field edge.
     field_id, first_id, progress : as in :func:`offset_trails`.
 
     Returns
     -------
     TrailResult
-        Open trails, ``kind="zigzag"``. Pass centres stay half a swath inside the area, so the swath
-        never sprays outside it: the first pass runs ``w/2`` from the edge, the next ones one swath
-        apart, and a last one ``w/2`` from the far edge. A trail goes on to the next pass while the
-        link between the two pass ends stays in that inner area; where a link would leave it or
-        cross an obstacle, a new trail starts. There is no headland loop, so the corners between
-        pass ends and a slanted edge stay dry. Parts narrower than a swath stay dry, with a warning
-        as in :func:`offset_trails`.
+        With ``headland=True``: the headland loops first (closed, ``kind="loop"``; the first loop
+        of :func:`offset_trails`, ``w/2`` inside the edge and round every obstacle, outer ring
+        before holes), then the passes (open, ``kind="zigzag"``), then fill passes (open,
+        ``kind="centre"``). The passes fill the area shrunk by one swath, the inner edge of the
+        headland's swath: they end on it, so their ends meet the headland's swath, and the first
+        and last run ``w/2`` inside it. A trail goes on to the next pass while the link between
+        the two pass ends stays ``w/2`` inside the field and clear of obstacles (a link runs over
+        the headland); otherwise a new trail starts. What stays dry between the headland and the
+        pass ends (the wedges at pass ends against a slanted edge, the ground round an obstacle)
+        gets fill passes by the rule of offset centre passes (see :func:`offset_trails`: a pass
+        is flown if it serves ``MIN_PASS_SHARE·w²``, smaller ones while more than ``DRY_SHARE``
+        of the coverable area would stay dry).
+
+        With ``headland=False``: only passes, ``kind="zigzag"``, in the area shrunk by ``w/2``:
+        the first pass ``w/2`` from the edge, the last ``w/2`` from the far edge, pass ends
+        ``w/2`` from the edge, so the corners between pass ends and a slanted edge stay dry.
+
+        Either way no swath sprays outside the area, and parts narrower than a swath stay dry,
+        with a warning as in :func:`offset_trails`.
     """
     w = _check_width(swath_width)
     st = _start(area, field_id)
     if isinstance(st, TrailResult):
         return st
     frame, base, r = st.frame, st.base, w / 2.0
-    check_canceled(progress)
-    inner_paths = [
-        q for outer, holes in _components(_offset(base, -r, frame, tree=True)) for q in (outer, *holes)
-    ]
     eps = 2.0 * ARC_TOLERANCE
-    reached = _offset(inner_paths, r + eps, frame, arc_tolerance=eps)
-    narrow_parts = _piece_list(_boolean(base, reached, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA)
-    inner = _paths_geometry(inner_paths, frame)
+    check_canceled(progress)
+    first = _first_loop(st, w)
+    inner = _paths_geometry(first.inner, frame)
     if inner is None or inner.is_empty:
         return TrailResult(
             (),
@@ -1130,16 +1227,38 @@ def zigzag_trails(
             skipped=False,
         )
     origin = np.array([frame.ox, frame.oy])
+    if headland:
+        region, inset = _paths_geometry(_offset(base, -w, frame), frame), r
+    else:
+        region, inset = inner, 0.0
     if progress is not None:
         progress.set_fraction(0.1)
-    if angle is not None:
-        theta = math.radians(float(angle)) % math.pi
-    else:
-        theta = _zigzag_angle(inner, w, origin, progress=progress)
-    check_canceled(progress)
-    coords = [c for c in _boustrophedon(inner, theta, w, origin) if len(c) >= 2]
-    trails = [_trail(first_id + i, c, False, field_id, "zigzag") for i, c in enumerate(coords)]
-    big = [p for p in narrow_parts if p.area >= NARROW_WARN_FACTOR * w * w]
+    coords: list[np.ndarray] = []
+    if region is not None and not region.is_empty:
+        if angle is not None:
+            theta = math.radians(float(angle)) % math.pi
+        else:
+            theta = _zigzag_angle(region, w, origin, links=inner, inset=inset, progress=progress)
+        check_canceled(progress)
+        passes = _boustrophedon(region, theta, w, origin, links=inner, inset=inset)
+        coords = [c for c in passes if len(c) >= 2]
+    rings = first.rings if headland else []
+    trails = [_trail(first_id + i, c, True, field_id, "loop") for i, c in enumerate(rings)]
+    trails += [_trail(first_id + len(trails) + i, c, False, field_id, "zigzag") for i, c in enumerate(coords)]
+    if headland:
+        # Dry: what lies more than a swath inside the edge (beyond the headland's swath) and out of
+        # the passes' reach, with the ground round summits the headland has no loop for.
+        check_canceled(progress)
+        pass_paths = [frame.to_int(c) for c in coords]
+        reach = _offset(pass_paths, r + eps, frame, arc_tolerance=eps, end=pyclipper.ET_OPENROUND)
+        core = _offset(base, -(w + eps), frame)
+        dry = list(first.summit_dry)
+        dry += _piece_list(_boolean(core, reach, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA)
+        budget = DRY_SHARE * (st.total_area - sum(p.area for p in first.narrow_parts))
+        for c in _fill_passes(dry, w, inner, budget):
+            for q in _inside_parts(c, inner):
+                trails.append(_trail(first_id + len(trails), q, False, field_id, "centre"))
+    big = [p for p in first.narrow_parts if p.area >= NARROW_WARN_FACTOR * w * w]
     warnings = (
         (f"{_narrow_phrase(field_id, False, st.total_area, big, w)} and left unsprayed.",) if big else ()
     )

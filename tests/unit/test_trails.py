@@ -13,7 +13,7 @@ from shapely import affinity
 from shapely.geometry import LineString, MultiPolygon, Point, Polygon, box
 
 from coverage_planner.core.errors import Canceled, InputError
-from coverage_planner.core.geometry import polygon_parts
+from coverage_planner.core.geometry import coverable, polygon_parts
 from coverage_planner.core.progress import NullProgress
 from coverage_planner.core.trails import (
     ARC_TOLERANCE,
@@ -86,9 +86,11 @@ def route_turns(trails):
 
 
 def zigzag_passes(trails):
-    """Pass pieces of zigzag trails: each trail is pass, link, pass, ..., two points per pass."""
-    assert all(len(t.coords) % 2 == 0 for t in trails)
-    return sum(len(t.coords) // 2 for t in trails)
+    """Pass pieces of the zigzag trails (kind "zigzag"): each is pass, link, pass, ..., two points
+    per pass."""
+    zz = [t for t in trails if t.kind == "zigzag"]
+    assert all(len(t.coords) % 2 == 0 for t in zz)
+    return sum(len(t.coords) // 2 for t in zz)
 
 
 # ---------------------------------------------------------------- metrics
@@ -380,9 +382,9 @@ def test_large_utm_coordinates_keep_their_precision():
 # ---------------------------------------------------------------- zigzag
 
 
-def test_zigzag_rectangle_hand_computed():
+def test_zigzag_rectangle_without_headland_hand_computed():
     area = box(0, 0, 100, 30)
-    res = zigzag_trails(area, W, field_id=4, first_id=1)
+    res = zigzag_trails(area, W, headland=False, field_id=4, first_id=1)
     assert len(res.trails) == 1
     t = res.trails[0]
     assert t.kind == "zigzag" and not t.closed and t.trail_id == 1 and t.field_id == 4
@@ -396,22 +398,63 @@ def test_zigzag_rectangle_hand_computed():
     assert cs.overspray <= 1e-6 and cs.coverage > 0.99
 
 
-def test_zigzag_given_angle():
+def test_zigzag_rectangle_with_headland_hand_computed():
     area = box(0, 0, 100, 30)
-    res = zigzag_trails(area, W, angle=90)
-    xs = {round(x, 3) for t in res.trails for x, _ in t.coords}
-    assert len(xs) >= 15  # passes across the short side now
-    assert route_turns(res.trails) > route_turns(zigzag_trails(area, W).trails)
-
-
-def test_zigzag_splits_round_obstacles_and_stays_inside():
-    area = box(0, 0, 150, 100).difference(box(60, 30, 90, 70))
-    res = zigzag_trails(area, W)
+    res = zigzag_trails(area, W, field_id=4, first_id=1)
+    # a right-angled field leaves no wedge at the pass ends: no fill pass
+    assert [t.kind for t in res.trails] == ["loop", "zigzag"]
+    head, zz = res.trails
+    assert (head.trail_id, zz.trail_id) == (1, 2) and head.field_id == zz.field_id == 4
+    # the headland: a closed rectangle 3.25 m inside the edge, 2 x (93.5 + 23.5) m, four corners
+    assert head.closed and head.coords[0] == head.coords[-1]
+    m = trail_metrics(head.coords, True)
+    assert m.length == pytest.approx(234, abs=0.01) and m.turns == 4
+    assert head.coords == offset_trails(area, W).trails[0].coords
+    # the passes fill 6.5..93.5 x 6.5..23.5 (the area shrunk by one swath): the first and last w/2
+    # inside it, and they run from edge to edge of it, meeting the headland's swath
+    assert not zz.closed
+    assert sorted({round(y, 3) for _, y in zz.coords}) == pytest.approx([9.751, 16.251, 20.249], abs=1e-3)
+    assert sorted({round(x, 3) for x, _ in zz.coords}) == pytest.approx([6.5, 93.5], abs=1e-3)
+    m = trail_metrics(zz.coords, False)
+    assert m.turns == 4 and m.turning_rad == pytest.approx(2 * math.pi)
+    assert m.length == pytest.approx(3 * 87 + 6.5 + 3.998, abs=0.01)
     assert_inside(area, res.trails)
+    cs = coverage_stats(area, res.trails, W)
+    assert cs.overspray <= 1e-6 and cs.coverage > 0.999
+
+
+@pytest.mark.parametrize("headland", [True, False])
+def test_zigzag_given_angle(headland):
+    area = box(0, 0, 100, 30)
+    res = zigzag_trails(area, W, angle=90, headland=headland)
+    xs = {round(x, 3) for t in res.trails if t.kind == "zigzag" for x, _ in t.coords}
+    assert len(xs) >= 12  # passes across the short side now
+    assert route_turns(res.trails) > route_turns(zigzag_trails(area, W, headland=headland).trails)
+
+
+@pytest.mark.parametrize("headland", [True, False])
+def test_zigzag_splits_round_obstacles_and_stays_inside(headland):
     hole = box(60, 30, 90, 70)
+    area = box(0, 0, 150, 100).difference(hole)
+    res = zigzag_trails(area, W, headland=headland)
+    assert_inside(area, res.trails)
     for t in res.trails:  # round the obstacle's corners the pass centres keep r, within the arc tolerance
         assert LineString(t.coords).distance(hole) >= R - ARC_TOLERANCE - 0.002  # and mm rounding
     assert coverage_stats(area, res.trails, W).overspray <= 1e-6
+    zz = [t for t in res.trails if t.kind == "zigzag"]
+    assert len(zz) >= 2  # the obstacle splits the passes into trails on either side
+    loops = [t for t in res.trails if t.closed]
+    if headland:
+        # one headland loop round the field, one round the obstacle, the passes a swath clear of both
+        assert [t.kind for t in loops] == ["loop", "loop"]
+        gaps = sorted(LineString(t.coords).distance(hole) for t in loops)
+        assert gaps == [pytest.approx(R, abs=ARC_TOLERANCE + 0.002), pytest.approx(30 - R, abs=0.002)]
+        for t in zz:  # the passes (every other segment); links between them may cut over the headland
+            for a, b in zip(t.coords[::2], t.coords[1::2]):
+                assert LineString([a, b]).distance(hole) >= W - ARC_TOLERANCE - 0.002
+        assert_covers(area, res.trails, coverage=0.995, overspray=1e-6)
+    else:
+        assert loops == []
 
 
 ZIGZAG_SHAPES = {
@@ -419,26 +462,85 @@ ZIGZAG_SHAPES = {
     "l-shape": Polygon([(0, 0), (80, 0), (80, 30), (30, 30), (30, 80), (0, 80)]),
     "convex": Polygon([(0, 0), (120, 15), (150, 70), (90, 110), (10, 80)]),
     "with-hole": Polygon([(0, 0), (150, -20), (170, 90), (20, 100)]).difference(box(60, 30, 90, 60)),
+    "two-holes": Polygon([(0, 0), (160, 10), (150, 120), (-10, 100)])
+    .difference(affinity.rotate(box(30, 30, 50, 45), 30))
+    .difference(Point(110, 70).buffer(9)),
 }
 
 
+@pytest.mark.parametrize("headland", [True, False])
 @pytest.mark.parametrize("name", sorted(ZIGZAG_SHAPES))
-def test_zigzag_angle_beats_100_random_angles(name):
+def test_zigzag_angle_beats_100_random_angles(name, headland):
     """Fields2Cover's swath-generator check: the chosen angle costs no more than 100 random ones.
 
-    The cost is the number of passes S: a route of S passes turns 2(S - 1) times.
+    The cost is the number of passes S: a route of S passes turns 2(S - 1) times (the headland
+    loop and the fill passes do not depend on the angle's choice of S).
     """
     area = ZIGZAG_SHAPES[name]
-    chosen = zigzag_trails(area, W).trails
+    chosen = zigzag_trails(area, W, headland=headland).trails
     best = zigzag_passes(chosen)
-    assert route_turns(chosen) <= 2 * (best - 1)
+    assert route_turns([t for t in chosen if t.kind == "zigzag"]) <= 2 * (best - 1)
     rng = np.random.default_rng(20)
     worse = 0
     for a in rng.uniform(0, 180, 100):
-        other = zigzag_passes(zigzag_trails(area, W, angle=float(a)).trails)
+        other = zigzag_passes(zigzag_trails(area, W, angle=float(a), headland=headland).trails)
         assert best <= other, (name, a)
         worse += other > best
     assert worse >= 50  # the search matters: most random angles need more passes
+
+
+@pytest.mark.parametrize("name", sorted(ZIGZAG_SHAPES))
+def test_headland_is_the_first_offset_loop_and_pass_ends_meet_its_swath(name):
+    area = ZIGZAG_SHAPES[name]
+    res = zigzag_trails(area, W)
+    heads = [t for t in res.trails if t.kind == "loop"]
+    off = offset_trails(area, W)
+    levels = loop_levels(area, off.trails)
+    first = [t.coords for t in off.trails if levels.get(t.trail_id) == 0]
+    assert [t.coords for t in heads] == first  # the same loops, in the same order
+    assert all(t.closed for t in heads) and res.trails[: len(heads)] == tuple(heads)
+    # every zigzag vertex is a pass end, on the inner edge of the headland's swath: w from the
+    # boundary (less the 1 cm chords of the round joins round obstacle corners)
+    boundary = area.boundary
+    for t in res.trails:
+        if t.kind == "zigzag":
+            d = shapely.distance(shapely.points(np.asarray(t.coords)), boundary)
+            assert np.all(np.abs(d - W) <= ARC_TOLERANCE + 0.002), (t.trail_id, d.min(), d.max())
+    assert_inside(area, res.trails)
+    assert_covers(area, res.trails, coverage=0.99, overspray=0.002)
+
+
+def test_oblique_pass_ends_get_fill_passes_only_where_they_matter():
+    # a parallelogram whose short sides slant 15 degrees off the passes: at every pass end the
+    # pass's swath leaves a ~13 m² wedge against the headland's swath
+    s = 60 / math.tan(math.radians(15))
+    area = Polygon([(0, 0), (300, 0), (300 + s, 60), (s, 60)])
+    res = zigzag_trails(area, W, angle=0)
+    kinds = [t.kind for t in res.trails]
+    assert kinds[0] == "loop" and "centre" in kinds
+    main = [t for t in res.trails if t.kind != "centre"]
+    fill = [t for t in res.trails if t.kind == "centre"]
+    left = coverable(area, W).difference(
+        shapely.union_all([LineString(t.coords).buffer(R, quad_segs=16) for t in main])
+    )
+    for t in fill:  # each fill pass is short and serves at least an eighth of a swath square
+        assert not t.closed and t.length < 3 * W
+        served = LineString(t.coords).buffer(R, quad_segs=16).intersection(left).area
+        assert served >= W * W / 8, (t.trail_id, served)
+    without = coverage_stats(area, main, W).coverage
+    cs = assert_covers(area, res.trails, coverage=0.995, overspray=1e-4)
+    assert cs.coverage > without + 0.002  # the fill passes matter
+    assert_inside(area, res.trails)
+    # without a headland the same field stays dry at the pass ends
+    assert coverage_stats(area, zigzag_trails(area, W, angle=0, headland=False).trails, W).coverage < 0.98
+
+
+def test_zigzag_headland_on_a_field_thinner_than_two_swaths():
+    area = box(0, 0, 120, 11)  # the headland loop covers it all: no room for passes
+    res = zigzag_trails(area, W)
+    assert [t.kind for t in res.trails] == ["loop"]
+    assert_covers(area, res.trails, coverage=0.995, overspray=1e-6)
+    assert_inside(area, res.trails)
 
 
 # ---------------------------------------------------------------- property tests
@@ -481,10 +583,29 @@ def test_offset_trails_properties(case):
     assert_loops_one_swath_apart(area, res.trails)
 
 
-@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(fields_with_obstacles())
-def test_zigzag_properties(case):
+def test_zigzag_with_headland_properties(case):
     area, holes = case
     res = zigzag_trails(area, W)
+    assert not res.skipped
     assert_inside(area, res.trails)
+    for h in holes:
+        for t in res.trails:
+            assert not LineString(t.coords).crosses(h) and not h.contains(Point(t.coords[0]))
+    heads = [t for t in res.trails if t.kind == "loop"]
+    # the headland: round the field and every obstacle (one loop where an obstacle is closer than a
+    # swath to the edge or to another), w/2 from the boundary
+    assert 1 <= len(heads) <= 1 + len(holes) and all(t.closed for t in heads)
+    assert set(loop_levels(area, heads).values()) == {0}
+    assert_covers(area, res.trails, coverage=0.99, overspray=0.002)
+
+
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(fields_with_obstacles())
+def test_zigzag_without_headland_properties(case):
+    area, holes = case
+    res = zigzag_trails(area, W, headland=False)
+    assert_inside(area, res.trails)
+    assert all(t.kind == "zigzag" for t in res.trails)
     assert coverage_stats(area, res.trails, W).overspray <= 0.002
