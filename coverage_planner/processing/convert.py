@@ -67,3 +67,10 @@ UAV_PATH_FIELDS = (("subarea_id", int), ("uav", int), ("start_s", float), ("end_
                    ("spray_m", float))
 CAR_ROUTE_FIELDS = (("leg", int), ("from_subarea", int), ("to_subarea", int), ("length_m", float))
 STOP_FIELDS = (("subarea_id", int), ("kind", str), ("arrive_s", float), ("depart_s", float))
+
+# The stage algorithms (partitionfarm, planuavpaths; routecar writes the planmission layers above).
+PARTITION_SUBAREA_FIELDS = (("subarea_id", int), ("area_m2", float), ("perimeter_m", float), ("n_trails", int),
+                            ("spray_m", float), ("max_radius_m", float))
+PARTITION_STOP_FIELDS = (("subarea_id", int), ("kind", str))
+STAGE_UAV_PATH_FIELDS = (("subarea_id", int), ("uav", int), ("length_m", float), ("spray_m", float),
+                         ("transit_m", float))

@@ -26,7 +26,10 @@ class CoveragePlannerProvider(QgsProcessingProvider):
 
     def loadAlgorithms(self) -> None:  # noqa: N802
         from .generate_trails import GenerateTrails
+        from .partition_farm import PartitionFarm
         from .plan_mission import PlanMission
+        from .plan_uav_paths import PlanUavPaths
+        from .route_car import RouteCar
 
-        for alg in (GenerateTrails(), PlanMission()):
+        for alg in (GenerateTrails(), PlanMission(), PartitionFarm(), PlanUavPaths(), RouteCar()):
             self.addAlgorithm(alg)

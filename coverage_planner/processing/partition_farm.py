@@ -1,0 +1,106 @@
+"""coverageplanner:partitionfarm — the farm cut into sub-areas, one battery cycle each (issue 3)."""
+
+from __future__ import annotations
+
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFeatureSource,
+    QgsWkbTypes,
+)
+
+from .base import CoveragePlannerAlgorithm, crs_string
+from .plan_mission import MissionParameters, add_roads_parameters, read_roads
+
+
+def stage_settings(alg: CoveragePlannerAlgorithm, parameters, context, names: tuple[str, ...], *,
+                   car: bool = False, drivable=None):
+    """MissionSettings from the fleet parameters, SEED and the advanced ``names`` an algorithm has.
+
+    Settings an algorithm does not expose keep their defaults. Values that must be positive are
+    checked here, naming the parameter (the core checks the rest with the same names).
+    """
+    import dataclasses
+
+    from ..core.pipeline import MissionSettings
+
+    fields = {f.name for f in dataclasses.fields(MissionSettings)}
+    kw = {}
+    for name, _, _, integer in MissionParameters.ADVANCED:
+        if name not in names:
+            continue
+        v = (alg.parameterAsInt if integer else alg.parameterAsDouble)(parameters, name, context)
+        if v <= 0:
+            raise QgsProcessingException(alg.tr("{} must be greater than 0 (got {}).").format(name, v))
+        key = name.lower()
+        assert key in fields, key
+        kw[key] = v
+    return MissionSettings(
+        fleet=alg.fleet_from(parameters, context),
+        car=alg.car_from(parameters, context) if car else None,
+        seed=alg.parameterAsInt(parameters, "SEED", context),
+        drivable=drivable,
+        **kw,
+    )
+
+
+class PartitionFarm(CoveragePlannerAlgorithm):
+    NAME = "partitionfarm"  # never changes: models and qgis_process depend on it
+    DISPLAY = "Partition the farm into sub-areas"
+    ADVANCED = ("PARTITION_POPULATION", "PARTITION_ITERATIONS")
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            "FIELDS", self.tr("Fields"), [QgsProcessing.SourceType.TypeVectorPolygon]))
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            "OBSTACLES", self.tr("No-spray obstacles"), [QgsProcessing.SourceType.TypeVectorPolygon], optional=True))
+        add_roads_parameters(self, optional=True)
+        self.add_fleet_parameters()
+        self.add_seed_parameter()
+        MissionParameters.add_advanced(self, self.ADVANCED)
+        for k in (1, 2, 3):
+            what = ("area balance", "perimeter balance", "compactness (largest perimeter)")[k - 1]
+            self.add_number(f"W{k}", f"Fitness weight W{k}: {what} (equation 1)", 1.0, minimum=0.0, advanced=True)
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            "SUBAREAS", self.tr("Sub-areas"), QgsProcessing.SourceType.TypeVectorPolygon))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            "STOPS", self.tr("Car stops (the stop that proves each sub-area feasible)"),
+            QgsProcessing.SourceType.TypeVectorPoint))
+
+    def compute(self, parameters, context, feedback, progress):
+        from ..core.stages import run_partition
+        from .convert import PARTITION_STOP_FIELDS, PARTITION_SUBAREA_FIELDS
+
+        fields, crs, fields_name = self.read_polygons(parameters, "FIELDS", context, feedback=feedback)
+        if not fields:
+            raise QgsProcessingException(self.tr(
+                "FIELDS ('{}') has no features: add at least one field polygon (or untick 'Selected features "
+                "only').").format(fields_name))
+        obstacles, _, _ = self.read_polygons(parameters, "OBSTACLES", context, dest_crs=crs, optional=True)
+        roads, drivable, _ = read_roads(self, parameters, context, crs, optional=True)
+        if roads is None:
+            progress.info(self.tr("No ROADS: the car may park anywhere; each sub-area's stop is the centre of its "
+                                  "smallest enclosing circle."))
+        settings = stage_settings(self, parameters, context, self.ADVANCED, drivable=drivable)
+        weights = tuple(self.parameterAsDouble(parameters, f"W{k}", context) for k in (1, 2, 3))
+        res = run_partition(fields, obstacles, roads, crs=crs_string(crs), settings=settings, weights=weights,
+                            progress=progress)
+        # Everything is computed: only now write, so a failure leaves nothing half-written.
+        out = {
+            "SUBAREAS": self.write_rows(parameters, "SUBAREAS", context, PARTITION_SUBAREA_FIELDS,
+                                        QgsWkbTypes.Type.MultiPolygon, crs, res.subareas),
+            "STOPS": self.write_rows(parameters, "STOPS", context, PARTITION_STOP_FIELDS, QgsWkbTypes.Type.Point,
+                                     crs, res.stops),
+        }
+        for w in res.warnings:
+            progress.warn(w)
+        part = res.partition
+        feedback.pushInfo(self.tr(
+            "{} sub-areas (the paper's count {}, the search started from {}), {:,.0f} m² in {} cluster(s); "
+            "partitioned in {:.1f} s."
+        ).format(part.n_final, part.n_initial, part.n_start, part.area, part.clusters,
+                 res.timings.get("partition_s", 0.0)))
+        out.update(SUBAREA_COUNT=part.n_final, SUBAREA_COUNT_PAPER=part.n_initial,
+                   AREA_M2=round(part.area, 1), NARROW_AREA_M2=round(part.narrow_area, 1))
+        return out

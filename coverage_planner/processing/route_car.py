@@ -1,0 +1,94 @@
+"""coverageplanner:routecar — the car's stops, tour and the timed mission for planned sorties (issue 5)."""
+
+from __future__ import annotations
+
+from qgis.core import (
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFeatureSource,
+    QgsWkbTypes,
+)
+
+from .base import REQUIRED, CoveragePlannerAlgorithm, crs_string
+from .partition_farm import stage_settings
+from .plan_mission import add_roads_parameters, read_roads
+
+
+class RouteCar(CoveragePlannerAlgorithm):
+    NAME = "routecar"  # never changes: models and qgis_process depend on it
+    DISPLAY = "Route the car (stops, tour, mission timeline)"
+    NEEDS = REQUIRED + ("ortools",)
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            "TRAILS", self.tr("Trails (planuavpaths' TRAILS)"), [QgsProcessing.SourceType.TypeVectorLine]))
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            "UAV_PATHS", self.tr("UAV paths (planuavpaths' UAV_PATHS)"), [QgsProcessing.SourceType.TypeVectorLine]))
+        add_roads_parameters(self)
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            "DEPOT", self.tr("Depot (car start and end; default: the road nearest the sub-areas' centre)"),
+            [QgsProcessing.SourceType.TypeVectorPoint], optional=True))
+        self.add_fleet_parameters(car=True)
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            "CAR_ROUTE", self.tr("Car route (M = s since start)"), QgsProcessing.SourceType.TypeVectorLine))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            "STOPS", self.tr("Car stops"), QgsProcessing.SourceType.TypeVectorPoint))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            "TIMED_UAV_PATHS", self.tr("UAV paths with times (M = s since start)"),
+            QgsProcessing.SourceType.TypeVectorLine))
+
+    def compute(self, parameters, context, feedback, progress):
+        from ..core.stages import run_route_car
+        from .convert import CAR_ROUTE_FIELDS, STOP_FIELDS, UAV_PATH_FIELDS
+
+        line = QgsWkbTypes.GeometryType.LineGeometry
+        paths, crs, paths_name = self.read_features(
+            parameters, "UAV_PATHS", context, want=line, want_label="line", attributes=("subarea_id", "uav"))
+        if not paths:
+            raise QgsProcessingException(self.tr(
+                "UAV_PATHS ('{}') has no features: run planuavpaths first.").format(paths_name))
+        trails, _, trails_name = self.read_features(
+            parameters, "TRAILS", context, want=line, want_label="line", dest_crs=crs,
+            attributes=("trail_id", "subarea_id", "uav", "seq"))
+        if not trails:
+            raise QgsProcessingException(self.tr(
+                "TRAILS ('{}') has no features: run planuavpaths first.").format(trails_name))
+        roads, drivable, _ = read_roads(self, parameters, context, crs)
+        depot_feats, depot_crs, depot_name = self.read_features(
+            parameters, "DEPOT", context, want=QgsWkbTypes.GeometryType.PointGeometry, want_label="point",
+            dest_crs=crs, optional=True)
+        depot = None
+        if depot_crs is not None:
+            pts = [g for _, g, _ in depot_feats if g is not None]
+            if not pts:
+                raise QgsProcessingException(self.tr(
+                    "DEPOT ('{}') has no point: add the yard where the car starts, or leave DEPOT empty."
+                ).format(depot_name))
+            if len(pts) > 1:
+                progress.warn(self.tr("DEPOT has {} points; the first is used.").format(len(pts)))
+            depot = pts[0]
+        settings = stage_settings(self, parameters, context, (), car=True, drivable=drivable)
+        res = run_route_car(trails, paths, roads, depot, crs=crs_string(crs), settings=settings, progress=progress)
+        # All computed and checked: only now write, so a failure leaves nothing half-written.
+        out = {
+            "CAR_ROUTE": self.write_rows(parameters, "CAR_ROUTE", context, CAR_ROUTE_FIELDS,
+                                         QgsWkbTypes.Type.LineStringM, crs, res.car_route),
+            "STOPS": self.write_rows(parameters, "STOPS", context, STOP_FIELDS, QgsWkbTypes.Type.Point, crs,
+                                     res.stops),
+            "TIMED_UAV_PATHS": self.write_rows(parameters, "TIMED_UAV_PATHS", context, UAV_PATH_FIELDS,
+                                               QgsWkbTypes.Type.LineStringM, crs, res.uav_paths),
+        }
+        for w in res.warnings:
+            progress.warn(w)
+        tl = res.timeline
+        feedback.pushInfo(self.tr(
+            "{} sub-areas in the order {}; mission {:.2f} h (lower bound {:.2f} h); car {:.2f} km; worst UAV-car "
+            "distance {:,.0f} m (radio range {:,.0f} m); planned in {:.1f} s; checks passed."
+        ).format(len(res.plans), ", ".join(str(s) for s in res.tour.order), tl.mission_s / 3600,
+                 tl.lower_bound_s / 3600, tl.car_distance_m / 1000, max((r.worst_m for r in tl.radio), default=0.0),
+                 settings.fleet.comm_radius, res.timings.get("total_s", 0.0)))
+        out.update(SUBAREA_COUNT=len(res.plans), SORTIE_COUNT=len(tl.sorties), MISSION_TIME_S=round(tl.mission_s, 1),
+                   MISSION_LOWER_BOUND_S=round(tl.lower_bound_s, 1), CAR_DISTANCE_M=round(tl.car_distance_m, 1),
+                   VISIT_ORDER=",".join(str(s) for s in res.tour.order))
+        return out
