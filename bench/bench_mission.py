@@ -54,9 +54,18 @@ def main() -> None:
         "ROADS": str(FARM / "roads.geojson"), "DEPOT": str(FARM / "depot.geojson")}, "≤ 20 s")]
     osm = SHARED / "graphhopper_osm" / "north-bayreuth.osm.gz"
     farmland = SHARED / "graphhopper_osm" / "north_bayreuth_farmland.geojson"
+    tmp = Path(tempfile.mkdtemp(prefix="bench_mission_"))
     if osm.exists() and farmland.exists():
+        # QGIS 3.22's Processing cannot open a /vsigzip/ string as a layer: unzip to a temp file
+        # (outside the project), as a user would before calling qgis_process.
+        import gzip
+        import shutil
+
+        plain = tmp / "north-bayreuth.osm"
+        with gzip.open(osm, "rb") as src, open(plain, "wb") as dst:
+            shutil.copyfileobj(src, dst)
         cases.append(("Bayreuth (162 OSM fields, OSM roads)", {
-            "FIELDS": str(farmland), "ROADS": f"/vsigzip/{osm}|layername=lines"}, "≤ 180 s, ≤ 2 GB"))
+            "FIELDS": str(farmland), "ROADS": f"{plain}|layername=lines"}, "≤ 180 s, ≤ 2 GB"))
     else:
         print(f"(Bayreuth skipped: {osm} not found)")
     for name, inputs, target in cases:
