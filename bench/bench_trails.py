@@ -5,9 +5,13 @@ Tables:
 1. Offset trails per data set: fields, total and worst per-field trail time (best of 3 runs per
    field, coverage metrics not timed), ms per 100,000 m², area-weighted and worst coverage,
    worst overspray.
-2. The four Fields2Cover test fields next to Fields2Cover 2.1.0's own boustrophedon figures
-   (../shared/data/README.md): length and turns of our offset and zigzag trails.
-3. Offset vs zigzag turns on the sample farm (target: offset turns <= 0.5 x zigzag turns).
+2. Zigzag trails per data set, with and without a headland: trails, turns, length, time (one
+   run per field), area-weighted and worst coverage, worst overspray.
+3. The four Fields2Cover test fields next to Fields2Cover 2.1.0's own boustrophedon figures
+   (../shared/data/README.md; one 6.5 m headland): length and turns of our offset trails and of
+   our zigzag with its headland.
+4. Offset vs zigzag (with and without headland) on the sample farm: turns, total heading change,
+   length and coverage per field and in total (target: offset turns <= 0.5 x zigzag turns).
 
 Run: ``PROJ_DATA=/usr/share/proj .venv/bin/python -m bench.bench_trails``. Data sets that are
 absent (../shared not mounted, sample farm not generated) are reported as such and skipped.
@@ -96,6 +100,29 @@ def _totals(res: TrailResult) -> tuple[float, int, float]:
     return length, turns, heading
 
 
+class _Tally:
+    """Area-weighted coverage over a data set, the worst coverage of its fields of 5,000 m² or more,
+    and the worst overspray."""
+
+    def __init__(self) -> None:
+        self.covered = self.coverable = 0.0
+        self.worst_cov, self.worst_over = 1.0, 0.0
+
+    def add(self, poly, res: TrailResult) -> None:
+        if res.skipped:
+            return
+        cs = coverage_stats(poly, res.trails, W)
+        self.covered += cs.coverage * cs.coverable_area
+        self.coverable += cs.coverable_area
+        self.worst_over = max(self.worst_over, cs.overspray)
+        if poly.area >= 5000:
+            self.worst_cov = min(self.worst_cov, cs.coverage)
+
+    def cells(self) -> list[str]:
+        """coverage, worst coverage, worst overspray."""
+        return [f"{self.covered / self.coverable:.4f}", f"{self.worst_cov:.4f}", f"{self.worst_over:.5f}"]
+
+
 def _row(cells: list[str], widths: list[int]) -> str:
     return "  ".join(c.rjust(w) if i else c.ljust(w) for i, (c, w) in enumerate(zip(cells, widths)))
 
@@ -129,8 +156,9 @@ def offset_table(sets: dict[str, list | str]) -> None:
         if isinstance(fields, str):
             rows.append([name, "absent: " + fields[:60]] + [""] * (len(head) - 2))
             continue
-        area = total = worst_t = cov_num = cov_den = narrow = 0.0
-        worst_cov, worst_over, loops, centre = 1.0, 0.0, 0, 0
+        area = total = worst_t = narrow = 0.0
+        loops = centre = 0
+        tally = _Tally()
         for fid, poly in fields:
             res, dt = _timed(lambda poly=poly, fid=fid: offset_trails(poly, W, field_id=fid))
             total += dt
@@ -139,14 +167,7 @@ def offset_table(sets: dict[str, list | str]) -> None:
             narrow += res.narrow_area
             loops += sum(t.kind == "loop" for t in res.trails)
             centre += sum(t.kind == "centre" for t in res.trails)
-            if res.skipped:
-                continue
-            cs = coverage_stats(poly, res.trails, W)
-            cov_num += cs.coverage * cs.coverable_area
-            cov_den += cs.coverable_area
-            worst_over = max(worst_over, cs.overspray)
-            if poly.area >= 5000:
-                worst_cov = min(worst_cov, cs.coverage)
+            tally.add(poly, res)
         rows.append(
             [
                 name,
@@ -157,13 +178,50 @@ def offset_table(sets: dict[str, list | str]) -> None:
                 f"{total:.3f}",
                 f"{worst_t * 1e3:.1f}",
                 f"{total / area * 1e8:.1f}",
-                f"{cov_num / cov_den:.4f}",
-                f"{worst_cov:.4f}",
-                f"{worst_over:.5f}",
+                *tally.cells(),
                 f"{narrow:,.0f}",
             ]
         )
     _table("Offset trails (time: best of 3 runs per field, coverage metrics not timed)", head, rows)
+
+
+ZIGZAG_VARIANTS = (("zigzag + headland", True), ("zigzag, no headland", False))
+
+
+def zigzag_table(sets: dict[str, list | str]) -> None:
+    head = [
+        "data set",
+        "pattern",
+        "trails (headland+passes+fill)",
+        "turns",
+        "m",
+        "trail s",
+        "coverage",
+        "worst cov (>=5,000 m²)",
+        "worst overspray",
+    ]
+    rows = []
+    for name, fields in sets.items():
+        if isinstance(fields, str):
+            rows.append([name, "absent: " + fields[:60]] + [""] * (len(head) - 2))
+            continue
+        for label, headland in ZIGZAG_VARIANTS:
+            total = length = 0.0
+            turns = 0
+            kinds = {"loop": 0, "zigzag": 0, "centre": 0}
+            tally = _Tally()
+            for _, poly in fields:
+                res, dt = _timed(lambda p=poly, h=headland: zigzag_trails(p, W, headland=h), repeat=1)
+                total += dt
+                for t in res.trails:
+                    kinds[t.kind] += 1
+                ln, tu, _ = _totals(res)
+                length += ln
+                turns += tu
+                tally.add(poly, res)
+            trails = f"{sum(kinds.values())} ({kinds['loop']}+{kinds['zigzag']}+{kinds['centre']})"
+            rows.append([name, label, trails, str(turns), f"{length:,.0f}", f"{total:.3f}", *tally.cells()])
+    _table("Zigzag trails per data set (time: one run per field)", head, rows)
 
 
 def f2c_table(fields: list | str) -> None:
@@ -181,10 +239,12 @@ def f2c_table(fields: list | str) -> None:
         "zigzag m",
         "zigzag turns",
         "zigzag heading",
+        "zigzag coverage",
         "offset loops+centre",
         "offset m",
         "offset turns",
         "offset heading",
+        "offset coverage",
     ]
     rows = []
     for label, (_, poly) in zip(F2C_NAMES, fields):
@@ -193,7 +253,8 @@ def f2c_table(fields: list | str) -> None:
         o = offset_trails(poly, W)
         zl, zt, zh = _totals(z)
         ol, ot, oh = _totals(o)
-        passes = sum(len(t.coords) // 2 for t in z.trails)
+        passes = sum(len(t.coords) // 2 for t in z.trails if t.kind == "zigzag")
+        extra = [f"{sum(t.kind == k for t in z.trails)} {k}" for k in ("zigzag", "loop", "centre")]
         n_loop = sum(t.kind == "loop" for t in o.trails)
         rows.append(
             [
@@ -203,14 +264,16 @@ def f2c_table(fields: list | str) -> None:
                 f"{f_len:,}",
                 str(f_turns),
                 f"{f_head}π",
-                f"{passes} ({len(z.trails)} trails)",
+                f"{passes} ({', '.join(extra)})",
                 f"{zl:,.0f}",
                 str(zt),
                 f"{zh / math.pi:.1f}π",
+                f"{coverage_stats(poly, z.trails, W).coverage:.4f}",
                 f"{n_loop}+{len(o.trails) - n_loop}",
                 f"{ol:,.0f}",
                 str(ot),
                 f"{oh / math.pi:.1f}π",
+                f"{coverage_stats(poly, o.trails, W).coverage:.4f}",
             ]
         )
     _table(
@@ -220,85 +283,80 @@ def f2c_table(fields: list | str) -> None:
     )
     print(
         "F2C counts one turn per U-turn (π); ours count every vertex turning by more than 15 degrees, so a "
-        "square U-turn is two.\nOur zigzag has no headland loop and straight links; F2C's length includes "
-        "its headland and Dubins turns."
+        "square U-turn is two.\nOur zigzag: one headland loop w/2 inside the edge (F2C: one 6.5 m headland), "
+        "passes in the area inside it, straight links, fill passes for dry wedges; its length and turns "
+        "include the headland loop. F2C's length includes its headland and Dubins turns."
     )
+
+
+def _pattern_row(label: str, v: list, offset_turns: int) -> list[str]:
+    """A totals row from [length, turns, heading, covered m², coverable m²]."""
+    length, turns, heading, covered, coverable_m2 = v
+    return [
+        label,
+        str(turns),
+        f"{heading / math.pi:.0f}π",
+        f"{length:,.0f}",
+        f"{covered / coverable_m2:.4f}",
+        f"{offset_turns / max(turns, 1):.2f}",
+    ]
 
 
 def farm_turns_table(fields: list | str) -> None:
     if isinstance(fields, str):
         print(f"\nSample farm: absent ({fields})")
         return
+    plans: dict[str, Callable] = {
+        "offset": lambda p, f: offset_trails(p, W, field_id=f),
+        "zigzag + headland": lambda p, f: zigzag_trails(p, W, field_id=f),
+        "zigzag, no headland": lambda p, f: zigzag_trails(p, W, headland=False, field_id=f),
+    }
     rows = []
-    tot = {"o": [0.0, 0, 0.0], "z": [0.0, 0, 0.0]}
+    # per pattern: length, turns, heading, covered m², coverable m²
+    tot = {k: [0.0, 0, 0.0, 0.0, 0.0] for k in plans}
     meets = 0
-    n = 0
-    for fid, poly in fields:
-        if poly.is_empty:
-            continue
-        o, z = offset_trails(poly, W, field_id=fid), zigzag_trails(poly, W, field_id=fid)
-        ol, ot, oh = _totals(o)
-        zl, zt, zh = _totals(z)
-        for k, v in (("o", (ol, ot, oh)), ("z", (zl, zt, zh))):
-            tot[k] = [a + b for a, b in zip(tot[k], v)]
-        meets += ot <= 0.5 * zt
-        n += 1
-        co = coverage_stats(poly, o.trails, W).coverage
-        cz = coverage_stats(poly, z.trails, W).coverage
-        rows.append(
-            [
-                fid,
-                f"{poly.area:,.0f}",
-                str(len(o.trails)),
-                str(ot),
-                f"{oh / math.pi:.1f}π",
-                f"{ol:,.0f}",
-                f"{co:.4f}",
-                str(len(z.trails)),
-                str(zt),
-                f"{zh / math.pi:.1f}π",
-                f"{zl:,.0f}",
-                f"{cz:.4f}",
-                f"{ot / zt:.2f}" if zt else "-",
-            ]
-        )
-    head = [
-        "field",
-        "m²",
-        "offset trails",
-        "turns",
-        "heading",
-        "m",
-        "coverage",
-        "zigzag trails",
-        "turns",
-        "heading",
-        "m",
-        "coverage",
-        "offset/zigzag turns",
-    ]
-    _table("Sample farm, per field: offset vs zigzag", head, rows)
-    (ol, ot, oh), (zl, zt, zh) = tot["o"], tot["z"]
+    farm = [(fid, poly) for fid, poly in fields if not poly.is_empty]
+    for fid, poly in farm:
+        row = [fid, f"{poly.area:,.0f}"]
+        turns = {}
+        for key, plan in plans.items():
+            res = plan(poly, fid)
+            ln, tu, hd = _totals(res)
+            cs = coverage_stats(poly, res.trails, W)
+            for i, x in enumerate((ln, tu, hd, cs.coverage * cs.coverable_area, cs.coverable_area)):
+                tot[key][i] += x
+            turns[key] = tu
+            row += [str(len(res.trails)), str(tu), f"{hd / math.pi:.1f}π", f"{ln:,.0f}", f"{cs.coverage:.4f}"]
+        zt = turns["zigzag + headland"]
+        meets += turns["offset"] <= 0.5 * zt
+        row.append(f"{turns['offset'] / zt:.2f}" if zt else "-")
+        rows.append(row)
+    head = ["field", "m²"]
+    for key in plans:
+        head += [f"{key}: trails", "turns", "heading", "m", "coverage"]
+    head.append("offset/zigzag+headland turns")
+    _table("Sample farm, per field: offset vs zigzag with and without headland", head, rows)
+    o, z = tot["offset"], tot["zigzag + headland"]
     print(
-        f"\nSample farm totals over {n} fields: offset {ot} turns, {oh / math.pi:.0f}π, {ol:,.0f} m; "
-        f"zigzag {zt} turns, {zh / math.pi:.0f}π, {zl:,.0f} m; offset/zigzag turns {ot / max(zt, 1):.2f} "
-        f"(target <= 0.5; met on {meets} of {n} fields)"
+        f"\nSample farm totals over {len(farm)} fields: offset {o[1]} turns, {o[2] / math.pi:.0f}π, "
+        f"{o[0]:,.0f} m; zigzag + headland {z[1]} turns, {z[2] / math.pi:.0f}π, {z[0]:,.0f} m; "
+        f"offset/zigzag turns {o[1] / max(z[1], 1):.2f} (target <= 0.5; met on {meets} of {len(farm)} fields)"
     )
     # The comparison depends on the baseline: a zigzag that does not search its angle turns more.
-    rows = [
-        ["offset", str(ot), f"{oh / math.pi:.0f}π", f"{ol:,.0f}", "1.00"],
-        ["zigzag, searched angle", str(zt), f"{zh / math.pi:.0f}π", f"{zl:,.0f}", f"{ot / max(zt, 1):.2f}"],
-    ]
-    for label, ang in (("zigzag, east-west passes", 0.0), ("zigzag, north-south passes", 90.0)):
-        fl, ft, fh = 0.0, 0, 0.0
-        for fid, poly in fields:
-            if not poly.is_empty:
-                a, b, c = _totals(zigzag_trails(poly, W, angle=ang, field_id=fid))
-                fl, ft, fh = fl + a, ft + b, fh + c
-        rows.append([label, str(ft), f"{fh / math.pi:.0f}π", f"{fl:,.0f}", f"{ot / max(ft, 1):.2f}"])
+    rows = [_pattern_row(key, v, o[1]) for key, v in tot.items()]
+    for key, headland in ZIGZAG_VARIANTS:
+        for label, ang in (("east-west passes", 0.0), ("north-south passes", 90.0)):
+            v = [0.0, 0, 0.0, 0.0, 0.0]
+            for fid, poly in farm:
+                res = zigzag_trails(poly, W, angle=ang, headland=headland, field_id=fid)
+                cs = coverage_stats(poly, res.trails, W)
+                for i, x in enumerate((*_totals(res), cs.coverage * cs.coverable_area, cs.coverable_area)):
+                    v[i] += x
+            rows.append(_pattern_row(f"{key}, {label}", v, o[1]))
     _table(
-        "Sample farm totals by pattern (local UTM frame; the paddies lie on a grid rotated 13 degrees)",
-        ["pattern", "turns", "heading", "m", "offset turns / these"],
+        "Sample farm totals by pattern (searched angle unless named; local UTM frame; the paddies lie on a "
+        "grid rotated 13 degrees)",
+        ["pattern", "turns", "heading", "m", "coverage", "offset turns / these"],
         rows,
     )
 
@@ -315,6 +373,7 @@ def main() -> None:
     }
     print(f"swath width {W} m; shapely {shapely.__version__}, GEOS {shapely.geos_version_string}")
     offset_table(sets)
+    zigzag_table(sets)
     f2c_table(f2c)
     farm_turns_table(sets["sample farm"])
 

@@ -45,6 +45,22 @@ Centre-line passes
     are flown only while they matter (see ``offset_trails``), so that the 2.3 m² wedge behind
     every right-angled loop corner does not each become a trail of a metre.
 
+Zigzag baseline
+    What spraying contractors fly, and Fields2Cover plans: a headland, then straight passes. The
+    headland is the first loop of the offset pattern (``w/2`` inside the edge and round every
+    obstacle, built by the same code); the passes fill the area shrunk by one swath, the inner edge
+    of the headland's swath, ending on that edge so that their ends meet the headland's swath; the
+    first and last pass run ``w/2`` inside it, the others one swath apart. The pass direction is the
+    one with the fewest passes (a route of S passes turns 2(S − 1) times; the headland's turns do not
+    depend on it). Consecutive passes are linked boustrophedon style while the link stays ``w/2``
+    inside the field (it may run over the headland); otherwise a new trail starts. Where a pass ends
+    against a slanted edge, its round-ended swath leaves a wedge of ``r²·(cot α − (π/2 − α))/2`` dry
+    against the headland's swath (α the angle between pass and edge: 1.1 m² at 45 degrees, 13 m² at
+    15 degrees); these wedges and the ground that no pass reaches round obstacles get fill passes by
+    the rule of the offset centre passes. Without the headland (``headland=False``) the passes run in
+    the area shrunk by ``w/2`` and their ends leave the corners against slanted edges dry: on the
+    sample farm that covers 0.967 of the coverable area, with the headland 0.9998.
+
 Narrow parts
     What no swath reaches without spraying outside (the area minus its opening by a disc of
     radius ``r``) stays dry, with a warning for every part of at least ``w²``

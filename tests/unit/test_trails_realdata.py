@@ -50,22 +50,22 @@ def _real(name: str) -> list[tuple[str, object]]:
     return [(f.name, f.polygon) for f in fields]
 
 
-@pytest.mark.realdata
-@pytest.mark.parametrize("name", sorted(LOADERS))
-def test_offset_trails_cover_real_fields(name):
-    coverage, overspray, low = _check(_real(name), lambda p, fid: offset_trails(p, W, field_id=fid))
-    assert coverage >= 0.995, (name, coverage)
-    assert overspray <= 0.002, (name, overspray)
-    assert not low, f"{name}: fields of 5,000 m² or more below 0.98 coverage: {low}"
+#: pattern: (plan, least area-weighted coverage)
+PATTERNS = {
+    "offset": (lambda p, fid: offset_trails(p, W, field_id=fid), 0.995),
+    "zigzag": (lambda p, fid: zigzag_trails(p, W, field_id=fid), 0.99),  # with its headland
+}
 
 
 @pytest.mark.realdata
+@pytest.mark.parametrize("pattern", sorted(PATTERNS))
 @pytest.mark.parametrize("name", sorted(LOADERS))
-def test_zigzag_with_headland_covers_real_fields(name):
-    coverage, overspray, low = _check(_real(name), lambda p, fid: zigzag_trails(p, W, field_id=fid))
-    assert coverage >= 0.99, (name, coverage)
-    assert overspray <= 0.002, (name, overspray)
-    assert not low, f"{name}: fields of 5,000 m² or more below 0.98 coverage: {low}"
+def test_trails_cover_real_fields(name, pattern):
+    plan, least = PATTERNS[pattern]
+    coverage, overspray, low = _check(_real(name), plan)
+    assert coverage >= least, (name, pattern, coverage)
+    assert overspray <= 0.002, (name, pattern, overspray)
+    assert not low, f"{name}, {pattern}: fields of 5,000 m² or more below 0.98 coverage: {low}"
 
 
 def test_zigzag_with_headland_covers_the_sample_farm():
@@ -80,7 +80,7 @@ def test_zigzag_with_headland_covers_the_sample_farm():
     farm = prepare_farm(layer("fields.geojson"), layer("obstacles.geojson"), crs="EPSG:4326")
     fields = [(fa.fid, fa.sprayable) for fa in farm.fields if not fa.sprayable.is_empty]
     assert len(fields) == 65
-    coverage, overspray, low = _check(fields, lambda p, fid: zigzag_trails(p, W, field_id=fid))
+    coverage, overspray, low = _check(fields, PATTERNS["zigzag"][0])
     assert coverage >= 0.99, coverage
     assert overspray <= 0.002, overspray
     assert not low, f"fields of 5,000 m² or more below 0.98 coverage: {low}"
