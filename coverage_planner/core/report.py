@@ -22,8 +22,12 @@ def _table(head: list[str], rows: list[list[Any]], cls: str = "") -> str:
     return f'<table class="{cls}"><thead><tr>{th}</tr></thead><tbody>{body}</tbody></table>'
 
 
-def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[str, str] | None = None) -> str:
-    """HTML of the report for a :class:`~coverage_planner.core.pipeline.MissionResult`."""
+def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[str, str] | None = None,
+                   map_png: bytes | None = None) -> str:
+    """HTML of the report for a :class:`~coverage_planner.core.pipeline.MissionResult`.
+
+    ``map_png``, a picture of the plan (the QGIS floor draws it with QGIS's map renderer), is
+    embedded so the file stands alone."""
     from .pipeline import car_legs, mission_summary
 
     fleet = res.settings.fleet
@@ -51,6 +55,13 @@ def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[st
         ["car distance", f"{tl.car_distance_m / 1000:,.2f} km"],
         ["planning time", f"{summ['PLANNING_TIME_S']:.1f} s"],
     ], "summary"))
+    if map_png:
+        import base64
+
+        parts.append('<h2>Map</h2><p><img alt="sub-areas, UAV paths, car route and stops" style="max-width:100%" '
+                     f'src="data:image/png;base64,{base64.b64encode(map_png).decode()}"></p>'
+                     "<p>Sub-areas in colour, UAV sorties coloured by UAV, the car route in black, car stops as "
+                     "squares.</p>")
     parts.append("<h2>Fleet and car</h2>")
     parts.append(_table(["parameter", "value"], [
         ["UAVs (K)", fleet.num_uavs], ["speed", f"{fleet.speed:g} m/s"], ["swath width", f"{fleet.swath_width:g} m"],

@@ -157,7 +157,10 @@ class PlanMission(CoveragePlannerAlgorithm):
         rows = mission_rows(res)
         summary = mission_summary(res)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
-        html = mission_report(res, inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description()})
+        from .render import plan_map_png
+
+        html = mission_report(res, inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description()},
+                              map_png=plan_map_png(rows, crs) if report_path else None)
         # All computed and checked: only now write, so a failure leaves nothing half-written.
         out = {
             "SUBAREAS": self.write_rows(parameters, "SUBAREAS", context, SUBAREA_FIELDS,
