@@ -12,8 +12,13 @@ It prints the model's inputs and outputs.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
+
+# Qt writes XML attributes in hash order: a fixed seed gives the same bytes on every run, so the
+# committed model only changes when the model does.
+os.environ.setdefault("QT_HASH_SEED", "0")
 
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "resources" / "models" / "coverage_mission.model3"

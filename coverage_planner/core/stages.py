@@ -368,8 +368,8 @@ def run_uav_paths(
     obstacles : (feature id, polygon) pairs; subtracted from the sub-areas.
     stops : (subarea_id, kind, point) triples in ``crs``; kind takeoff, landing or None (both).
     roads : (line, highway) pairs; without a stop in ``stops`` a sub-area takes off from the
-        parking node of the road graph's largest piece nearest the sub-area as a whole (the
-        smallest farthest distance), and without roads from the sub-area's centroid.
+        parking node nearest the sub-area as a whole (the smallest farthest distance), on any
+        piece of the road network, and without roads from the sub-area's centroid.
     subarea_ids : the sub-area id of each feature (default: the feature ids).
     settings : fleet, seed, ``uav_population``, ``uav_iterations``, ``solve_time_limit_ms``,
         ``miqp_time_limit_s`` (as in :class:`pipeline.MissionSettings`).
@@ -401,7 +401,11 @@ def run_uav_paths(
     graph = parking = None
     if roads is not None:
         graph = _road_graph(roads, frame, settings)
-        parking = _main_parking(graph)
+        # Any piece of the road network: whether the car can get there is routecar's question.
+        parking = np.flatnonzero(graph.parking)
+        if not len(parking):
+            raise RoadError("ROADS has no place where the car may park (only motorways or trunk roads): add "
+                            "the farm tracks to ROADS.")
     order = sorted(range(len(ids)), key=lambda i: ids[i])
     for i in order:
         fa = farm.fields[i]
