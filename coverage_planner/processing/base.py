@@ -221,34 +221,13 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         With ``dest_crs`` the features are reprojected into it (layers of differing CRS are
         reprojected, not rejected).
         """
-        source = self.parameterAsSource(parameters, name, context)
-        if source is None:
-            if optional:
-                return [], None, name
-            raise QgsProcessingException(self.tr("{}: the layer could not be read.").format(name))
-        layer_name = source.sourceName() or name
-        check_source_type(source, name, layer_name, QgsWkbTypes.GeometryType.PolygonGeometry, "polygon", self.tr)
-        crs = source.sourceCrs()
-        if not crs.isValid():
-            raise QgsProcessingException(self.tr(
-                "{} ('{}') has no CRS: set it in Layer Properties > Source (fields drawn in "
-                "EPSG:4326 are fine) and run again."
-            ).format(name, layer_name))
-        req = QgsFeatureRequest()
-        if dest_crs is not None and dest_crs != crs:
-            req.setDestinationCrs(dest_crs, context.transformContext())
-            crs = dest_crs
-        from .convert import to_shapely
-
-        out = []
-        for f in source.getFeatures(req):
-            if feedback is not None and feedback.isCanceled():
-                break
-            out.append((f.id(), to_shapely(f.geometry())))
-        return out, crs, layer_name
+        feats, crs, layer_name = self.read_features(
+            parameters, name, context, want=QgsWkbTypes.GeometryType.PolygonGeometry, want_label="polygon",
+            dest_crs=dest_crs, optional=optional, feedback=feedback)
+        return [(fid, g) for fid, g, _ in feats], crs, layer_name
 
     def read_features(self, parameters, name: str, context, *, want, want_label: str, dest_crs=None,
-                      attributes: tuple[str, ...] = (), optional: bool = False):
+                      attributes: tuple[str, ...] = (), optional: bool = False, feedback=None):
         """(fid, shapely geometry, {attribute: value}) triples of any source, reprojected to ``dest_crs``.
 
         Returns ``([], None, name)`` for an optional parameter left empty.
@@ -263,16 +242,20 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         crs = source.sourceCrs()
         if not crs.isValid():
             raise QgsProcessingException(self.tr(
-                "{} ('{}') has no CRS: set it in Layer Properties > Source and run again."
+                "{} ('{}') has no CRS: set it in Layer Properties > Source (fields drawn in "
+                "EPSG:4326 are fine) and run again."
             ).format(name, layer_name))
         req = QgsFeatureRequest()
         if dest_crs is not None and dest_crs != crs:
             req.setDestinationCrs(dest_crs, context.transformContext())
+            crs = dest_crs
         from .convert import to_shapely
 
         names = [f.name() for f in source.fields()]
         out = []
         for f in source.getFeatures(req):
+            if feedback is not None and feedback.isCanceled():
+                break
             attrs = {a: (f[a] if a in names else None) for a in attributes}
             attrs = {k: (None if v is None or (hasattr(v, "isNull") and v.isNull()) else v) for k, v in attrs.items()}
             out.append((f.id(), to_shapely(f.geometry()), attrs))
