@@ -659,7 +659,11 @@ def check_car_plan(plans: Mapping[int, UavPlan], timeline, graph, fleet: Fleet) 
     out: list[str] = []
     for sid, plan in plans.items():
         out.extend(f"sub-area {sid}: {m}" for m in check_sorties(plan.sorties, _trails_of_plan(plan), fleet))
-    out.extend(timeline.problems())
+    out.extend(timeline.battery)
+    for r in timeline.radio:  # against this fleet's radio range, whatever the timeline was made with
+        if r.worst_m > fleet.comm_radius + LENGTH_TOL:
+            out.append(f"sub-area {r.subarea_id}: UAV {r.uav} is {r.worst_m:,.0f} m from the car at "
+                       f"{r.at_s / 60:.1f} min, beyond the {fleet.comm_radius:,.0f} m radio range")
     route = np.asarray(timeline.car_route, dtype=float).reshape(-1, 3)
     off, _ = _car_off_road(route[:, :2], graph)
     if off > ROAD_TOL:
