@@ -98,6 +98,15 @@ def _farthest(points: np.ndarray, stops: Sequence[XY]) -> tuple[float, XY]:
     return best, at
 
 
+def _whole_number(v: Any) -> int | None:
+    """``v`` as an int when it is a whole number (3, 3.0, "3"), else None (layers store ids as any of these)."""
+    try:
+        iv = int(v)
+        return iv if v is not None and float(v) == iv else None
+    except (TypeError, ValueError):
+        return None
+
+
 def _dedupe(xy: Sequence[XY], tol: float = 1e-9) -> list[XY]:
     out: list[XY] = []
     for p in xy:
@@ -232,12 +241,8 @@ def _subarea_ids(subareas: Sequence[FeatureIn], subarea_ids: Sequence[Any] | Non
         raise InputError(f"{len(raw)} sub-area ids for {len(subareas)} sub-areas.")
     ids: list[int] = []
     for (fid, _), v in zip(subareas, raw):
-        try:
-            iv = int(v)
-            ok = v is not None and float(v) == iv
-        except (TypeError, ValueError):
-            ok = False
-        if not ok:
+        iv = _whole_number(v)
+        if iv is None:
             raise InputError(f"SUBAREAS feature {fid}: subarea_id is {v!r}, not a whole number: number the "
                              "sub-areas 1, 2, ... (or delete the subarea_id field to use the feature ids).")
         ids.append(iv)
@@ -258,11 +263,10 @@ def _stops_by_subarea(stops: Sequence[StopIn], frame: LocalFrame, ids: set[int],
     for k, (sid_raw, kind_raw, geom) in enumerate(stops, start=1):
         if geom is None or geom.is_empty:
             raise GeometryError(f"STOPS feature {k} has no point: delete it or draw the stop.")
-        try:
-            sid = int(sid_raw)
-        except (TypeError, ValueError):
+        sid = _whole_number(sid_raw)
+        if sid is None:
             raise InputError(f"STOPS feature {k}: subarea_id is {sid_raw!r}; each stop needs the subarea_id of "
-                             "its sub-area (the STOPS output of partitionfarm has it).") from None
+                             "its sub-area (the STOPS output of partitionfarm has it).")
         kind = (str(kind_raw).strip().lower() if kind_raw is not None else "")
         if kind not in ("",) + STOP_KINDS:
             raise InputError(f"STOPS feature {k}: kind is {kind_raw!r}; it must be takeoff, landing, or empty "
@@ -381,6 +385,7 @@ def run_uav_paths(
         radio range of the stop (named, with the distance).
     """
     from . import access, assign
+    from .sorties import check_sorties
 
     settings = _settings(settings)
     fleet = settings.fleet
@@ -462,6 +467,10 @@ def run_uav_paths(
         plan, rep = access.refine_access_points(ga, trails, fleet, time_limit_s=settings.miqp_time_limit_s,
                                                 progress=SubProgress(progress, lo + 0.8 * (hi - lo), hi))
         timings["miqp_s"] += time.perf_counter() - t
+        bad = check_sorties(plan.sorties, trails, fleet)  # the plan checker's rule, whatever the solvers did
+        if bad:
+            raise PlanCheckError(f"sub-area {sid}: the UAV plan failed its check, so nothing was written: "
+                                 + "; ".join(bad[:5]))
         worst = 0.0
         for s in plan.sorties:
             d, at = sortie_radio_m(s, car_at)
@@ -501,12 +510,8 @@ def uav_rows(plans: Mapping[int, UavPlan], frame: LocalFrame) -> tuple[list[Row]
 
 def _int_attr(layer: str, fid: Any, attrs: Mapping[str, Any], name: str) -> int:
     v = attrs.get(name)
-    try:
-        iv = int(v)
-        ok = v is not None and float(v) == iv
-    except (TypeError, ValueError):
-        ok = False
-    if not ok:
+    iv = _whole_number(v)
+    if iv is None:
         raise InputError(f"{layer} feature {fid} has no whole-number {name} (got {v!r}): use the {layer} "
                          "output of planuavpaths.")
     return iv
