@@ -465,3 +465,13 @@ def test_routecar_names_sub_areas_on_another_piece_of_road(run_alg, tmp_path):
     fails(run_alg, "routecar", {"TRAILS": uav["TRAILS"], "UAV_PATHS": uav["UAV_PATHS"], "ROADS": lyr["ROADS"],
                                 "DEPOT": lyr["DEPOT"], "NUM_UAVS": 1}, outs(tmp_path, CAR_OUT),
           r"cannot reach every sub-area from the depot: sub-area 2\b")
+
+
+def test_planuavpaths_cancel_is_honoured(run_alg, tmp_path):
+    sub = memory_layer("Polygon", "EPSG:4326", [ll_box(0, 0, 120, 80).wkt], {"subarea_id": [1]})
+    fb = QgsProcessingFeedback()
+    fb.progressChanged.connect(lambda p: fb.cancel() if p > 0 else None)
+    o = outs(tmp_path, UAV_OUT)
+    with pytest.raises(QgsProcessingException, match="Canceled"):
+        run_alg("planuavpaths", {"SUBAREAS": sub, **FAST_UAV, **o}, feedback=fb)
+    assert not any(os.path.exists(p) for p in o.values())
