@@ -7,13 +7,14 @@ QGIS floor only converts features and writes sinks.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any, Sequence
 
 from shapely.geometry import LineString
 from shapely.geometry.base import BaseGeometry
 
-from .errors import InputError
+from .errors import InputError, RoadError
 from .geometry import prepare_farm
 from .progress import NullProgress, Progress, SubProgress, check_canceled
 
@@ -180,6 +181,29 @@ def _roads_local(roads: Sequence[tuple[BaseGeometry | None, Any]], frame) -> lis
     return out
 
 
+def depot_point(graph, depot: tuple[float, float] | None, centre: tuple[float, float], *, warn_m: float,
+                warnings: list[str], progress: Progress, centre_label: str = "the sub-areas' centre"
+                ) -> tuple[float, float]:
+    """The road node the car starts from: the given depot snapped to the roads (with a warning
+    when it is more than ``warn_m`` off them), else the node of the largest piece of the road
+    network nearest ``centre``."""
+    if depot is not None:
+        nodes, dist = graph.snap([depot])
+        if not math.isfinite(float(dist[0])):
+            raise RoadError("DEPOT cannot be snapped: the road graph has no node.")
+        if float(dist[0]) > warn_m:
+            warnings.append(
+                f"DEPOT is {float(dist[0]):,.0f} m from the nearest drivable road; the car starts from that "
+                "road instead. Move the depot point onto the road network if that is wrong."
+            )
+        return graph.point(int(nodes[0]))
+    nodes, _ = graph.snap([centre], component=graph.largest_component)
+    xy = graph.point(int(nodes[0]))
+    progress.info(f"No DEPOT given: the car starts from the road node nearest {centre_label} "
+                  f"({xy[0]:.0f}, {xy[1]:.0f} in the local frame).")
+    return xy
+
+
 def _check_fields_reachable(farm, graph, comp: int, fleet) -> None:
     """Fields near roads the car cannot reach from the depot: say so, rather than "too far"."""
     import numpy as np
@@ -224,7 +248,6 @@ def plan_mission(
     :class:`PlanCheckError` when the finished plan fails a check (it is never returned).
     """
     import dataclasses
-    import math
     import time
 
     from . import access, assign, car, checker, partition, timeline
@@ -252,25 +275,13 @@ def plan_mission(
     check_canceled(progress)
 
     # The depot: given, or the road node nearest the farm's centre on the main road network.
+    dxy = None
     if depot is not None and not depot.is_empty:
         dp = frame.to_local(depot)
         dxy = (float(dp.x), float(dp.y)) if dp.geom_type == "Point" else (float(dp.centroid.x), float(dp.centroid.y))
-        nodes, dist = graph.snap([dxy])
-        if not math.isfinite(float(dist[0])):
-            raise RoadError("DEPOT cannot be snapped: the road graph has no node.")
-        if float(dist[0]) > settings.depot_snap_warn_m:
-            warnings.append(
-                f"DEPOT is {float(dist[0]):,.0f} m from the nearest drivable road; the car starts from "
-                "that road instead. Move the depot point onto the road network if that is wrong."
-            )
-            progress.warn(warnings[-1])
-        depot_xy = graph.point(int(nodes[0]))
-    else:
-        c = farm.sprayable.centroid
-        nodes, _ = graph.snap([(c.x, c.y)], component=graph.largest_component)
-        depot_xy = graph.point(int(nodes[0]))
-        progress.info(f"No DEPOT given: the car starts from the road node nearest the farm's centre "
-                      f"({depot_xy[0]:.0f}, {depot_xy[1]:.0f} in the local frame).")
+    c = farm.sprayable.centroid
+    depot_xy = depot_point(graph, dxy, (c.x, c.y), warn_m=settings.depot_snap_warn_m, warnings=warnings,
+                           progress=progress, centre_label="the farm's centre")
     dnode, _ = graph.snap([depot_xy])
     comp = int(graph.component[int(dnode[0])])
     candidates = graph.xy[graph.parking & (graph.component == comp)]

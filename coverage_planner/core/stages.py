@@ -37,7 +37,7 @@ from shapely.geometry.base import BaseGeometry
 from .errors import GeometryError, InfeasibleError, InputError, PlanCheckError, RoadError
 from .geometry import LocalFrame, local_frame, polygon_parts, prepare_farm
 from .model import LENGTH_TOL, CarSpec, Fleet, Sortie, Trail, UavPlan, Visit
-from .pipeline import FeatureIn, MissionResult, MissionSettings, Row, _roads_local, mission_rows
+from .pipeline import FeatureIn, MissionResult, MissionSettings, Row, _roads_local, depot_point, mission_rows
 from .progress import NullProgress, Progress, SubProgress, check_canceled
 
 RoadIn = tuple[BaseGeometry | None, Any]  # (line, highway class)
@@ -612,28 +612,6 @@ class _FrameOnly:
 @dataclass(frozen=True)
 class _NoSubareas:
     subareas: tuple = ()
-
-
-def depot_point(graph, depot: XY | None, centre: XY, *, warn_m: float, warnings: list[str],
-                progress: Progress) -> XY:
-    """The road node the car starts from: the given depot snapped to the roads (with a warning
-    when it is more than ``warn_m`` off them), else the node of the largest piece of the road
-    network nearest ``centre``."""
-    if depot is not None:
-        nodes, dist = graph.snap([depot])
-        if not math.isfinite(float(dist[0])):
-            raise RoadError("DEPOT cannot be snapped: the road graph has no node.")
-        if float(dist[0]) > warn_m:
-            warnings.append(
-                f"DEPOT is {float(dist[0]):,.0f} m from the nearest drivable road; the car starts from that "
-                "road instead. Move the depot point onto the road network if that is wrong."
-            )
-        return graph.point(int(nodes[0]))
-    nodes, _ = graph.snap([centre], component=graph.largest_component)
-    xy = graph.point(int(nodes[0]))
-    progress.info(f"No DEPOT given: the car starts from the road node nearest the sub-areas' centre "
-                  f"({xy[0]:.0f}, {xy[1]:.0f} in the local frame).")
-    return xy
 
 
 @dataclass

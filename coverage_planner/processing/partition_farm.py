@@ -14,37 +14,6 @@ from .base import CoveragePlannerAlgorithm, crs_string
 from .plan_mission import MissionParameters, add_roads_parameters, read_roads
 
 
-def stage_settings(alg: CoveragePlannerAlgorithm, parameters, context, names: tuple[str, ...], *,
-                   car: bool = False, drivable=None):
-    """MissionSettings from the fleet parameters, SEED and the advanced ``names`` an algorithm has.
-
-    Settings an algorithm does not expose keep their defaults. Values that must be positive are
-    checked here, naming the parameter (the core checks the rest with the same names).
-    """
-    import dataclasses
-
-    from ..core.pipeline import MissionSettings
-
-    fields = {f.name for f in dataclasses.fields(MissionSettings)}
-    kw = {}
-    for name, _, _, integer in MissionParameters.ADVANCED:
-        if name not in names:
-            continue
-        v = (alg.parameterAsInt if integer else alg.parameterAsDouble)(parameters, name, context)
-        if v <= 0:
-            raise QgsProcessingException(alg.tr("{} must be greater than 0 (got {}).").format(name, v))
-        key = name.lower()
-        assert key in fields, key
-        kw[key] = v
-    return MissionSettings(
-        fleet=alg.fleet_from(parameters, context),
-        car=alg.car_from(parameters, context) if car else None,
-        seed=alg.parameterAsInt(parameters, "SEED", context),
-        drivable=drivable,
-        **kw,
-    )
-
-
 class PartitionFarm(CoveragePlannerAlgorithm):
     NAME = "partitionfarm"  # never changes: models and qgis_process depend on it
     DISPLAY = "Partition the farm into sub-areas"
@@ -82,7 +51,8 @@ class PartitionFarm(CoveragePlannerAlgorithm):
         if roads is None:
             progress.info(self.tr("No ROADS: the car may park anywhere; each sub-area's stop is the centre of its "
                                   "smallest enclosing circle."))
-        settings = stage_settings(self, parameters, context, self.ADVANCED, drivable=drivable)
+        settings = MissionParameters.settings(self, parameters, context, self.ADVANCED, car=False,
+                                              drivable=drivable)
         weights = tuple(self.parameterAsDouble(parameters, f"W{k}", context) for k in (1, 2, 3))
         res = run_partition(fields, obstacles, roads, crs=crs_string(crs), settings=settings, weights=weights,
                             progress=progress)

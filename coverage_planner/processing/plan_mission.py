@@ -40,27 +40,44 @@ class MissionParameters:
                 alg.add_number(name, label, default, integer=integer, advanced=True)
 
     @staticmethod
-    def settings(alg: CoveragePlannerAlgorithm, parameters, context, *, drivable=None):
+    def settings(alg: CoveragePlannerAlgorithm, parameters, context, names: tuple[str, ...] | None = None, *,
+                 car: bool = True, drivable=None):
+        """MissionSettings from the fleet parameters, SEED and the advanced ``names`` an algorithm has
+        (None: all of them). Settings an algorithm does not expose keep their defaults; values that
+        must be positive are checked here, naming the parameter."""
         from ..core.pipeline import MissionSettings
 
-        def num(name, integer):
+        kw = {}
+        for name, _, _, integer in MissionParameters.ADVANCED:
+            if names is not None and name not in names:
+                continue
             v = (alg.parameterAsInt if integer else alg.parameterAsDouble)(parameters, name, context)
             if v <= 0:
                 raise QgsProcessingException(alg.tr("{} must be greater than 0 (got {}).").format(name, v))
-            return v
-
+            kw[name.lower()] = v
         return MissionSettings(
             fleet=alg.fleet_from(parameters, context),
-            car=alg.car_from(parameters, context),
+            car=alg.car_from(parameters, context) if car else None,
             seed=alg.parameterAsInt(parameters, "SEED", context),
-            partition_population=num("PARTITION_POPULATION", True),
-            partition_iterations=num("PARTITION_ITERATIONS", True),
-            uav_population=num("UAV_POPULATION", True),
-            uav_iterations=num("UAV_ITERATIONS", True),
-            solve_time_limit_ms=num("SOLVE_TIME_LIMIT_MS", True),
-            miqp_time_limit_s=num("MIQP_TIME_LIMIT_S", False),
             drivable=drivable,
+            **kw,
         )
+
+
+def read_depot(alg: CoveragePlannerAlgorithm, parameters, context, crs, progress):
+    """The optional DEPOT point in ``crs`` (shapely), or None; the first point when there are several."""
+    feats, depot_crs, name = alg.read_features(
+        parameters, "DEPOT", context, want=QgsWkbTypes.GeometryType.PointGeometry, want_label="point",
+        dest_crs=crs, optional=True)
+    if depot_crs is None:
+        return None
+    pts = [g for _, g, _ in feats if g is not None]
+    if not pts:
+        raise QgsProcessingException(alg.tr(
+            "DEPOT ('{}') has no point: add the yard where the car starts, or leave DEPOT empty.").format(name))
+    if len(pts) > 1:
+        progress.warn(alg.tr("DEPOT has {} points; the first is used.").format(len(pts)))
+    return pts[0]
 
 
 def add_roads_parameters(alg: CoveragePlannerAlgorithm, *, optional: bool = False) -> None:
@@ -139,19 +156,7 @@ class PlanMission(CoveragePlannerAlgorithm):
                 "FIELDS ('{}') has no features: add at least one field polygon.").format(fields_name))
         obstacles, _, _ = self.read_polygons(parameters, "OBSTACLES", context, dest_crs=crs, optional=True)
         roads, drivable, _ = read_roads(self, parameters, context, crs)
-        depot_feats, depot_crs, depot_name = self.read_features(
-            parameters, "DEPOT", context, want=QgsWkbTypes.GeometryType.PointGeometry, want_label="point",
-            dest_crs=crs, optional=True)
-        depot = None
-        if depot_crs is not None:
-            pts = [g for _, g, _ in depot_feats if g is not None]
-            if not pts:
-                raise QgsProcessingException(self.tr(
-                    "DEPOT ('{}') has no point: add the yard where the car starts, or leave DEPOT empty."
-                ).format(depot_name))
-            if len(pts) > 1:
-                progress.warn(self.tr("DEPOT has {} points; the first is used.").format(len(pts)))
-            depot = pts[0]
+        depot = read_depot(self, parameters, context, crs, progress)
         settings = MissionParameters.settings(self, parameters, context, drivable=drivable)
         res = plan_mission(fields, obstacles, roads, depot, crs=crs_string(crs), settings=settings, progress=progress)
         rows = mission_rows(res)

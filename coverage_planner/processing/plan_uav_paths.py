@@ -11,7 +11,6 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm, crs_string
-from .partition_farm import stage_settings
 from .plan_mission import REQUIRED_ALL, MissionParameters, add_roads_parameters, read_roads
 
 
@@ -73,7 +72,8 @@ class PlanUavPaths(CoveragePlannerAlgorithm):
         if stops_crs is not None:
             stops = [(a.get("subarea_id"), a.get("kind"), g) for _, g, a in stop_feats]
         roads, drivable, _ = read_roads(self, parameters, context, crs, optional=True)
-        settings = stage_settings(self, parameters, context, self.ADVANCED, drivable=drivable)
+        settings = MissionParameters.settings(self, parameters, context, self.ADVANCED, car=False,
+                                              drivable=drivable)
         res = run_uav_paths(subareas, obstacles, stops, roads, crs=crs_string(crs), subarea_ids=ids,
                             settings=settings, progress=progress)
         # Everything is computed and checked: only now write, so a failure leaves nothing half-written.

@@ -11,24 +11,7 @@ from qgis.core import (
 )
 
 from .base import REQUIRED, CoveragePlannerAlgorithm, crs_string
-from .partition_farm import stage_settings
-from .plan_mission import add_roads_parameters, read_roads
-
-
-def read_depot(alg: CoveragePlannerAlgorithm, parameters, context, crs, progress):
-    """The optional DEPOT point in ``crs`` (shapely), or None; the first point when there are several."""
-    feats, depot_crs, name = alg.read_features(
-        parameters, "DEPOT", context, want=QgsWkbTypes.GeometryType.PointGeometry, want_label="point",
-        dest_crs=crs, optional=True)
-    if depot_crs is None:
-        return None
-    pts = [g for _, g, _ in feats if g is not None]
-    if not pts:
-        raise QgsProcessingException(alg.tr(
-            "DEPOT ('{}') has no point: add the yard where the car starts, or leave DEPOT empty.").format(name))
-    if len(pts) > 1:
-        progress.warn(alg.tr("DEPOT has {} points; the first is used.").format(len(pts)))
-    return pts[0]
+from .plan_mission import MissionParameters, add_roads_parameters, read_depot, read_roads
 
 
 class RouteCar(CoveragePlannerAlgorithm):
@@ -72,7 +55,7 @@ class RouteCar(CoveragePlannerAlgorithm):
                 "TRAILS ('{}') has no features: run planuavpaths first.").format(trails_name))
         roads, drivable, _ = read_roads(self, parameters, context, crs)
         depot = read_depot(self, parameters, context, crs, progress)
-        settings = stage_settings(self, parameters, context, (), car=True, drivable=drivable)
+        settings = MissionParameters.settings(self, parameters, context, (), car=True, drivable=drivable)
         res = run_route_car(trails, paths, roads, depot, crs=crs_string(crs), settings=settings, progress=progress)
         # All computed and checked: only now write, so a failure leaves nothing half-written.
         out = {
