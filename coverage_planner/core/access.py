@@ -2,38 +2,56 @@
 
 With the assignment and order of the trails fixed (by :mod:`coverage_planner.core.assign`),
 only the access points remain: where each UAV enters (and, for a loop, leaves) each trail.
+The objective is the sum over every UAV of the squared distances between consecutive access
+points, car legs (take-off -> first entry, last exit -> landing) included. It has no variable
+shared between UAVs, so it splits exactly into one independent problem per sortie: a chain.
 
 The MIQP (:func:`refine_access_points`)
-    One binary ``H_i`` per edge of every closed trail and the convex-hull formulation of
-    "the access point lies on one of the trail's edges" (paper eq. 9-11)::
+    One binary ``H_i`` per piece of every closed trail (a piece is an edge, or a stretch of an
+    edge, of the loop) and the convex-hull formulation of "the access point lies on one of the
+    loop's pieces" (paper eq. 9-11)::
 
-        x = sum_i x_i,   A_i x_i <= H_i b_i,   H_i x_lb <= x_i <= H_i x_ub,   sum_i H_i = 1
+        x = sum_i x_i,   A_i x_i <= H_i b_i,   sum_i H_i = 1
 
-    where ``A_i x <= b_i`` is edge ``i`` as a polytope (on the edge's line, between its two
-    ends) and ``[x_lb, x_ub]`` the trail's bounding box. An open trail's access points are its
-    ends; its direction is one binary ``D`` (entry = first + D (last - first), exit = the other
-    end), so the MIQP may turn an open trail round; ``open_direction=False`` keeps the GA's
-    direction. Objective: the sum over every UAV of the squared distances between consecutive
-    access points, car legs (take-off -> first entry, last exit -> landing) included.
+    where ``A_i x <= b_i`` is piece ``i`` as a polytope (on the edge's line, between the piece's
+    two ends). Because each piece is bounded, ``H_i = 0`` forces ``x_i = 0`` and the paper's box
+    constraints ``H_i x_lb <= x_i <= H_i x_ub`` are implied (they are left out). An open trail's
+    access points are its ends; its direction is one binary ``D`` (entry = first + D (last -
+    first), exit = the other end), so the MIQP may turn an open trail round;
+    ``open_direction=False`` keeps the GA's direction. SCIP solves it through cvxpy.
 
-    The objective is a sum over UAVs with no variable shared between UAVs, so the MIQP splits
-    exactly into one independent MIQP per sortie; each is solved by SCIP through cvxpy under
-    its share of the time limit. What makes it affordable (measured in ``bench/bench_uav.py``):
+Each sortie goes through four steps, all of them deterministic work (no step depends on the
+clock, so the same plan always gives the same access points):
 
-    * collinear runs of a loop's vertices are merged (one binary per straight side; the same
-      feasible set);
-    * a cheap start: the GA's access points improved by coordinate descent (each loop's point
-      moved to the point of the loop nearest the midpoint of its neighbours, each open trail
-      turned the shorter way); SCIP gets its binaries as a partial solution, so it starts
-      from an incumbent no worse than the GA's plan;
-    * exact pruning: an edge whose lower bound (every leg at least the distance between the
-      sets it joins, the two legs at the edge at least the edge's distances to its neighbours)
-      exceeds the start's objective cannot hold the optimum and gets no binary;
-    * SCIP stops at a relative gap (``mip_gap``) or the time limit; its incumbent is near
-      optimal long before it can prove it, so a short limit costs little;
-    * a sortie of more than ``window`` trails is refined in overlapping windows (a rolling
-      horizon: each window is the same MIQP with the access points around it fixed), because
-      SCIP's time grows steeply with the chain's length; windows are only locally optimal.
+1. **Start.** A dynamic programme over candidate access points every ``start_spacing`` metres
+   along every edge (vertices and the input's own access points included), then the exact
+   optimum of the continuous positions on the edges it chose (a bounded least-squares problem),
+   and points within :data:`VERTEX_SNAP_M` of a vertex put on the vertex. The start is never
+   worse than the input's access points.
+2. **Exact pruning.** A lower bound by dynamic programming over *cells* (stretches of the loops'
+   edges; each leg costs at least the squared distance between the two cells it joins) removes
+   every cell whose bound exceeds the start's objective: no solution better than the start
+   passes there. Surviving cells are split and the bound recomputed (``prune_rounds`` times),
+   and contiguous survivors on one edge are merged into one piece. The MIQP is then solved over
+   the pieces only; its optimum is the optimum of the whole problem, and its relaxation (the
+   hull of a few short pieces instead of the whole loop) is much tighter.
+3. **SCIP.** The MIQP with the start as its first incumbent (SCIP's ``completesol``), stopped by
+   a relative gap (``mip_gap``), an absolute gap (``abs_gap``) or a node budget (``node_limit``,
+   SCIP's ``limits/nodes``): deterministic limits. The wall-clock limit (``time_limit_s``) is only
+   a safety cap; when it is hit the report says so (``time_capped``), because only then can the
+   result depend on the machine's load.
+4. **Exact polish.** SCIP's decisions (the piece of each loop, the direction of each open trail)
+   are kept and the continuous positions re-solved exactly on the chosen edges, so that the
+   result carries no solver tolerance (an access point on a vertex is the vertex, not a point
+   a micrometre from it).
+
+The report keeps the two contributions apart: ``objective_before`` (the input), ``objective_start``
+(after step 1) and ``objective_after`` (SCIP's decision, polished); SCIP's own gain is
+``objective_start - objective_after``, its proven gap ``gap``.
+
+A sortie may also be refined in overlapping windows of ``window`` trails (a rolling horizon;
+each window is the same chain with the access points around it fixed). It is off by default:
+with the start and the pruning a whole sortie is cheap, and windows are only locally optimal.
 
 Acceptance
     The objective is a proxy (squared distance), so a sortie's new access points are kept only
@@ -64,28 +82,59 @@ import numpy as np
 from .errors import InputError, MissingDependency
 from .model import LENGTH_TOL, Fleet, Point, Sortie, Trail, UavPlan
 from .progress import Progress, check_canceled
-from .sorties import build_sortie, check_sorties, encode_point
+from .sorties import check_sorties, visit_at, visit_for
 
 #: Two consecutive edges of a loop whose directions differ by less than this (rad) are merged.
 COLLINEAR_RAD = 1e-9
 
+#: An access point closer than this (m) to a vertex of its loop is put on the vertex: solver
+#: tolerances leave points a micrometre off a corner, which would be a needless tiny segment.
+VERTEX_SNAP_M = 1e-3
+
+#: SCIP settings of every MIQP besides the limits: the start is handed over as a partial
+#: solution that ``completesol`` completes (it must run whatever share of the variables is
+#: given); the other primal heuristics are off (the start is near optimal already, and they cost
+#: most of the root node); five separation rounds at the root (more rounds cost more than the
+#: nodes they save on these chains, measured in bench/bench_uav.py).
+_SCIP_SETTINGS = {
+    "heuristics/completesol/freq": 0,
+    "heuristics/completesol/maxunknownrate": 1.0,
+    "separating/maxroundsroot": 5,
+}
+
 
 @dataclass(frozen=True)
 class SortieRefine:
-    """What the refinement did to one sortie."""
+    """What the refinement did to one sortie.
+
+    Objectives are the squared-distance objective of the sortie (m², car legs included):
+    ``objective_before`` of the input, ``objective_start`` of the start handed to SCIP,
+    ``objective_after`` of SCIP's decision after the exact polish (before the acceptance test).
+    """
 
     uav: int
-    status: str  # SCIP's status: optimal, gaplimit, timelimit, ... (or the solver error)
+    status: str  # SCIP's status: optimal, gaplimit, nodelimit, timelimit, ... (or the solver error)
     gap: float  # SCIP's final relative gap (inf when it found no solution)
     n_binaries: int
-    objective_before: float  # squared-distance objective, m²
-    objective_after: float  # of the solver's access points (before the acceptance test), m²
+    objective_before: float
+    objective_after: float
     length_before: float  # real sortie length, m
     length_after: float  # of the returned sortie (equals before when not kept), m
     kept: bool  # True when the new access points were kept
     reason: str = ""
     solve_s: float = 0.0
-    windows: int = 1  # MIQPs solved for this sortie (1: the whole sortie at once)
+    windows: int = 1  # chains solved for this sortie (1: the whole sortie at once)
+    objective_start: float = math.nan
+    objective_miqp: float = math.nan  # SCIP's incumbent, before the exact polish
+    lower_bound: float = math.nan  # proven: no access points give less (m²)
+    nodes: int = 0  # SCIP's branch-and-bound nodes
+    n_pieces: int = 0  # pieces of loops left after the pruning (the MIQP's candidate sets)
+    time_capped: bool = False  # SCIP stopped on the wall-clock safety cap (result may vary)
+
+    @property
+    def miqp_gain(self) -> float:
+        """What SCIP and the polish took off the start's objective (m²)."""
+        return self.objective_start - self.objective_after
 
 
 @dataclass(frozen=True)
@@ -96,7 +145,7 @@ class RefineReport:
     message: str
     miqp_s: float
     n_binaries: int
-    n_pruned: int  # loop edges the lower bound removed before the solve
+    n_pruned: int  # loop edges the lower bound removed entirely before the solve
     objective_before: float
     objective_after: float  # of the returned plan, m²
     inter_trail_before: float
@@ -104,6 +153,21 @@ class RefineReport:
     transit_before: float
     transit_after: float
     sorties: tuple[SortieRefine, ...] = field(default_factory=tuple)
+    time_capped: bool = False  # some SCIP solve stopped on the wall-clock cap: the result may vary
+    objective_start: float = math.nan  # sum of the starts handed to SCIP, m²
+    objective_miqp: float = math.nan  # sum of SCIP's decisions (polished, before acceptance), m²
+    lower_bound: float = math.nan  # sum of the sorties' proven lower bounds, m²
+    nodes: int = 0
+
+    @property
+    def start_gain(self) -> float:
+        """What the start alone took off the input's objective (m²)."""
+        return self.objective_before - self.objective_start
+
+    @property
+    def miqp_gain(self) -> float:
+        """What SCIP and the polish took off the start's objective (m²)."""
+        return self.objective_start - self.objective_miqp
 
 
 # --------------------------------------------------------------------------- shared helpers
@@ -125,7 +189,11 @@ def squared_objective(sortie: Sortie) -> float:
 
 
 def _simplified_ring(trail: Trail) -> np.ndarray:
-    """The loop's vertices with repeated and collinear ones removed (closed: last == first)."""
+    """The loop's vertices with repeated and collinear ones removed (closed: last == first).
+
+    The vertices are copies of the trail's own coordinates, so a point put on one is exactly a
+    vertex of the trail.
+    """
     c = np.asarray(trail.coords[:-1], dtype=float)
     keep = [c[0]]
     for p in c[1:]:
@@ -153,304 +221,577 @@ def _simplified_ring(trail: Trail) -> np.ndarray:
     return np.vstack([pts, pts[:1]])
 
 
-def _entry_exit(trail: Trail, point_or_dir) -> tuple[Point, Point]:
-    if trail.closed:
-        p = (float(point_or_dir[0]), float(point_or_dir[1]))
-        return p, p
-    fwd = bool(point_or_dir)
-    a, b = trail.coords[0], trail.coords[-1]
-    return (a, b) if fwd else (b, a)
+def _same_point(p: Point, q: Point) -> bool:
+    return abs(p[0] - q[0]) <= 1e-6 and abs(p[1] - q[1]) <= 1e-6
 
 
 def _sortie_with(sortie: Sortie, tmap: dict[object, Trail], choices: Sequence) -> Sortie:
     """The sortie flown with new access points: a point per loop, True/False (forward) per open trail."""
-    spec = []
+    visits = []
     for v, ch in zip(sortie.visits, choices):
         t = tmap[v.trail_id]
         if t.closed:
-            spec.append((t, encode_point(t, (float(ch[0]), float(ch[1])))))
+            visits.append(visit_at(t, (float(ch[0]), float(ch[1]))))
         else:
-            spec.append((t, 0.0 if ch else 0.5))
-    return build_sortie(sortie.subarea_id, sortie.uav, sortie.takeoff, sortie.landing, spec)
+            visits.append(visit_for(t, 0.0 if ch else 0.5))
+    return Sortie(sortie.subarea_id, sortie.uav, sortie.takeoff, sortie.landing, tuple(visits))
 
 
-# --------------------------------------------------------------------------- the MIQP
+def _chain_dp(
+    entries: Sequence[np.ndarray],
+    exits: Sequence[np.ndarray],
+    takeoff: np.ndarray,
+    landing: np.ndarray,
+    *,
+    euclidean: bool = False,
+) -> tuple[float, list[int]]:
+    """Optimal chain take-off -> one candidate per visit -> landing (candidate ``j`` of visit ``k``
+    is entered at ``entries[k][j]`` and left at ``exits[k][j]``). Returns (value, chosen indices)."""
+    f = np.zeros(1)
+    prev = np.asarray(takeoff, dtype=float)[None, :]
+    back: list[np.ndarray] = []
+    for ent, ext in zip(entries, exits):
+        dx = ent[None, :, 0] - prev[:, None, 0]
+        dy = ent[None, :, 1] - prev[:, None, 1]
+        c = dx * dx + dy * dy
+        if euclidean:
+            c = np.sqrt(c)
+        tot = f[:, None] + c
+        arg = np.argmin(tot, axis=0)
+        f = tot[arg, np.arange(tot.shape[1])]
+        back.append(arg)
+        prev = ext
+    la = np.asarray(landing, dtype=float)
+    c = (la[0] - prev[:, 0]) ** 2 + (la[1] - prev[:, 1]) ** 2
+    if euclidean:
+        c = np.sqrt(c)
+    last = int(np.argmin(f + c))
+    value = float(f[last] + c[last])
+    idx = [last]
+    for arg in reversed(back[1:]):
+        idx.append(int(arg[idx[-1]]))
+    idx.reverse()
+    return value, idx
 
 
-def _nearest_on_ring(ring: np.ndarray, p: np.ndarray) -> np.ndarray:
+# --------------------------------------------------------------------------- one chain
+
+
+@dataclass
+class _Visit:
+    """One visit of a chain in the local frame (coordinates minus the chain's origin).
+
+    A loop has its simplified ring (``ring``: local, ``ring_xy``: the trail's own coordinates);
+    an open trail its two ends and the directions it may be flown in (0: forward, 1: reversed).
+    """
+
+    ring: np.ndarray | None
+    ring_xy: np.ndarray | None
+    ends: tuple[np.ndarray, np.ndarray] | None = None
+    dirs: tuple[int, ...] = (0, 1)
+
+    def entry_exit(self, d: int) -> tuple[np.ndarray, np.ndarray]:
+        f, g = self.ends
+        return (f, g) if d == 0 else (g, f)
+
+
+@dataclass
+class _Chain:
+    origin: np.ndarray
+    takeoff: np.ndarray  # local
+    landing: np.ndarray
+    visits: list[_Visit]
+
+
+# A chain's solution: per visit (edge, t) on a loop's simplified ring, or (direction,) for an open trail.
+_Sol = list[tuple]
+
+
+def _chain_of(sortie: Sortie, tmap: dict[object, Trail], open_direction: bool) -> _Chain:
+    coords = [np.asarray(tmap[v.trail_id].coords, dtype=float) for v in sortie.visits]
+    origin = np.mean(np.vstack(coords + [np.array([sortie.takeoff, sortie.landing])]), axis=0)
+    visits = []
+    for v in sortie.visits:
+        t = tmap[v.trail_id]
+        if t.closed:
+            ring_xy = _simplified_ring(t)
+            visits.append(_Visit(ring_xy - origin, ring_xy))
+        else:
+            f = np.asarray(t.coords[0], dtype=float) - origin
+            g = np.asarray(t.coords[-1], dtype=float) - origin
+            dirs = (0, 1) if open_direction else ((0,) if _same_point(v.entry, t.coords[0]) else (1,))
+            visits.append(_Visit(None, None, (f, g), dirs))
+    return _Chain(origin, np.asarray(sortie.takeoff, float) - origin, np.asarray(sortie.landing, float) - origin,
+                  visits)
+
+
+def _loop_point(vis: _Visit, edge: int, t: float, *, local: bool = True) -> np.ndarray:
+    ring = vis.ring if local else vis.ring_xy
+    if t <= 0.0:
+        return ring[edge]
+    if t >= 1.0:
+        return ring[edge + 1]
+    return ring[edge] + t * (ring[edge + 1] - ring[edge])
+
+
+def _points(ch: _Chain, sol: _Sol) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    ent, ext = [], []
+    for vis, s in zip(ch.visits, sol):
+        if vis.ring is None:
+            a, b = vis.entry_exit(s[0])
+        else:
+            a = b = _loop_point(vis, s[0], s[1])
+        ent.append(a)
+        ext.append(b)
+    return ent, ext
+
+
+def _objective(ch: _Chain, sol: _Sol) -> float:
+    ent, ext = _points(ch, sol)
+    prev = ch.takeoff
+    total = 0.0
+    for a, b in zip(ent, ext):
+        total += float((a[0] - prev[0]) ** 2 + (a[1] - prev[1]) ** 2)
+        prev = b
+    return total + float((ch.landing[0] - prev[0]) ** 2 + (ch.landing[1] - prev[1]) ** 2)
+
+
+def _on_ring(ring: np.ndarray, p: np.ndarray) -> tuple[int, float, float]:
+    """(edge, t, distance) of the point of the ring nearest ``p``."""
     a, b = ring[:-1], ring[1:]
     d = b - a
     len2 = np.einsum("ij,ij->i", d, d)
     t = np.clip(np.einsum("ij,ij->i", p - a, d) / np.where(len2 > 0, len2, 1.0), 0.0, 1.0)
     foot = a + t[:, None] * d
-    i = int(np.argmin(np.einsum("ij,ij->i", foot - p, foot - p)))
-    return foot[i]
+    dist = np.hypot(foot[:, 0] - p[0], foot[:, 1] - p[1])
+    i = int(np.argmin(dist))
+    return i, float(t[i]), float(dist[i])
 
 
-def _descent(
-    sortie: Sortie,
-    rings: list[np.ndarray | None],
-    tmap: dict[object, Trail],
-    *,
-    flip_open: bool = True,
-    sweeps: int = 4,
-):
-    """A cheap feasible point: each loop's access point moved in turn to the point of the loop
-    nearest the midpoint of its neighbours (the exact minimiser of its two squared legs), each
-    open trail turned the way its two legs are shorter, for a few sweeps. Returns the points
-    (entry, exit per visit) and their squared objective: the MIQP's start and upper bound."""
-    ent = [np.asarray(v.entry, dtype=float) for v in sortie.visits]
-    ext = [np.asarray(v.exit, dtype=float) for v in sortie.visits]
-    to = np.asarray(sortie.takeoff, dtype=float)
-    la = np.asarray(sortie.landing, dtype=float)
-    m = len(ent)
-    for _ in range(sweeps):
-        for j in range(m):
-            ring = rings[j]
-            prev = to if j == 0 else ext[j - 1]
-            nxt = la if j == m - 1 else ent[j + 1]
-            if ring is None:
-                if flip_open:
-                    a, b = ent[j], ext[j]
-                    keep = np.sum((a - prev) ** 2) + np.sum((nxt - b) ** 2)
-                    flip = np.sum((b - prev) ** 2) + np.sum((nxt - a) ** 2)
-                    if flip < keep:
-                        ent[j], ext[j] = b, a
-                continue
-            x = _nearest_on_ring(ring, (prev + nxt) / 2.0)
-            ent[j] = x
-            ext[j] = x
-    prev = to
-    total = 0.0
-    for j in range(m):
-        total += float(np.sum((ent[j] - prev) ** 2))
-        prev = ext[j]
-    total += float(np.sum((la - prev) ** 2))
-    return ent, ext, total
+def _sol_of_sortie(ch: _Chain, sortie: Sortie) -> _Sol:
+    """The chain solution of the sortie's own access points."""
+    sol: _Sol = []
+    for vis, v in zip(ch.visits, sortie.visits):
+        if vis.ring is None:
+            f = vis.ends[0] + ch.origin
+            sol.append((0 if _same_point(v.entry, (float(f[0]), float(f[1]))) else 1,))
+        else:
+            e, t, _ = _on_ring(vis.ring, np.asarray(v.entry, float) - ch.origin)
+            sol.append((e, t))
+    return sol
 
 
-def _prune(sortie: Sortie, rings: list[np.ndarray | None], tmap: dict[object, Trail], ub: float):
-    """Edges of each loop that can hold the optimal access point (the others provably cannot).
+def _snap(vis: _Visit, edge: int, t: float) -> tuple[int, float]:
+    """Put a point within VERTEX_SNAP_M of an end of its edge on that end (t = 0 or 1)."""
+    length = float(np.hypot(*(vis.ring[edge + 1] - vis.ring[edge])))
+    if t * length <= VERTEX_SNAP_M:
+        return edge, 0.0
+    if (1.0 - t) * length <= VERTEX_SNAP_M:
+        return edge, 1.0
+    return edge, t
 
-    Lower bound with loop ``j`` on edge ``e``: every leg is at least the distance between the
-    two sets it joins (take-off point, trails, landing point), and the two legs at loop ``j`` at
-    least the distances from ``e`` to its neighbours. An edge whose bound exceeds the
-    objective ``ub`` of a feasible point cannot carry the optimum.
+
+def _polish(ch: _Chain, sol: _Sol) -> _Sol:
+    """The exact optimum of the continuous positions with the edges and directions of ``sol`` kept.
+
+    Every loop's access point moves along its edge (``t`` in [0, 1]): the squared chain is a
+    bounded linear least-squares problem, solved exactly (scipy's BVLS). Points within
+    :data:`VERTEX_SNAP_M` of a vertex are then put on it.
     """
-    import shapely
-    from shapely.geometry import LineString, MultiPoint
-    from shapely.geometry import Point as SPoint
+    from scipy.optimize import lsq_linear
 
-    sets = [SPoint(sortie.takeoff)]
-    for v, ring in zip(sortie.visits, rings):
-        t = tmap[v.trail_id]
-        sets.append(LineString(ring) if ring is not None else MultiPoint([t.coords[0], t.coords[-1]]))
-    sets.append(SPoint(sortie.landing))
-    delta2 = [float(sets[k].distance(sets[k + 1])) ** 2 for k in range(len(sets) - 1)]
-    lb0 = float(sum(delta2))
-    keep: list[np.ndarray | None] = []
-    for j, ring in enumerate(rings):
-        if ring is None:
-            keep.append(None)
+    m = len(ch.visits)
+    loops = [k for k, vis in enumerate(ch.visits) if vis.ring is not None]
+    if not loops:
+        return list(sol)
+    col = {k: c for c, k in enumerate(loops)}
+    a_mat = np.zeros((2 * (m + 1), len(loops)))
+    rhs = np.zeros(2 * (m + 1))  # the legs are a_mat @ t + rhs
+
+    def add(row: int, k: int, sign: float, entry: bool) -> None:
+        vis = ch.visits[k]
+        if vis.ring is None:
+            a, b = vis.entry_exit(sol[k][0])
+            rhs[row:row + 2] += sign * (a if entry else b)
+        else:
+            e = sol[k][0]
+            p, q = vis.ring[e], vis.ring[e + 1]
+            a_mat[row:row + 2, col[k]] += sign * (q - p)
+            rhs[row:row + 2] += sign * p
+
+    for leg in range(m + 1):
+        r = 2 * leg
+        if leg < m:
+            add(r, leg, 1.0, True)
+        else:
+            rhs[r:r + 2] += ch.landing
+        if leg > 0:
+            add(r, leg - 1, -1.0, False)
+        else:
+            rhs[r:r + 2] -= ch.takeoff
+    res = lsq_linear(a_mat, -rhs, bounds=(0.0, 1.0), method="bvls", tol=1e-12)
+    out = list(sol)
+    for k in loops:
+        t = min(max(float(res.x[col[k]]), 0.0), 1.0)
+        out[k] = _snap(ch.visits[k], sol[k][0], t)
+    return out
+
+
+def _dp_start(ch: _Chain, spacing: float, max_points: int, extra: _Sol | None) -> _Sol:
+    """The coarse DP's chain: candidates every ``spacing`` m along every edge (vertices and the
+    points of ``extra`` included), so it is never worse than ``extra``."""
+    entries, exits, labels = [], [], []
+    for k, vis in enumerate(ch.visits):
+        if vis.ring is None:
+            pe = [vis.entry_exit(d) for d in vis.dirs]
+            entries.append(np.array([p for p, _ in pe]))
+            exits.append(np.array([q for _, q in pe]))
+            labels.append([(d,) for d in vis.dirs])
             continue
-        edges = shapely.linestrings(np.stack([ring[:-1], ring[1:]], axis=1))
-        d_prev = shapely.distance(edges, sets[j]) ** 2
-        d_next = shapely.distance(edges, sets[j + 2]) ** 2
-        lb = lb0 - delta2[j] - delta2[j + 1] + d_prev + d_next
-        ok = np.nonzero(lb <= ub * (1 + 1e-9) + 1e-6)[0]
-        if len(ok) == 0:  # cannot happen for a feasible ub; keep every edge rather than fail
-            ok = np.arange(len(edges))
-        keep.append(ok)
-    return keep
+        ring = vis.ring
+        seg = np.hypot(*np.diff(ring, axis=0).T)
+        h = max(spacing, float(seg.sum()) / max_points)
+        pts, lab = [], []
+        for i in range(len(seg)):
+            n = max(1, int(math.ceil(seg[i] / h)))
+            ts = np.arange(n) / n
+            pts.append(ring[i] + ts[:, None] * (ring[i + 1] - ring[i]))
+            lab += [(i, float(t)) for t in ts]
+        if extra is not None:
+            e, t = extra[k]
+            pts.append(_loop_point(vis, e, t)[None, :])
+            lab.append((e, t))
+        p = np.vstack(pts)
+        entries.append(p)
+        exits.append(p)
+        labels.append(lab)
+    _, idx = _chain_dp(entries, exits, ch.takeoff, ch.landing)
+    return [labels[k][j] for k, j in enumerate(idx)]
 
 
-def _miqp_sortie(
-    sortie: Sortie,
-    tmap: dict[object, Trail],
-    time_limit_s: float,
-    open_direction: bool,
-    mip_gap: float,
-    prune: bool,
-    abs_gap: float = 1.0,
-) -> tuple[str, float, list, float, int, int]:
-    """Solve the reduced MIQP of one sortie: (SCIP status, gap, choices, objective, binaries, pruned)."""
+# --------------------------------------------------------------------------- exact pruning
+
+
+def _seg_seg_d2(p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
+    """Squared distance between segments [p0, p1] and [q0, q1] (broadcast over leading axes;
+    a segment may be a point)."""
+
+    def pt_seg(x: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        d = b - a
+        l2 = d[..., 0] ** 2 + d[..., 1] ** 2
+        w = x - a
+        t = np.clip((w[..., 0] * d[..., 0] + w[..., 1] * d[..., 1]) / np.where(l2 > 0, l2, 1.0), 0.0, 1.0)
+        fx = w[..., 0] - t * d[..., 0]
+        fy = w[..., 1] - t * d[..., 1]
+        return fx * fx + fy * fy
+
+    def cross(u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+
+    p0, p1, q0, q1 = np.broadcast_arrays(p0, p1, q0, q1)
+    d = np.minimum(np.minimum(pt_seg(p0, q0, q1), pt_seg(p1, q0, q1)),
+                   np.minimum(pt_seg(q0, p0, p1), pt_seg(q1, p0, p1)))
+    u, v = p1 - p0, q1 - q0
+    crossing = (cross(u, q0 - p0) * cross(u, q1 - p0) < 0) & (cross(v, p0 - q0) * cross(v, p1 - q0) < 0)
+    return np.where(crossing, 0.0, d)
+
+
+@dataclass
+class _Cells:
+    """Candidate sets of one visit for the lower bound: cell ``j`` is entered somewhere on the
+    segment ``[e0[j], e1[j]]`` and left somewhere on ``[x0[j], x1[j]]`` (the same stretch of a
+    loop; the two ends of an open trail); ``lab[j]`` is (edge, t0, t1) or (direction, 0, 0)."""
+
+    e0: np.ndarray
+    e1: np.ndarray
+    x0: np.ndarray
+    x1: np.ndarray
+    lab: np.ndarray
+
+    def take(self, keep: np.ndarray) -> _Cells:
+        return _Cells(self.e0[keep], self.e1[keep], self.x0[keep], self.x1[keep], self.lab[keep])
+
+
+def _cells_lower_bounds(ch: _Chain, cells: list[_Cells]) -> list[np.ndarray]:
+    """For every cell, a lower bound on the objective of any chain passing through it.
+
+    Each leg costs at least the squared distance between the two cells it joins, so a
+    forward and a backward dynamic programme over cells give, for cell ``c`` of visit ``k``,
+    ``F_k(c) + B_k(c) <= objective`` of every chain with visit ``k`` in ``c``.
+    """
+    m = len(cells)
+    legs = []
+    p0 = p1 = ch.takeoff[None, :]
+    for c in cells:
+        legs.append(_seg_seg_d2(p0[:, None], p1[:, None], c.e0[None], c.e1[None]))
+        p0, p1 = c.x0, c.x1
+    last = _seg_seg_d2(p0, p1, ch.landing[None], ch.landing[None])
+    fwd = [legs[0][0]]
+    for k in range(1, m):
+        fwd.append((fwd[-1][:, None] + legs[k]).min(axis=0))
+    bwd: list[np.ndarray] = [np.empty(0)] * m
+    bwd[m - 1] = last
+    for k in range(m - 2, -1, -1):
+        bwd[k] = (legs[k + 1] + bwd[k + 1][None, :]).min(axis=1)
+    return [fwd[k] + bwd[k] for k in range(m)]
+
+
+def _initial_cells(ch: _Chain) -> list[_Cells]:
+    out = []
+    for vis in ch.visits:
+        if vis.ring is None:
+            pe = [vis.entry_exit(d) for d in vis.dirs]
+            e = np.array([p for p, _ in pe])
+            x = np.array([q for _, q in pe])
+            lab = np.array([[d, 0.0, 0.0] for d in vis.dirs])
+            out.append(_Cells(e, e, x, x, lab))
+        else:
+            a, b = vis.ring[:-1], vis.ring[1:]
+            lab = np.column_stack([np.arange(len(a)), np.zeros(len(a)), np.ones(len(a))])
+            out.append(_Cells(a, b, a, b, lab))
+    return out
+
+
+def _split(vis: _Visit, c: _Cells, parts: int) -> _Cells:
+    """Every cell of a loop cut into ``parts`` equal stretches (ends of edges kept exact)."""
+    e0, e1, lab = [], [], []
+    for ei, t0, t1 in c.lab:
+        ts = np.linspace(t0, t1, parts + 1)
+        a, b = vis.ring[int(ei)], vis.ring[int(ei) + 1]
+        pts = a + ts[:, None] * (b - a)
+        if ts[0] <= 0.0:
+            pts[0] = a
+        if ts[-1] >= 1.0:
+            pts[-1] = b
+        e0.append(pts[:-1])
+        e1.append(pts[1:])
+        lab.append(np.column_stack([np.full(parts, ei), ts[:-1], ts[1:]]))
+    p, q, lb = np.vstack(e0), np.vstack(e1), np.vstack(lab)
+    return _Cells(p, q, p, q, lb)
+
+
+def _prune(ch: _Chain, ub: float, start: _Sol, rounds: int, parts: int = 4) -> tuple[list[_Cells], float]:
+    """Cells that can hold a chain no worse than ``ub`` (exact), and the proven lower bound.
+
+    Cells whose lower bound exceeds ``ub`` are dropped; the survivors are split into ``parts``
+    and bounded again, ``rounds`` times. The cells holding the start are always kept, so the
+    start (objective ``ub``) stays a solution of the pruned problem.
+    """
+    tol = 1e-9 * abs(ub) + 1e-6
+    cells = _initial_cells(ch)
+    lower = -math.inf
+    for r in range(rounds + 1):
+        lbs = _cells_lower_bounds(ch, cells)
+        lower = max(lower, min(float(lb.min()) for lb in lbs))
+        new = []
+        for vis, c, lb, s in zip(ch.visits, cells, lbs, start):
+            keep = lb <= ub + tol
+            if vis.ring is None:
+                keep |= c.lab[:, 0] == s[0]
+            else:
+                keep |= (c.lab[:, 0] == s[0]) & (c.lab[:, 1] <= s[1]) & (s[1] <= c.lab[:, 2])
+            c = c.take(keep)
+            if vis.ring is not None and r < rounds:
+                c = _split(vis, c, parts)
+            new.append(c)
+        cells = new
+    return cells, lower
+
+
+def _pieces(c: _Cells) -> list[tuple[int, float, float]]:
+    """Contiguous cells of one edge merged: (edge, t0, t1) pieces in edge order."""
+    out: list[list[float]] = []
+    for ei, t0, t1 in sorted(map(tuple, c.lab)):
+        if out and out[-1][0] == ei and abs(t0 - out[-1][2]) <= 1e-12:
+            out[-1][2] = t1
+        else:
+            out.append([ei, t0, t1])
+    return [(int(e), float(a), float(b)) for e, a, b in out]
+
+
+# --------------------------------------------------------------------------- the MIQP
+
+
+@dataclass
+class _MiqpResult:
+    status: str
+    gap: float
+    sol: _Sol | None  # SCIP's decision (its incumbent's pieces and directions), None if none
+    objective: float  # SCIP's incumbent objective (m²), nan if none
+    dual_bound: float
+    nodes: int
+    n_binaries: int
+
+
+def _miqp(
+    ch: _Chain,
+    pieces: list[list[tuple[int, float, float]] | None],
+    dirs: list[tuple[int, ...] | None],
+    start: _Sol,
+    start_objective: float,
+    scip_params: dict,
+) -> _MiqpResult:
+    """The reduced MIQP of one chain over the given pieces (loops) and directions (open trails).
+
+    Coordinates are divided by the chain's extent so that SCIP sees numbers near 1 (the LP
+    solver then needs no tolerance below its floor). SCIP gets the start as a partial solution
+    and its objective as a cutoff, so it searches only for something better; the gap is computed
+    from SCIP's dual bound against the better of the start and SCIP's incumbent.
+    """
     try:
         import cvxpy as cp
     except ImportError as exc:  # pragma: no cover - cvxpy is a hard requirement
         raise MissingDependency("cvxpy") from exc
-    pts_all = [np.asarray(tmap[v.trail_id].coords, dtype=float) for v in sortie.visits]
-    origin = np.mean(np.vstack(pts_all + [np.array([sortie.takeoff, sortie.landing])]), axis=0)
-    rings = [_simplified_ring(tmap[v.trail_id]) if tmap[v.trail_id].closed else None for v in sortie.visits]
-    keep: list[np.ndarray | None] = [None if r is None else np.arange(len(r) - 1) for r in rings]
-    n_pruned = 0
-    d_ent, _, d_obj = _descent(sortie, rings, tmap, flip_open=open_direction)
-    ga_obj = squared_objective(sortie)
-    if d_obj <= ga_obj:
-        start_ent, ub = d_ent, d_obj
-    else:
-        start_ent = [np.asarray(v.entry, dtype=float) for v in sortie.visits]
-        ub = ga_obj
-    if prune:
-        keep = _prune(sortie, rings, tmap, ub)
-        n_pruned = sum(len(r) - 1 - len(k) for r, k in zip(rings, keep) if r is not None)
-    cons = []
-    entries, exits, handles = [], [], []
-    starts: list[tuple[object, np.ndarray]] = []  # (binary variable, its value in the start solution)
-    n_bin = 0
-    for v, ring0, kept in zip(sortie.visits, rings, keep):
-        t = tmap[v.trail_id]
-        if t.closed:
-            ring = ring0 - origin
-            a, b = ring[:-1][kept], ring[1:][kept]
-            lb = np.minimum(a.min(axis=0), b.min(axis=0))  # box of the kept edges: x_lb, x_ub
-            ub_box = np.maximum(a.max(axis=0), b.max(axis=0))
-            n_edges = len(a)
-            h_on = cp.Variable(n_edges, boolean=True)
-            x_edge = cp.Variable((n_edges, 2))
-            d = b - a
-            lens = np.hypot(d[:, 0], d[:, 1])
-            u = d / lens[:, None]  # along the edge
-            nrm = np.column_stack([-u[:, 1], u[:, 0]])  # normal to the edge
-            # Edge i as A_i x <= b_i: on its line (n0' x = a0) and between its ends (eq. 9-11).
-            cons += [
-                cp.sum(cp.multiply(x_edge, nrm), axis=1) == cp.multiply(np.einsum("ij,ij->i", nrm, a), h_on),
-                cp.sum(cp.multiply(x_edge, u), axis=1) >= cp.multiply(np.einsum("ij,ij->i", u, a), h_on),
-                cp.sum(cp.multiply(x_edge, u), axis=1) <= cp.multiply(np.einsum("ij,ij->i", u, b), h_on),
-                x_edge >= cp.multiply(h_on[:, None] @ np.ones((1, 2)), np.tile(lb, (n_edges, 1))),
-                x_edge <= cp.multiply(h_on[:, None] @ np.ones((1, 2)), np.tile(ub_box, (n_edges, 1))),
-                cp.sum(h_on) == 1,
-            ]
-            x = cp.sum(x_edge, axis=0)
-            entries.append(x)
-            exits.append(x)
-            handles.append(("loop", x))
-            # The start solution's edge: the kept edge nearest the start point (on it, by construction).
-            sp = start_ent[len(entries) - 1] - origin
-            tt = np.clip(np.einsum("ij,ij->i", sp - a, d) / (lens * lens), 0.0, 1.0)
-            gap_d = np.hypot(*(a + tt[:, None] * d - sp).T)
-            j = int(np.argmin(gap_d))
-            if gap_d[j] <= 1e-6 * max(1.0, float(np.abs(sp).max())):
-                starts.append((h_on, np.eye(n_edges)[j]))
-            n_bin += n_edges
-        else:
-            f = np.asarray(t.coords[0], dtype=float) - origin
-            g = np.asarray(t.coords[-1], dtype=float) - origin
-            if open_direction:
-                rev = cp.Variable(boolean=True)  # 1 = reverse (enter at the last point)
-                entries.append(f + rev * (g - f))
-                exits.append(g + rev * (f - g))
-                handles.append(("open", rev))
-                fwd0 = _same_point(tuple(start_ent[len(entries) - 1]), t.coords[0])
-                starts.append((rev, np.array([0.0 if fwd0 else 1.0])))
-                n_bin += 1
-            else:
-                fwd = _same_point(v.entry, t.coords[0])
-                entries.append(f if fwd else g)
-                exits.append(g if fwd else f)
-                handles.append(("fixed", fwd))
-    to = np.asarray(sortie.takeoff, dtype=float) - origin
-    la = np.asarray(sortie.landing, dtype=float) - origin
-    terms = [cp.sum_squares(entries[0] - to)]
-    for k in range(1, len(entries)):
-        terms.append(cp.sum_squares(entries[k] - exits[k - 1]))
-    terms.append(cp.sum_squares(la - exits[-1]))
-    prob = cp.Problem(cp.Minimize(cp.sum(terms)), cons)
-    params = {
-        "limits/time": max(0.05, float(time_limit_s)),
-        "limits/gap": float(mip_gap),
-        "limits/absgap": float(abs_gap),
-    }
-    try:
-        info = _solve_with_start(prob, starts, params)
-    except cp.error.SolverError as exc:
-        return f"solver error: {exc}", math.inf, [], math.nan, n_bin, n_pruned
-    status = str(info.get("status", prob.status))
-    gap = float(info.get("gap", math.inf))
-    if prob.status not in (cp.OPTIMAL, cp.OPTIMAL_INACCURATE):
-        return status, gap, [], math.nan, n_bin, n_pruned
-    choices = []
-    for kind, h in handles:
-        if kind == "loop":
-            val = np.asarray(h.value, dtype=float).ravel() + origin
-            choices.append((float(val[0]), float(val[1])))
-        elif kind == "open":
-            choices.append(not (float(h.value) > 0.5))
-        else:
-            choices.append(bool(h))
-    return status, gap, choices, float(prob.value), n_bin, n_pruned
-
-
-def _refine_sortie(
-    sortie: Sortie,
-    tmap: dict[object, Trail],
-    budget_s: float,
-    open_direction: bool,
-    mip_gap: float,
-    prune: bool,
-    window: int,
-    abs_gap: float,
-) -> tuple[str, float, Sortie | None, int, int, int]:
-    """The MIQP of one sortie, or of overlapping windows of it when it is long.
-
-    A sortie of at most ``window`` trails is one MIQP. A longer one is swept once from the
-    take-off to the landing in windows of ``window`` consecutive trails that overlap by half:
-    each window is the same MIQP with the access points just outside it held fixed (a
-    sub-sortie whose "take-off" and "landing" are those points), so it only changes the legs in
-    and around the window and the total objective never grows. Returns (SCIP statuses, the
-    gap, the new sortie or None, binaries, pruned edges, windows); the gap is SCIP's for a
-    single MIQP and ``inf`` for windows (their optimality is only local).
-    """
-    m = len(sortie.visits)
-    if m <= window:
-        status, gap, choices, _, n_bin, n_pr = _miqp_sortie(
-            sortie, tmap, budget_s, open_direction, mip_gap, prune, abs_gap
-        )
-        return status, gap, (_sortie_with(sortie, tmap, choices) if choices else None), n_bin, n_pr, 1
-    step = max(1, window // 2)
-    starts = list(range(0, m - window + 1, step))
-    if starts[-1] != m - window:
-        starts.append(m - window)
-    cur = sortie
-    statuses: set[str] = set()
-    n_bin = n_pr = 0
-    t_end = time.perf_counter() + budget_s
-    improved = False
-    for w, k in enumerate(starts):
-        share = max(0.05, (t_end - time.perf_counter()) / (len(starts) - w))
-        prev = cur.takeoff if k == 0 else cur.visits[k - 1].exit
-        nxt = cur.landing if k + window == m else cur.visits[k + window].entry
-        sub = Sortie(cur.subarea_id, cur.uav, prev, nxt, cur.visits[k : k + window])
-        st, _, choices, _, nb, npr = _miqp_sortie(sub, tmap, share, open_direction, mip_gap, prune, abs_gap)
-        statuses.add(st)
-        n_bin += nb
-        n_pr += npr
-        if not choices:
+    m = len(ch.visits)
+    seg_a, seg_b, piece_lab = [], [], []
+    of_loop: dict[int, list[int]] = {}
+    free_open: list[int] = []
+    for k, vis in enumerate(ch.visits):
+        if vis.ring is None:
+            if len(dirs[k]) == 2:
+                free_open.append(k)
             continue
-        new_sub = _sortie_with(sub, tmap, choices)
-        if squared_objective(new_sub) < squared_objective(sub) - 1e-9:
-            cur = Sortie(cur.subarea_id, cur.uav, cur.takeoff, cur.landing,
-                         cur.visits[:k] + new_sub.visits + cur.visits[k + window :])
-            improved = True
-    return ",".join(sorted(statuses)), math.inf, (cur if improved else None), n_bin, n_pr, len(starts)
+        of_loop[k] = []
+        for e, t0, t1 in pieces[k]:
+            of_loop[k].append(len(seg_a))
+            seg_a.append(_loop_point(vis, e, t0))
+            seg_b.append(_loop_point(vis, e, t1))
+            piece_lab.append((e, t0, t1))
+    n_p, n_r = len(seg_a), len(free_open)
+    n_bin = sum(len(ix) for ix in of_loop.values() if len(ix) > 1) + n_r
+    if n_p == 0 and n_r == 0:
+        return _MiqpResult("nothing to decide", 0.0, list(start), start_objective, start_objective, 0, 0)
+    pts = [ch.takeoff, ch.landing] + seg_a + seg_b + [p for vis in ch.visits if vis.ends for p in vis.ends]
+    scale = max(1.0, float(np.abs(np.asarray(pts)).max()))
+    # Entry and exit of every visit as affine maps of X (n_p, 2) and R (n_r,): E = ME X + RE R + cE.
+    me = np.zeros((m, max(n_p, 1)))
+    ce = np.zeros((m, 2))
+    cx = np.zeros((m, 2))
+    re_ = np.zeros((m, max(n_r, 1), 2))
+    rx = np.zeros((m, max(n_r, 1), 2))
+    for k, ix in of_loop.items():
+        me[k, ix] = 1.0
+    for k, vis in enumerate(ch.visits):
+        if vis.ring is not None:
+            continue
+        if k in free_open:
+            f, g = vis.ends[0] / scale, vis.ends[1] / scale
+            q = free_open.index(k)
+            ce[k], cx[k] = f, g
+            re_[k, q], rx[k, q] = g - f, f - g
+        else:
+            a, b = vis.entry_exit(dirs[k][0])
+            ce[k], cx[k] = a / scale, b / scale
+    # Legs: L_0 = E_0 - takeoff, L_k = E_k - X_{k-1}, L_m = landing - X_{m-1}.
+    d_in = np.vstack([np.eye(m), np.zeros((1, m))])
+    d_out = np.vstack([np.zeros((1, m)), np.eye(m)])
+    leg_c = d_in @ ce - d_out @ cx
+    leg_c[0] -= ch.takeoff / scale
+    leg_c[m] += ch.landing / scale
+    cons = []
+    x_var = h_var = r_var = None
+    if n_p:
+        x_var = cp.Variable((n_p, 2))
+        h_var = cp.Variable(n_p, boolean=True)
+        a, b = np.asarray(seg_a) / scale, np.asarray(seg_b) / scale
+        d = b - a
+        lens = np.hypot(d[:, 0], d[:, 1])
+        u = d / np.where(lens > 0, lens, 1.0)[:, None]  # along the piece
+        nrm = np.column_stack([-u[:, 1], u[:, 0]])  # normal to it
+        # Piece i as A_i x <= b_i (eq. 9-11), scaled by H_i: on its line, between its ends.
+        along = cp.sum(cp.multiply(x_var, u), axis=1)
+        cons += [
+            cp.sum(cp.multiply(x_var, nrm), axis=1) == cp.multiply(np.einsum("ij,ij->i", nrm, a), h_var),
+            along >= cp.multiply(np.einsum("ij,ij->i", u, a), h_var),
+            along <= cp.multiply(np.einsum("ij,ij->i", u, b), h_var),
+        ]
+        sel = np.zeros((len(of_loop), n_p))
+        for row, ix in enumerate(of_loop.values()):
+            sel[row, ix] = 1.0
+        cons.append(sel @ h_var == 1)
+        lx = (d_in - d_out) @ me[:, :n_p]
+        terms = [lx @ x_var[:, 0], lx @ x_var[:, 1]]
+    else:
+        terms = [np.zeros(m + 1), np.zeros(m + 1)]
+    if n_r:
+        r_var = cp.Variable(n_r, boolean=True)
+        for c in range(2):
+            terms[c] = terms[c] + (d_in @ re_[:, :, c] - d_out @ rx[:, :, c]) @ r_var
+    legs = cp.hstack([terms[0] + leg_c[:, 0], terms[1] + leg_c[:, 1]])
+    prob = cp.Problem(cp.Minimize(cp.sum_squares(legs)), cons)
+
+    # The start as SCIP's first incumbent: its piece of each loop, its point there, its directions.
+    starts: list[tuple[object, np.ndarray]] = []
+    if n_p:
+        h0 = np.zeros(n_p)
+        x0 = np.zeros((n_p, 2))
+        for k, ix in of_loop.items():
+            e, t = start[k]
+            cand = [i for i in ix if piece_lab[i][0] == e and piece_lab[i][1] - 1e-12 <= t <= piece_lab[i][2] + 1e-12]
+            i = cand[0] if cand else ix[0]
+            h0[i] = 1.0
+            x0[i] = _loop_point(ch.visits[k], e, t) / scale
+        starts += [(h_var, h0), (x_var, x0.ravel(order="F"))]
+    if n_r:
+        starts.append((r_var, np.array([float(start[k][0]) for k in free_open])))
+    s2 = scale * scale
+    params = dict(scip_params)
+    params["limits/absgap"] = float(params.get("limits/absgap", 0.0)) / s2
+    try:
+        info = _solve_with_start(prob, starts, params, cutoff=start_objective / s2)
+    except cp.error.SolverError as exc:
+        return _MiqpResult(f"solver error: {exc}", math.inf, None, math.nan, -math.inf, 0, n_bin)
+    status = str(info.get("status", "unknown"))
+    dual = float(info.get("dual", -math.inf)) * s2
+    values = info.get("values")
+    sol: _Sol | None = None
+    objective = math.nan
+    if values is not None:
+        sol = list(start)
+        if n_p:
+            hv = values[h_var.id]
+            xv = values[x_var.id].reshape((n_p, 2), order="F") * scale
+            for k, ix in of_loop.items():
+                i = ix[int(np.argmax(hv[ix]))]
+                e, t0, t1 = piece_lab[i]
+                # The point on the piece, as a position along its edge (the polish re-solves it exactly).
+                p, q = ch.visits[k].ring[e], ch.visits[k].ring[e + 1]
+                dd = q - p
+                sol[k] = (e, float(np.clip(np.dot(xv[i] - p, dd) / float(np.dot(dd, dd)), t0, t1)))
+        if n_r:
+            rv = values[r_var.id]
+            for q, k in enumerate(free_open):
+                sol[k] = (1 if rv[q] > 0.5 else 0,)
+        objective = _objective(ch, sol)
+    if status == "infeasible":
+        # Nothing beats the cutoff: SCIP proved the start optimal (within its tolerances).
+        status, dual = "optimal", min(start_objective, dual if math.isfinite(dual) else start_objective)
+    best = min(start_objective, objective) if math.isfinite(objective) else start_objective
+    gap = max(0.0, (best - dual) / best) if best > 0 and math.isfinite(dual) else (0.0 if best <= dual else math.inf)
+    return _MiqpResult(status, gap, sol, objective, dual, int(info.get("nodes", 0)), n_bin)
 
 
 def _solve_with_start(
-    prob, starts: list[tuple[object, np.ndarray]], scip_params: dict, verbose: bool = False
+    prob, starts: list[tuple[object, np.ndarray]], scip_params: dict, *, cutoff: float | None = None,
+    verbose: bool = False,
 ) -> dict:
-    """Solve ``prob`` with SCIP through cvxpy, handing SCIP the start solution's binaries.
+    """Solve ``prob`` with SCIP through cvxpy, handing SCIP a start solution.
 
     cvxpy's SCIP interface has no warm start, so this goes through cvxpy's documented
-    low-level path (``get_problem_data`` / ``solve_via_data`` / ``unpack_results``) with a
-    subclass of its SCIP interface that adds the binaries as a *partial* solution; SCIP's
-    ``completesol`` heuristic completes it, so the search starts from an incumbent no worse
-    than the GA's access points and the gap limit can stop it early. Returns SCIP's own
-    status (``optimal``, ``gaplimit``, ``timelimit``, ...) and final relative gap.
+    low-level path (``get_problem_data`` / ``solve_via_data``) with a subclass of its SCIP
+    interface that adds the start as a *partial* solution (the variables of the original
+    problem; cvxpy's auxiliary cone variables are left to SCIP's ``completesol``), sets
+    :data:`_SCIP_SETTINGS` and the objective ``cutoff`` (SCIP's ``setObjlimit``: only solutions
+    better than the start count), and reads SCIP's own status, dual bound, node count and best
+    solution. Returns ``values`` (variable id -> flat values in cvxpy's order) when SCIP found
+    a solution better than the cutoff.
     """
     import cvxpy as cp
     from cvxpy.reductions.inverse_data import InverseData
     from cvxpy.reductions.solvers.conic_solvers.scip_conif import SCIP
 
-    data, chain, inverse = prob.get_problem_data(cp.SCIP)
+    data, _, inverse = prob.get_problem_data(cp.SCIP)
+    offset = float(data.get("offset", 0.0))
     offsets = None
     for inv in reversed(inverse):
         if isinstance(inv, InverseData) and all(var.id in inv.var_offsets for var, _ in starts):
@@ -461,11 +802,17 @@ def _solve_with_start(
         for var, vals in starts:
             base = offsets[var.id]
             hint += [(base + k, float(v)) for k, v in enumerate(vals)]
-
     info: dict = {}
 
     class _ScipWithStart(SCIP):
         def _solve(self, model, variables, constraints, data, dims):  # noqa: ANN001 - cvxpy's signature
+            from pyscipopt import SCIP_PARAMSETTING
+
+            model.setHeuristics(SCIP_PARAMSETTING.OFF)
+            model.setParams(dict(_SCIP_SETTINGS))
+            model.setParams(dict(scip_params))
+            if cutoff is not None:
+                model.setObjlimit(cutoff - offset)
             if hint:
                 sol = model.createPartialSol()
                 for i, val in hint:
@@ -473,19 +820,147 @@ def _solve_with_start(
                 model.addSol(sol)
             out = super()._solve(model, variables, constraints, data, dims)
             info["status"] = model.getStatus()
-            info["gap"] = model.getGap() if model.getNSols() > 0 else math.inf
+            info["nodes"] = int(model.getNTotalNodes())
+            info["dual"] = float(model.getDualbound()) + offset
+            if model.getNSols() > 0 and "primal" in out:
+                x = np.asarray(out["primal"], dtype=float)
+                if offsets is not None:
+                    info["values"] = {vid: x[off:off + size] for vid, off, size in
+                                      ((var.id, offsets[var.id], var.size) for var, _ in starts)}
             return out
 
-    raw = _ScipWithStart().solve_via_data(data, False, verbose, {"scip_params": dict(scip_params)})
     with warnings.catch_warnings():
-        # cvxpy warns "may be inaccurate" on a gap or time limit; the caller reports SCIP's status.
         warnings.simplefilter("ignore", UserWarning)
-        prob.unpack_results(raw, chain, inverse)
+        _ScipWithStart().solve_via_data(data, False, verbose, {"scip_params": {}})
     return info
 
 
-def _same_point(p: Point, q: Point) -> bool:
-    return abs(p[0] - q[0]) <= 1e-6 and abs(p[1] - q[1]) <= 1e-6
+# --------------------------------------------------------------------------- one sortie
+
+
+@dataclass
+class _ChainResult:
+    sol: _Sol
+    objective: float  # of ``sol`` (m², local frame)
+    objective_start: float
+    objective_miqp: float
+    lower_bound: float
+    status: str
+    gap: float
+    nodes: int
+    n_binaries: int
+    n_pieces: int
+    n_pruned: int  # loop edges with no piece left
+
+
+def _solve_chain(
+    ch: _Chain,
+    input_sol: _Sol,
+    *,
+    start: str,
+    start_spacing: float,
+    prune: bool,
+    prune_rounds: int,
+    scip_params: dict,
+) -> _ChainResult:
+    """Start, exact pruning, SCIP, exact polish for one chain (see the module docstring)."""
+    input_obj = _objective(ch, input_sol)
+    if start == "dp":
+        cand = _polish(ch, _dp_start(ch, start_spacing, 4000, input_sol))
+        start_sol = cand if _objective(ch, cand) <= input_obj else list(input_sol)
+    else:
+        start_sol = list(input_sol)
+    ub = _objective(ch, start_sol)
+    if prune:
+        cells, lower = _prune(ch, ub, start_sol, prune_rounds)
+    else:
+        cells, lower = _initial_cells(ch), -math.inf
+    pieces = [None if vis.ring is None else _pieces(c) for vis, c in zip(ch.visits, cells)]
+    dirs = [tuple(int(d) for d in c.lab[:, 0]) if vis.ring is None else None for vis, c in zip(ch.visits, cells)]
+    n_pieces = sum(len(p) for p in pieces if p is not None)
+    n_pruned = sum(len(vis.ring) - 1 - len({e for e, _, _ in p}) for vis, p in zip(ch.visits, pieces) if p)
+    res = _miqp(ch, pieces, dirs, start_sol, ub, scip_params)
+    sol, obj, obj_miqp = start_sol, ub, math.nan
+    if res.sol is not None:
+        obj_miqp = res.objective
+        polished = _polish(ch, res.sol)
+        p_obj = _objective(ch, polished)
+        if p_obj < ub:
+            sol, obj = polished, p_obj
+    lower = max(lower, res.dual_bound) if math.isfinite(res.dual_bound) else lower
+    return _ChainResult(sol, obj, ub, obj_miqp if math.isfinite(obj_miqp) else ub, min(lower, obj),
+                        res.status, res.gap, res.nodes, res.n_binaries, n_pieces, n_pruned)
+
+
+def _choices(ch: _Chain, sol: _Sol) -> list:
+    """Per visit: the access point (the trail's own coordinates) of a loop, or True (forward)."""
+    out = []
+    for vis, s in zip(ch.visits, sol):
+        if vis.ring is None:
+            out.append(s[0] == 0)
+        else:
+            p = _loop_point(vis, s[0], s[1], local=False)
+            out.append((float(p[0]), float(p[1])))
+    return out
+
+
+def _refine_sortie(
+    sortie: Sortie,
+    tmap: dict[object, Trail],
+    *,
+    window: int | None,
+    open_direction: bool,
+    start: str,
+    start_spacing: float,
+    prune: bool,
+    prune_rounds: int,
+    scip_params: dict,
+) -> tuple[Sortie | None, dict]:
+    """The refined sortie (None when nothing got better) and the figures of its solve(s).
+
+    A sortie of more than ``window`` trails is swept once from the take-off to the landing in
+    windows of ``window`` consecutive trails overlapping by half: each window is the same chain
+    with the access points just outside it held fixed, so the objective never grows.
+    """
+    m = len(sortie.visits)
+    spans = [(0, m)]
+    if window is not None and 0 < window < m:
+        step = max(1, window // 2)
+        ks = list(range(0, m - window + 1, step))
+        if ks[-1] != m - window:
+            ks.append(m - window)
+        spans = [(k, k + window) for k in ks]
+    cur = sortie
+    figs = {"status": set(), "gap": 0.0, "nodes": 0, "n_bin": 0, "n_pieces": 0, "n_pruned": 0,
+            "obj_start": 0.0, "obj_miqp": 0.0, "lower": 0.0, "windows": len(spans)}
+    improved = False
+    for k0, k1 in spans:
+        prev = cur.takeoff if k0 == 0 else cur.visits[k0 - 1].exit
+        nxt = cur.landing if k1 == m else cur.visits[k1].entry
+        sub = Sortie(cur.subarea_id, cur.uav, prev, nxt, cur.visits[k0:k1])
+        ch = _chain_of(sub, tmap, open_direction)
+        before = _sol_of_sortie(ch, sub)
+        r = _solve_chain(ch, before, start=start, start_spacing=start_spacing, prune=prune,
+                         prune_rounds=prune_rounds, scip_params=scip_params)
+        figs["status"].add(r.status)
+        figs["gap"] = max(figs["gap"], r.gap)
+        for key, val in (("nodes", r.nodes), ("n_bin", r.n_binaries), ("n_pieces", r.n_pieces),
+                         ("n_pruned", r.n_pruned)):
+            figs[key] += val
+        if len(spans) == 1:
+            figs["obj_start"], figs["obj_miqp"], figs["lower"] = r.objective_start, r.objective_miqp, r.lower_bound
+        if r.objective < _objective(ch, before) - 1e-9:
+            new_sub = _sortie_with(sub, tmap, _choices(ch, r.sol))
+            if squared_objective(new_sub) < squared_objective(sub) - 1e-9:
+                cur = Sortie(cur.subarea_id, cur.uav, cur.takeoff, cur.landing,
+                             cur.visits[:k0] + new_sub.visits + cur.visits[k1:])
+                improved = True
+    if len(spans) > 1:
+        # Windows: the start, SCIP's objective and the bound are not those of the whole sortie;
+        # the gap is that of the worst window (each is optimal only locally).
+        figs["obj_start"] = figs["obj_miqp"] = squared_objective(cur)
+        figs["lower"] = math.nan
+    return (cur if improved else None), figs
 
 
 def refine_access_points(
@@ -493,12 +968,16 @@ def refine_access_points(
     trails: Sequence[Trail],
     fleet: Fleet,
     *,
-    time_limit_s: float = 1.0,
-    mip_gap: float = 1e-3,
+    time_limit_s: float = 10.0,
+    mip_gap: float = 5e-3,
     abs_gap: float = 1.0,
+    node_limit: int = 100,
     prune: bool = True,
-    window: int = 12,
+    prune_rounds: int = 2,
+    window: int | None = None,
     open_direction: bool = True,
+    start: str = "dp",
+    start_spacing: float = 2.0,
     progress: Progress | None = None,
 ) -> tuple[UavPlan, RefineReport]:
     """Move the access points of a fixed assignment to shorten the flights (reduced MIQP).
@@ -508,22 +987,36 @@ def refine_access_points(
     plan : the GA's plan (assignment and order are kept).
     trails : the sub-area's trails (the ones the plan flies).
     fleet : the fleet; every returned sortie meets :meth:`Fleet.sortie_violations`.
-    time_limit_s : SCIP time for the whole sub-area, shared among its sorties.
-    mip_gap : SCIP's relative gap limit (``limits/gap``); 1e-3 stops within 0.1 % of the optimum.
-    abs_gap : SCIP's absolute gap limit (``limits/absgap``, m²): 1 m² is a few centimetres of
-        leg; it matters for windows, whose objective can be small.
-    prune : drop the edges a lower bound proves cannot hold the optimum (exact; see ``_prune``).
-    window : a sortie of more trails is refined in overlapping windows of this many trails
-        (see ``_refine_sortie``): SCIP's time grows steeply with the chain's length.
+    time_limit_s : wall-clock safety cap of SCIP for the whole sub-area, split evenly among its
+        sorties (and windows). The work is bounded by ``node_limit``; the cap only binds on a
+        machine far slower or busier than usual, and then the report says ``time_capped``.
+    mip_gap : SCIP's relative gap limit (``limits/gap``): 5e-3 stops once SCIP has proved its
+        access points within 0.5 % of the optimum.
+    abs_gap : SCIP's absolute gap limit (``limits/absgap``, m²): 1 m² is a few centimetres of leg.
+    node_limit : SCIP's node budget per sortie (``limits/nodes``): the deterministic work limit.
+    prune : drop the loop stretches a lower bound proves cannot hold a solution better than the
+        start (exact); False gives SCIP every edge of every loop.
+    prune_rounds : how often the surviving stretches are split in four and bounded again.
+    window : refine sorties of more trails in overlapping windows of this many trails (a rolling
+        horizon, only locally optimal); None or 0 refines every sortie whole.
     open_direction : let the MIQP turn open trails round (one binary each).
+    start : ``"dp"`` (the coarse DP and the exact polish, never worse than the input) or
+        ``"input"`` (SCIP starts from the plan's own access points).
+    start_spacing : candidate spacing of the start's DP along every edge (m).
     progress : optional; fraction per sortie, cancel checked between sorties.
 
     Returns
     -------
     (UavPlan, RefineReport)
         The plan with the kept access points (its ``stats`` gain ``miqp_s``,
-        ``inter_trail_miqp_m``, ``transit_miqp_m``, ``miqp_accepted``, ``miqp_message``) and
-        the report. When nothing is kept the input plan's sorties are returned unchanged.
+        ``inter_trail_miqp_m``, ``transit_miqp_m``, ``miqp_accepted``, ``miqp_message``,
+        ``miqp_time_capped``) and the report. When nothing is kept the input plan's sorties are
+        returned unchanged.
+
+    Raises
+    ------
+    InputError
+        The plan has no sorties, flies a trail not given, or a setting is out of range.
     """
     t0 = time.perf_counter()
     tmap = _trail_map(trails)
@@ -535,27 +1028,47 @@ def refine_access_points(
                 raise InputError(
                     f"sub-area {plan.subarea_id}: the plan flies trail {v.trail_id}, which is not given."
                 )
+    if start not in ("dp", "input"):
+        raise InputError(f"start must be 'dp' or 'input' (got {start!r}).")
+    if not (time_limit_s > 0 and node_limit >= 1 and mip_gap >= 0 and abs_gap >= 0 and start_spacing > 0
+            and prune_rounds >= 0):
+        raise InputError("MIQP settings: need time_limit_s > 0, node_limit >= 1, mip_gap >= 0, abs_gap >= 0, "
+                         "start_spacing > 0 and prune_rounds >= 0.")
+    n_chains = sum(
+        1 if not window or len(s.visits) <= window
+        else len(range(0, len(s.visits) - window + 1, max(1, window // 2))) + 1
+        for s in plan.sorties
+    )
+    scip_params = {
+        "limits/nodes": int(node_limit),
+        "limits/gap": float(mip_gap),
+        "limits/absgap": float(abs_gap),
+        # A fixed share, not "what is left": the settings, and so the result, never depend on
+        # how long the earlier sorties took.
+        "limits/time": max(0.05, float(time_limit_s) / n_chains),
+    }
     out_sorties: list[Sortie] = []
     rep: list[SortieRefine] = []
-    n_bin_total = 0
-    n_pruned_total = 0
-    deadline = t0 + time_limit_s
+    n_pruned = 0
     for k, s in enumerate(plan.sorties):
         check_canceled(progress)
         t_s = time.perf_counter()
-        share = max(0.05, (deadline - t_s) / (len(plan.sorties) - k))
         obj_before = squared_objective(s)
-        status, gap, new, n_bin, n_pruned, n_win = _refine_sortie(
-            s, tmap, share, open_direction, mip_gap, prune, window, abs_gap
-        )
-        n_bin_total += n_bin
-        n_pruned_total += n_pruned
-        solve_s = time.perf_counter() - t_s
+        new, f = _refine_sortie(s, tmap, window=window, open_direction=open_direction, start=start,
+                                start_spacing=start_spacing, prune=prune, prune_rounds=prune_rounds,
+                                scip_params=scip_params)
+        n_pruned += f["n_pruned"]
+        status = ",".join(sorted(f["status"]))
+        capped = "timelimit" in f["status"]
+        common = dict(solve_s=time.perf_counter() - t_s, windows=f["windows"], objective_start=f["obj_start"],
+                      objective_miqp=f["obj_miqp"], lower_bound=f["lower"], nodes=f["nodes"],
+                      n_pieces=f["n_pieces"], time_capped=capped)
         if new is None:
             out_sorties.append(s)
-            why = f"SCIP gave no better solution ({status})"
-            rep.append(SortieRefine(s.uav, status, gap, n_bin, obj_before, obj_before, s.length, s.length,
-                                    False, why, solve_s, n_win))
+            why = f"SCIP found nothing better than the input's access points ({status})"
+            rep.append(SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_before, s.length,
+                                    s.length, False, why, **common))
+            rep[-1] = replace(rep[-1], objective_start=min(obj_before, f["obj_start"]))
             continue
         obj_after = squared_objective(new)
         why = ""
@@ -571,8 +1084,8 @@ def refine_access_points(
                 why = "the new sortie fails its check: " + "; ".join(bad)
         kept = not why
         out_sorties.append(new if kept else s)
-        rep.append(SortieRefine(s.uav, status, gap, n_bin, obj_before, obj_after, s.length,
-                                (new if kept else s).length, kept, why, solve_s, n_win))
+        rep.append(SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_after, s.length,
+                                (new if kept else s).length, kept, why, **common))
         if progress is not None:
             progress.set_fraction((k + 1) / len(plan.sorties))
     miqp_s = time.perf_counter() - t0
@@ -580,6 +1093,7 @@ def refine_access_points(
     total_after = sum(s.length for s in out_sorties)
     problems = check_sorties(out_sorties, trails, fleet)
     n_kept = sum(r.kept for r in rep)
+    time_capped = any(r.time_capped for r in rep)
     if problems:
         out_sorties = list(plan.sorties)
         accepted = False
@@ -598,6 +1112,12 @@ def refine_access_points(
             message += "; " + "; ".join(
                 f"UAV {r.uav} kept its GA access points: {r.reason}" for r in not_kept
             )
+    if time_capped:
+        capped_uavs = ", ".join(str(r.uav) for r in rep if r.time_capped)
+        message += (f"; SCIP stopped on its {time_limit_s:g} s safety cap for UAV {capped_uavs} (the machine "
+                    f"is slow or busy): these access points may differ from run to run")
+        if progress is not None:
+            progress.warn(f"sub-area {plan.subarea_id}: {message}")
     if progress is not None and not accepted:
         progress.info(f"sub-area {plan.subarea_id}: {message}")
     inter_b = float(sum(s.inter_trail_length for s in plan.sorties))
@@ -611,6 +1131,7 @@ def refine_access_points(
         transit_miqp_m=tr_a,
         miqp_accepted=accepted,
         miqp_message=message,
+        miqp_time_capped=time_capped,
         longest_sortie_m=max(s.length for s in out_sorties),
         total_flight_m=float(sum(s.length for s in out_sorties)),
     )
@@ -618,8 +1139,8 @@ def refine_access_points(
         accepted=accepted,
         message=message,
         miqp_s=miqp_s,
-        n_binaries=n_bin_total,
-        n_pruned=n_pruned_total,
+        n_binaries=sum(r.n_binaries for r in rep),
+        n_pruned=n_pruned,
         objective_before=float(sum(squared_objective(s) for s in plan.sorties)),
         objective_after=float(sum(squared_objective(s) for s in out_sorties)),
         inter_trail_before=inter_b,
@@ -627,6 +1148,11 @@ def refine_access_points(
         transit_before=tr_b,
         transit_after=tr_a,
         sorties=tuple(rep),
+        time_capped=time_capped,
+        objective_start=float(sum(r.objective_start for r in rep)),
+        objective_miqp=float(sum(r.objective_after for r in rep)),
+        lower_bound=float(sum(r.lower_bound for r in rep)),
+        nodes=sum(r.nodes for r in rep),
     )
     return replace(plan, sorties=tuple(out_sorties), stats=stats), report
 
@@ -693,40 +1219,20 @@ def exact_access_points(
     new_sorties = []
     for s in plan.sorties:
         cands = [_candidates(tmap[v.trail_id], spacing, max_points) for v in s.visits]
-        prev_exit = np.asarray([s.takeoff], dtype=float)
-        f = np.zeros(1)
-        back: list[np.ndarray] = []
-        for entry, exit_, h in cands:
-            hmax = max(hmax, h)
-            dx = entry[None, :, 0] - prev_exit[:, None, 0]
-            dy = entry[None, :, 1] - prev_exit[:, None, 1]
-            d2 = dx * dx + dy * dy
-            c = d2 if objective == "squared" else np.sqrt(d2)
-            tot = f[:, None] + c
-            arg = np.argmin(tot, axis=0)
-            f = tot[arg, np.arange(tot.shape[1])]
-            back.append(arg)
-            prev_exit = exit_
-        la = np.asarray(s.landing, dtype=float)
-        d2 = (la[0] - prev_exit[:, 0]) ** 2 + (la[1] - prev_exit[:, 1]) ** 2
-        c = d2 if objective == "squared" else np.sqrt(d2)
-        last = int(np.argmin(f + c))
-        per.append(float(f[last] + c[last]))
-        idx = [last]
-        for arg in reversed(back[1:]):
-            idx.append(int(arg[idx[-1]]))
-        idx.reverse()
+        value, idx = _chain_dp([c[0] for c in cands], [c[1] for c in cands], np.asarray(s.takeoff, float),
+                               np.asarray(s.landing, float), euclidean=objective == "euclidean")
+        per.append(value)
         choices = []
         for (entry, _, _), v, j in zip(cands, s.visits, idx):
             t = tmap[v.trail_id]
             choices.append(tuple(entry[j]) if t.closed else (j == 0))
-        ns = _sortie_with(s, tmap, choices)
-        new_sorties.append(ns)
+        new_sorties.append(_sortie_with(s, tmap, choices))
         # The continuous optimum rounded to the grid moves every access point by at most h/2,
         # so every leg d by at most h: its square by at most 2 d h + h^2. With m legs and
         # sum d^2 <= V (the optimum is at most the DP value V), sum d <= sqrt(m V).
         m_legs = len(s.visits) + 1
         h = max([c[2] for c in cands] + [0.0])
+        hmax = max(hmax, h)
         if objective == "squared":
             bound += 2 * h * math.sqrt(m_legs * per[-1]) + m_legs * h * h
         else:
@@ -742,4 +1248,4 @@ def exact_access_points(
 
 
 __all__ = ["refine_access_points", "exact_access_points", "RefineReport", "SortieRefine", "ExactResult",
-           "squared_objective"]
+           "squared_objective", "VERTEX_SNAP_M"]

@@ -36,6 +36,10 @@ ARC_TANK_FILL = 0.9
 #: Two points closer than this (m) are the same point (paths and geometry checks).
 POINT_TOL = 1e-6
 
+#: Consecutive points of a visit's path closer than this (m) are one point: a path never
+#: repeats a point (a repeated vertex makes a zero-length segment in the TRAILS layer).
+DEDUPE_TOL = 1e-9
+
 
 # --------------------------------------------------------------------------- arc geometry
 
@@ -122,8 +126,32 @@ def encode_point(trail: Trail, point: Point) -> float:
     return 0.0 if k >= 1.0 else k
 
 
+def dedupe_path(path: Sequence[Point], tol: float = DEDUPE_TOL) -> tuple[Point, ...]:
+    """``path`` without consecutive points closer than ``tol`` (m); its first and last points are kept.
+
+    A path whose points all lie within ``tol`` of each other (a degenerate trail) keeps its two ends.
+    """
+    pts = [tuple(p) for p in path]
+    if len(pts) < 2:
+        return tuple(pts)
+    out: list[Point] = [pts[0]]
+    for q in pts[1:-1]:
+        if math.hypot(q[0] - out[-1][0], q[1] - out[-1][1]) > tol:
+            out.append(q)
+    last = pts[-1]
+    # The last point is the exit: a point just before it that repeats it goes, not the exit.
+    while len(out) > 1 and math.hypot(last[0] - out[-1][0], last[1] - out[-1][1]) <= tol:
+        out.pop()
+    out.append(last)
+    return tuple(out)
+
+
 def loop_path_from(trail: Trail, point: Point, seg: int) -> tuple[Point, ...]:
-    """The whole loop flown from ``point`` (lying on segment ``seg``) back to ``point``."""
+    """The whole loop flown from ``point`` (lying on segment ``seg``) back to ``point``.
+
+    Vertices within :data:`POINT_TOL` of the previous point (the access point on a vertex, a
+    repeated vertex of the trail) are flown once: the path never repeats a point.
+    """
     coords = trail.coords
     n = len(coords)  # coords[n-1] == coords[0]
     path: list[Point] = [point]
@@ -140,15 +168,15 @@ def loop_path_from(trail: Trail, point: Point, seg: int) -> tuple[Point, ...]:
         path[-1] = point
     else:
         path.append(point)
-    return tuple(path)
+    return dedupe_path(path)
 
 
 def visit_for(trail: Trail, key: float) -> Visit:
     """The visit of ``trail`` entered at the access point ``key`` stands for."""
     key = float(key) % 1.0
     if not trail.closed:
-        path = trail.coords if key < 0.5 else tuple(reversed(trail.coords))
-        return Visit(trail.trail_id, path[0], path[-1], tuple(path), key)
+        path = dedupe_path(trail.coords if key < 0.5 else tuple(reversed(trail.coords)))
+        return Visit(trail.trail_id, path[0], path[-1], path, key)
     cum = _cumulative(trail.coords)
     p, i, t = _point_at(trail.coords, cum, key * cum[-1])
     if t >= 1.0:  # the access point is the segment's end vertex: start the path there
@@ -159,6 +187,39 @@ def visit_for(trail: Trail, key: float) -> Visit:
             p = trail.coords[0]
     path = loop_path_from(trail, p, i)
     return Visit(trail.trail_id, p, p, path, key)
+
+
+def visit_at(trail: Trail, point: Point) -> Visit:
+    """The visit of a closed trail entered at ``point`` (first moved to the nearest point of the trail).
+
+    Unlike :func:`visit_for`, the access point is not rebuilt from a key: a point on a vertex
+    (within :data:`POINT_TOL`) is that vertex exactly, and any other point keeps its coordinates.
+    """
+    if not trail.closed:
+        raise ValueError(f"trail {trail.trail_id}: visit_at is for closed trails; use visit_for")
+    coords = trail.coords
+    cum = _cumulative(coords)
+    xy = np.asarray(coords, dtype=float)
+    a, b = xy[:-1], xy[1:]
+    d = b - a
+    len2 = np.einsum("ij,ij->i", d, d)
+    p = np.asarray(point, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        t = np.where(len2 > 0, np.einsum("ij,ij->i", p - a, d) / np.where(len2 > 0, len2, 1.0), 0.0)
+    t = np.clip(t, 0.0, 1.0)
+    foot = a + t[:, None] * d
+    i = int(np.argmin(np.hypot(foot[:, 0] - p[0], foot[:, 1] - p[1])))
+    q: Point = (float(foot[i, 0]), float(foot[i, 1]))
+    if _same(q, coords[i + 1]):  # on the segment's end vertex: start the path there
+        i += 1
+        q = coords[i]
+        if i >= len(coords) - 1:
+            i, q = 0, coords[0]
+    elif _same(q, coords[i]):
+        q = coords[i]
+    s = cum[i] + math.hypot(q[0] - coords[i][0], q[1] - coords[i][1])
+    key = s / cum[-1] if cum[-1] > 0 else 0.0
+    return Visit(trail.trail_id, q, q, loop_path_from(trail, q, i), 0.0 if key >= 1.0 else key)
 
 
 def build_sortie(
@@ -368,8 +429,8 @@ def _path_follows_trail(trail: Trail, v: Visit) -> str | None:
     if not _same(path[0], v.entry) or not _same(path[-1], v.exit):
         return "its path does not start at its entry and end at its exit"
     if not trail.closed:
-        fwd, rev = trail.coords, tuple(reversed(trail.coords))
-        for cand in (fwd, rev):
+        fwd = dedupe_path(trail.coords)
+        for cand in (fwd, tuple(reversed(fwd)), trail.coords, tuple(reversed(trail.coords))):
             if len(cand) == len(path) and all(_same(p, q) for p, q in zip(cand, path)):
                 return None
         return "its path is not the open trail flown end to end"
@@ -396,7 +457,8 @@ def check_sorties(sorties: Sequence[Sortie], trails: Sequence[Trail], fleet: Fle
     Checks: every trail flown exactly once, by one UAV; at most ``fleet.num_uavs`` sorties,
     one per UAV (numbered 1..K); every sortie within tank and battery
     (:meth:`Fleet.sortie_violations`, car legs included); every visit's path is its trail's
-    geometry (loops flown whole from the access point back to it, open trails end to end).
+    geometry (loops flown whole from the access point back to it, open trails end to end) and
+    never repeats a point (:data:`DEDUPE_TOL`).
     """
     out: list[str] = []
     by_id = {t.trail_id: t for t in trails}
@@ -423,6 +485,8 @@ def check_sorties(sorties: Sequence[Sortie], trails: Sequence[Trail], fleet: Fle
             why = _path_follows_trail(t, v)
             if why:
                 out.append(f"{label}: trail {v.trail_id}: {why}")
+            elif len(dedupe_path(v.path)) != len(v.path):
+                out.append(f"{label}: trail {v.trail_id}: its path repeats a point")
     for uav, n in seen_uav.items():
         if n > 1:
             out.append(f"UAV {uav} flies {n} sorties in one battery cycle")

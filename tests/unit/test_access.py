@@ -70,7 +70,7 @@ def test_miqp_matches_the_exact_dp_within_the_discretisation():
     trails, s = _chain_case()
     out, rep = refine_access_points(_plan([s]), trails, FLEET, mip_gap=1e-7, abs_gap=0.0, time_limit_s=10.0)
     r = rep.sorties[0]
-    assert r.status in ("optimal", "gaplimit") and r.gap <= 1e-7
+    assert r.status in ("optimal", "gaplimit") and r.gap <= 1e-6  # SCIP's tolerances: 1e-6
     ex = exact_access_points(_plan([s]), trails, spacing=0.25)
     assert ex.bound > 0
     # continuous optimum in [DP - bound, DP]; SCIP's optimum is the continuous optimum
@@ -140,7 +140,11 @@ def test_a_plan_with_nothing_to_gain_is_kept_with_a_reason():
     assert best.visits[0].entry == pytest.approx((120.0, 30.0))
     out, rep = refine_access_points(_plan([best]), [loop], FLEET)
     assert not rep.accepted and out.sorties == (best,)
-    assert "kept the GA plan" in rep.message and "would not get shorter" in rep.message
+    assert "kept the GA plan" in rep.message
+    (r,) = rep.sorties
+    assert not r.kept and ("nothing better" in r.reason or "would not get shorter" in r.reason)
+    assert r.status == "optimal" and r.gap <= 1e-6  # SCIP proved the input's point optimal
+    assert r.lower_bound == pytest.approx(squared_objective(best), rel=1e-6)
 
 
 def test_exact_euclidean_dp_is_the_shortest_transit_for_the_order():
