@@ -30,16 +30,18 @@ clock, so the same plan always gives the same access points):
    worse than the input's access points.
 2. **Exact pruning.** A lower bound by dynamic programming over *cells* (stretches of the loops'
    edges; each leg costs at least the squared distance between the two cells it joins) removes
-   every cell whose bound exceeds the start's objective: no solution better than the start
+   every cell whose bound exceeds SCIP's cutoff (step 3): no chain that SCIP is asked to find
    passes there. Surviving cells are split and the bound recomputed (``prune_rounds`` times),
    and contiguous survivors on one edge are merged into one piece. The MIQP is then solved over
    the pieces only; its optimum is the optimum of the whole problem, and its relaxation (the
    hull of a few short pieces instead of the whole loop) is much tighter.
-3. **SCIP.** The MIQP with the start as its first incumbent (SCIP's ``completesol``), stopped by
-   a relative gap (``mip_gap``), an absolute gap (``abs_gap``) or a node budget (``node_limit``,
-   SCIP's ``limits/nodes``): deterministic limits. The wall-clock limit (``time_limit_s``) is only
-   a safety cap; when it is hit the report says so (``time_capped``), because only then can the
-   result depend on the machine's load.
+3. **SCIP.** The MIQP, searching only for chains better than the start by more than its gap
+   limits (the lowered start objective is SCIP's cutoff, and step 2 prunes against it too), and
+   stopped by that relative gap (``mip_gap``), the absolute gap (``abs_gap``) or a node budget
+   (``node_limit``, SCIP's ``limits/nodes``): deterministic limits. When SCIP proves nothing
+   beats the cutoff, the start is within the gap of the optimum (status ``optimal``). The
+   wall-clock limit (``time_limit_s``) is only a safety cap; when it is hit the report says so
+   (``time_capped``), because only then can the result depend on the machine's load.
 4. **Exact polish.** SCIP's decisions (the piece of each loop, the direction of each open trail)
    are kept and the continuous positions re-solved exactly on the chosen edges, so that the
    result carries no solver tolerance (an access point on a vertex is the vertex, not a point
@@ -91,14 +93,12 @@ COLLINEAR_RAD = 1e-9
 #: tolerances leave points a micrometre off a corner, which would be a needless tiny segment.
 VERTEX_SNAP_M = 1e-3
 
-#: SCIP settings of every MIQP besides the limits: the start is handed over as a partial
-#: solution that ``completesol`` completes (it must run whatever share of the variables is
-#: given); the other primal heuristics are off (the start is near optimal already, and they cost
-#: most of the root node); five separation rounds at the root (more rounds cost more than the
-#: nodes they save on these chains, measured in bench/bench_uav.py).
+#: SCIP settings of every MIQP besides the limits. SCIP looks only for chains better than the
+#: start by more than its gap (the start's objective, so lowered, is its cutoff), so the primal
+#: heuristics, which cost most of the root node, are off: node LP solutions are enough to find
+#: such a chain when one exists. Five separation rounds at the root (more rounds cost more than
+#: the nodes they save on these chains, measured in bench/bench_uav.py).
 _SCIP_SETTINGS = {
-    "heuristics/completesol/freq": 0,
-    "heuristics/completesol/maxunknownrate": 1.0,
     "separating/maxroundsroot": 5,
 }
 
@@ -552,11 +552,14 @@ def _initial_cells(ch: _Chain) -> list[_Cells]:
     return out
 
 
-def _split(vis: _Visit, c: _Cells, parts: int) -> _Cells:
-    """Every cell of a loop cut into ``parts`` equal stretches (ends of edges kept exact)."""
+def _split(vis: _Visit, c: _Cells, parts: int, min_len: float) -> _Cells:
+    """Every cell of a loop cut into up to ``parts`` equal stretches no shorter than ``min_len``
+    (ends of edges kept exact); shorter cells stay whole."""
     e0, e1, lab = [], [], []
-    for ei, t0, t1 in c.lab:
-        ts = np.linspace(t0, t1, parts + 1)
+    lens = np.hypot(*(c.e1 - c.e0).T)
+    for (ei, t0, t1), length in zip(c.lab, lens):
+        k = int(min(parts, max(1, length // min_len)))
+        ts = np.linspace(t0, t1, k + 1)
         a, b = vis.ring[int(ei)], vis.ring[int(ei) + 1]
         pts = a + ts[:, None] * (b - a)
         if ts[0] <= 0.0:
@@ -565,24 +568,32 @@ def _split(vis: _Visit, c: _Cells, parts: int) -> _Cells:
             pts[-1] = b
         e0.append(pts[:-1])
         e1.append(pts[1:])
-        lab.append(np.column_stack([np.full(parts, ei), ts[:-1], ts[1:]]))
+        lab.append(np.column_stack([np.full(k, ei), ts[:-1], ts[1:]]))
+    if not lab:
+        return c
     p, q, lb = np.vstack(e0), np.vstack(e1), np.vstack(lab)
     return _Cells(p, q, p, q, lb)
 
 
-def _prune(ch: _Chain, ub: float, start: _Sol, rounds: int, parts: int = 4) -> tuple[list[_Cells], float]:
+def _prune(
+    ch: _Chain, ub: float, start: _Sol, rounds: int, parts: int = 4, min_len: float = 2.0
+) -> tuple[list[_Cells], float]:
     """Cells that can hold a chain no worse than ``ub`` (exact), and the proven lower bound.
 
+    The bound holds for every chain: a chain through a dropped cell costs more than ``ub``, one
+    through a kept cell at least the smallest bound of the kept cells.
+
     Cells whose lower bound exceeds ``ub`` are dropped; the survivors are split into ``parts``
-    and bounded again, ``rounds`` times. The cells holding the start are always kept, so the
-    start (objective ``ub``) stays a solution of the pruned problem.
+    (none shorter than ``min_len`` m: the edges of a curved loop are short already) and bounded
+    again, ``rounds`` times. The cells holding the start are always kept, so the start
+    (objective ``ub``) stays a solution of the pruned problem.
     """
     tol = 1e-9 * abs(ub) + 1e-6
     cells = _initial_cells(ch)
     lower = -math.inf
     for r in range(rounds + 1):
         lbs = _cells_lower_bounds(ch, cells)
-        lower = max(lower, min(float(lb.min()) for lb in lbs))
+        lower = max(lower, min(ub, min(float(lb.min()) for lb in lbs)))
         new = []
         for vis, c, lb, s in zip(ch.visits, cells, lbs, start):
             keep = lb <= ub + tol
@@ -592,7 +603,7 @@ def _prune(ch: _Chain, ub: float, start: _Sol, rounds: int, parts: int = 4) -> t
                 keep |= (c.lab[:, 0] == s[0]) & (c.lab[:, 1] <= s[1]) & (s[1] <= c.lab[:, 2])
             c = c.take(keep)
             if vis.ring is not None and r < rounds:
-                c = _split(vis, c, parts)
+                c = _split(vis, c, parts, min_len)
             new.append(c)
         cells = new
     return cells, lower
@@ -629,14 +640,17 @@ def _miqp(
     dirs: list[tuple[int, ...] | None],
     start: _Sol,
     start_objective: float,
+    target: float,
     scip_params: dict,
 ) -> _MiqpResult:
     """The reduced MIQP of one chain over the given pieces (loops) and directions (open trails).
 
-    Coordinates are divided by the chain's extent so that SCIP sees numbers near 1 (the LP
-    solver then needs no tolerance below its floor). SCIP gets the start as a partial solution
-    and its objective as a cutoff, so it searches only for something better; the gap is computed
-    from SCIP's dual bound against the better of the start and SCIP's incumbent.
+    Coordinates are divided by the chain's extent so that SCIP sees numbers near 1 (its LP solver
+    then needs no tolerance below its floor, and the search is several times faster). SCIP's
+    cutoff is ``target``: it searches only for chains better than that. When it proves there is
+    none ("infeasible" under the cutoff), the start is within the gap limits of the optimum and
+    the status is reported as ``optimal``. The gap is computed from SCIP's dual bound against the
+    better of the start and SCIP's incumbent.
     """
     try:
         import cvxpy as cp
@@ -720,25 +734,12 @@ def _miqp(
     legs = cp.hstack([terms[0] + leg_c[:, 0], terms[1] + leg_c[:, 1]])
     prob = cp.Problem(cp.Minimize(cp.sum_squares(legs)), cons)
 
-    # The start as SCIP's first incumbent: its piece of each loop, its point there, its directions.
-    starts: list[tuple[object, np.ndarray]] = []
-    if n_p:
-        h0 = np.zeros(n_p)
-        x0 = np.zeros((n_p, 2))
-        for k, ix in of_loop.items():
-            e, t = start[k]
-            cand = [i for i in ix if piece_lab[i][0] == e and piece_lab[i][1] - 1e-12 <= t <= piece_lab[i][2] + 1e-12]
-            i = cand[0] if cand else ix[0]
-            h0[i] = 1.0
-            x0[i] = _loop_point(ch.visits[k], e, t) / scale
-        starts += [(h_var, h0), (x_var, x0.ravel(order="F"))]
-    if n_r:
-        starts.append((r_var, np.array([float(start[k][0]) for k in free_open])))
+    variables = [v for v in (x_var, h_var, r_var) if v is not None]
     s2 = scale * scale
     params = dict(scip_params)
     params["limits/absgap"] = float(params.get("limits/absgap", 0.0)) / s2
     try:
-        info = _solve_with_start(prob, starts, params, cutoff=start_objective / s2)
+        info = _solve_scip(prob, variables, params, cutoff=target / s2)
     except cp.error.SolverError as exc:
         return _MiqpResult(f"solver error: {exc}", math.inf, None, math.nan, -math.inf, 0, n_bin)
     status = str(info.get("status", "unknown"))
@@ -764,27 +765,24 @@ def _miqp(
                 sol[k] = (1 if rv[q] > 0.5 else 0,)
         objective = _objective(ch, sol)
     if status == "infeasible":
-        # Nothing beats the cutoff: SCIP proved the start optimal (within its tolerances).
-        status, dual = "optimal", min(start_objective, dual if math.isfinite(dual) else start_objective)
+        # Nothing beats the cutoff: SCIP proved the start optimal (within its gap limits).
+        status, dual = "optimal", min(target, dual if math.isfinite(dual) else target)
     best = min(start_objective, objective) if math.isfinite(objective) else start_objective
     gap = max(0.0, (best - dual) / best) if best > 0 and math.isfinite(dual) else (0.0 if best <= dual else math.inf)
     return _MiqpResult(status, gap, sol, objective, dual, int(info.get("nodes", 0)), n_bin)
 
 
-def _solve_with_start(
-    prob, starts: list[tuple[object, np.ndarray]], scip_params: dict, *, cutoff: float | None = None,
-    verbose: bool = False,
-) -> dict:
-    """Solve ``prob`` with SCIP through cvxpy, handing SCIP a start solution.
+def _solve_scip(prob, variables: list, scip_params: dict, *, cutoff: float | None = None,
+                verbose: bool = False) -> dict:
+    """Solve ``prob`` with SCIP through cvxpy with an objective cutoff; SCIP's own figures.
 
-    cvxpy's SCIP interface has no warm start, so this goes through cvxpy's documented
-    low-level path (``get_problem_data`` / ``solve_via_data``) with a subclass of its SCIP
-    interface that adds the start as a *partial* solution (the variables of the original
-    problem; cvxpy's auxiliary cone variables are left to SCIP's ``completesol``), sets
-    :data:`_SCIP_SETTINGS` and the objective ``cutoff`` (SCIP's ``setObjlimit``: only solutions
-    better than the start count), and reads SCIP's own status, dual bound, node count and best
-    solution. Returns ``values`` (variable id -> flat values in cvxpy's order) when SCIP found
-    a solution better than the cutoff.
+    cvxpy's SCIP interface sets no objective limit and does not report SCIP's dual bound or node
+    count, so this goes through cvxpy's documented low-level path (``get_problem_data`` /
+    ``solve_via_data``) with a subclass of its SCIP interface that sets :data:`_SCIP_SETTINGS`,
+    the parameters and the ``cutoff`` (SCIP's ``setObjlimit``: only better solutions count), and
+    reads SCIP's status, dual bound, node count and best solution. Returns ``status``,
+    ``nodes``, ``dual`` and, when SCIP found a solution better than the cutoff, ``values``
+    (variable id -> flat values in cvxpy's order).
     """
     import cvxpy as cp
     from cvxpy.reductions.inverse_data import InverseData
@@ -794,18 +792,13 @@ def _solve_with_start(
     offset = float(data.get("offset", 0.0))
     offsets = None
     for inv in reversed(inverse):
-        if isinstance(inv, InverseData) and all(var.id in inv.var_offsets for var, _ in starts):
+        if isinstance(inv, InverseData) and all(var.id in inv.var_offsets for var in variables):
             offsets = inv.var_offsets
             break
-    hint: list[tuple[int, float]] = []
-    if offsets is not None:
-        for var, vals in starts:
-            base = offsets[var.id]
-            hint += [(base + k, float(v)) for k, v in enumerate(vals)]
     info: dict = {}
 
-    class _ScipWithStart(SCIP):
-        def _solve(self, model, variables, constraints, data, dims):  # noqa: ANN001 - cvxpy's signature
+    class _ScipWithCutoff(SCIP):
+        def _solve(self, model, variables_, constraints, data, dims):  # noqa: ANN001 - cvxpy's signature
             from pyscipopt import SCIP_PARAMSETTING
 
             model.setHeuristics(SCIP_PARAMSETTING.OFF)
@@ -813,25 +806,18 @@ def _solve_with_start(
             model.setParams(dict(scip_params))
             if cutoff is not None:
                 model.setObjlimit(cutoff - offset)
-            if hint:
-                sol = model.createPartialSol()
-                for i, val in hint:
-                    model.setSolVal(sol, variables[i], val)
-                model.addSol(sol)
-            out = super()._solve(model, variables, constraints, data, dims)
+            out = super()._solve(model, variables_, constraints, data, dims)
             info["status"] = model.getStatus()
             info["nodes"] = int(model.getNTotalNodes())
             info["dual"] = float(model.getDualbound()) + offset
-            if model.getNSols() > 0 and "primal" in out:
+            if model.getNSols() > 0 and "primal" in out and offsets is not None:
                 x = np.asarray(out["primal"], dtype=float)
-                if offsets is not None:
-                    info["values"] = {vid: x[off:off + size] for vid, off, size in
-                                      ((var.id, offsets[var.id], var.size) for var, _ in starts)}
+                info["values"] = {v.id: x[offsets[v.id]:offsets[v.id] + v.size] for v in variables}
             return out
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
-        _ScipWithStart().solve_via_data(data, False, verbose, {"scip_params": {}})
+        _ScipWithCutoff().solve_via_data(data, False, verbose, {"scip_params": {}})
     return info
 
 
@@ -871,15 +857,21 @@ def _solve_chain(
     else:
         start_sol = list(input_sol)
     ub = _objective(ch, start_sol)
+    # Only solutions better than the start by more than SCIP's gap limits are worth finding: a
+    # chain within them is "optimal" by SCIP's own stopping rule. So the pruning and SCIP's cutoff
+    # both use that target; if SCIP proves nothing beats it, the start is within the gap.
+    target = min(ub * (1.0 - float(scip_params.get("limits/gap", 0.0))),
+                 ub - float(scip_params.get("limits/absgap", 0.0)))
+    target = max(target, 0.0)
     if prune:
-        cells, lower = _prune(ch, ub, start_sol, prune_rounds)
+        cells, lower = _prune(ch, target, start_sol, prune_rounds)
     else:
         cells, lower = _initial_cells(ch), -math.inf
     pieces = [None if vis.ring is None else _pieces(c) for vis, c in zip(ch.visits, cells)]
     dirs = [tuple(int(d) for d in c.lab[:, 0]) if vis.ring is None else None for vis, c in zip(ch.visits, cells)]
     n_pieces = sum(len(p) for p in pieces if p is not None)
     n_pruned = sum(len(vis.ring) - 1 - len({e for e, _, _ in p}) for vis, p in zip(ch.visits, pieces) if p)
-    res = _miqp(ch, pieces, dirs, start_sol, ub, scip_params)
+    res = _miqp(ch, pieces, dirs, start_sol, ub, target, scip_params)
     sol, obj, obj_miqp = start_sol, ub, math.nan
     if res.sol is not None:
         obj_miqp = res.objective
@@ -990,8 +982,9 @@ def refine_access_points(
     time_limit_s : wall-clock safety cap of SCIP for the whole sub-area, split evenly among its
         sorties (and windows). The work is bounded by ``node_limit``; the cap only binds on a
         machine far slower or busier than usual, and then the report says ``time_capped``.
-    mip_gap : SCIP's relative gap limit (``limits/gap``): 5e-3 stops once SCIP has proved its
-        access points within 0.5 % of the optimum.
+    mip_gap : SCIP's relative gap limit (``limits/gap``): 5e-3 stops once SCIP has proved the
+        access points within 0.5 % of the optimum (SCIP looks only for chains better than the
+        start by more than this; see the module docstring).
     abs_gap : SCIP's absolute gap limit (``limits/absgap``, m²): 1 m² is a few centimetres of leg.
     node_limit : SCIP's node budget per sortie (``limits/nodes``): the deterministic work limit.
     prune : drop the loop stretches a lower bound proves cannot hold a solution better than the
@@ -1045,7 +1038,7 @@ def refine_access_points(
         "limits/absgap": float(abs_gap),
         # A fixed share, not "what is left": the settings, and so the result, never depend on
         # how long the earlier sorties took.
-        "limits/time": max(0.05, float(time_limit_s) / n_chains),
+        "limits/time": max(1e-3, float(time_limit_s) / n_chains),
     }
     out_sorties: list[Sortie] = []
     rep: list[SortieRefine] = []

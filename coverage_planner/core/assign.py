@@ -16,16 +16,20 @@ over the decoded access points (the paper's "MVRP"):
 * objective: the longest sortie (global span cost on "flight", weighted so that it dominates)
   with the total flight as tie-break.
 
-Making one solve cheap (the paper took 14-51 s per sub-area; the target here is ~2 s):
+Making the search cheap and repeatable (the paper took 14-51 s per sub-area; the target here
+is <= 2 s, measured in ``bench/bench_uav.py``):
 
-* the distance matrix is built with numpy once per chromosome and handed to OR-Tools as
-  a transit matrix (no Python callbacks during search);
+* every limit that decides the result is a count, never a time: each fitness solve stops on an
+  OR-Tools solution limit (the warm start plus a fixed number of improving moves), the polish on
+  a larger one or at its local optimum, the GA after a fixed number of generations; the time
+  limits are safety caps only, and a solve they stop is counted (``stats["n_time_capped"]``) and
+  reported as a warning, because only then can the plan depend on the machine's load;
+* the distance matrix is built with numpy once per chromosome (one ``np.interp`` decodes every
+  access point) and handed to OR-Tools as a transit matrix (no Python callbacks during search);
 * every solve is warm-started (``ReadAssignmentFromRoutes``) from the routes of the better
-  parent and runs greedy-descent local search for a fixed number of improving moves (an
-  OR-Tools solution limit: deterministic, unlike a time limit); a cold cheapest-insertion
-  solve is the fallback when the parent's routes no longer fit the limits under the new
-  access points (the first population is solved cold, apart from the greedy seed, for
-  diversity);
+  parent; a cold cheapest-insertion solve is the fallback when the parent's routes no longer
+  fit the limits under the new access points (the first population is solved cold, apart from
+  the greedy seed, for diversity);
 * every trail may be dropped at a prohibitive penalty, so a solution always exists and no
   solve falls into OR-Tools' exhaustive search on a tight sub-area; a chromosome whose best
   routes leave trails out ranks below every complete plan;
@@ -33,7 +37,9 @@ Making one solve cheap (the paper took 14-51 s per sub-area; the target here is 
   operators) are switched off;
 * identical decoded chromosomes (open trails only differ by direction, elites survive) are
   looked up in a cache instead of solved again;
-* the best chromosome gets one longer polish solve at the end.
+* a small population (20, 2 generations) and a long polish of the best chromosome: on the sample
+  farm the polish to a local optimum shortens the longest sortie far more than a larger
+  population does (GA100 with short solves gave longer sorties in four times the work).
 
 The greedy baseline (:func:`greedy_sorties`) seeds the initial population and stays the
 incumbent, so the GA never returns a plan whose longest sortie is longer than the witness's.
@@ -72,6 +78,13 @@ class _Problem:
     ys: tuple[np.ndarray, ...]
     first: np.ndarray  # (n, 2) first vertex
     last: np.ndarray  # (n, 2) last vertex
+    # Every closed trail's vertices on one increasing arc-length axis (trail i starts at base[i]),
+    # so that one np.interp decodes every access point of a chromosome.
+    base: np.ndarray  # (n,) start of each trail on the axis (closed trails only)
+    perim: np.ndarray  # (n,) arc length of each trail's vertices (its length)
+    axis: np.ndarray
+    axis_x: np.ndarray
+    axis_y: np.ndarray
     spray_units: list[int]  # per node (take-off, landing, trails...)
     flight_cap: int
     spray_cap: int
@@ -88,6 +101,17 @@ def _problem(trails: Sequence[Trail], takeoff: Point, landing: Point, fleet: Fle
         xs.append(c[:, 0].copy())
         ys.append(c[:, 1].copy())
     lengths = np.array([t.length for t in trails], dtype=float)
+    base = np.zeros(len(trails))
+    axis, axis_x, axis_y = [], [], []
+    at = 0.0
+    for i, t in enumerate(trails):
+        if not t.closed:
+            continue
+        base[i] = at
+        axis.append(at + cums[i])
+        axis_x.append(xs[i])
+        axis_y.append(ys[i])
+        at += float(cums[i][-1]) + 1.0  # a gap no key reaches keeps the axis increasing
     flight_cap = int(math.floor(fleet.flight_length * UNITS_PER_M))
     spray_cap = int(math.floor(fleet.spray_length * UNITS_PER_M))
     spray_units = [0, 0] + [int(math.ceil(v * UNITS_PER_M)) for v in lengths]
@@ -103,6 +127,11 @@ def _problem(trails: Sequence[Trail], takeoff: Point, landing: Point, fleet: Fle
         ys=tuple(ys),
         first=np.array([t.coords[0] for t in trails], dtype=float),
         last=np.array([t.coords[-1] for t in trails], dtype=float),
+        base=base,
+        perim=np.array([float(c[-1]) for c in cums]),
+        axis=np.concatenate(axis) if axis else np.zeros(1),
+        axis_x=np.concatenate(axis_x) if axis_x else np.zeros(1),
+        axis_y=np.concatenate(axis_y) if axis_y else np.zeros(1),
         spray_units=spray_units,
         flight_cap=flight_cap,
         spray_cap=spray_cap,
@@ -116,12 +145,11 @@ def _decode(pb: _Problem, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Entry and exit points of every trail for a chromosome (paper eq. 18)."""
     n = len(pb.trails)
     entry = np.empty((n, 2))
-    for i in range(n):
-        if pb.closed[i]:
-            cum = pb.cums[i]
-            s = keys[i] * cum[-1]
-            entry[i, 0] = np.interp(s, cum, pb.xs[i])
-            entry[i, 1] = np.interp(s, cum, pb.ys[i])
+    c = pb.closed
+    if c.any():
+        at = pb.base[c] + keys[c] * pb.perim[c]
+        entry[c, 0] = np.interp(at, pb.axis, pb.axis_x)
+        entry[c, 1] = np.interp(at, pb.axis, pb.axis_y)
     fwd = keys < 0.5
     open_ = ~pb.closed
     entry[open_ & fwd] = pb.first[open_ & fwd]
@@ -193,6 +221,8 @@ class _Router:
         self.n_solves = 0
         self.n_warm = 0
         self.n_cold = 0
+        self.n_time_capped = 0  # solves stopped by their time limit (not their solution limit)
+        self.progress: Progress | None = None
 
     def _params(self, time_limit_ms: int, improvements: int):
         p = self.pywrapcp.DefaultRoutingSearchParameters()
@@ -252,6 +282,14 @@ class _Router:
             model.AddDisjunction([mgr.NodeToIndex(2 + i)], pb.drop_penalty)
         params = self._params(tl, imp)
         self.n_solves += 1
+        progress = self.progress
+        if progress is not None and imp > 50:
+            # Long solves (the polish) end at the next solution once the user cancels.
+            def on_solution() -> None:
+                if progress.canceled():
+                    model.solver().FinishCurrentSearch()
+
+            model.AddAtSolutionCallback(on_solution)
         sol = None
         if hint is not None:
             model.CloseModelWithParameters(params)
@@ -263,6 +301,16 @@ class _Router:
         if sol is None:
             self.n_cold += 1
             sol = model.SolveWithParameters(params)
+        check_canceled(progress)
+        # The search ends at a local optimum (SUCCESS) or on a limit (PARTIAL_SUCCESS...): fewer
+        # solutions than the solution limit means the time limit stopped it, and the result may
+        # then depend on the machine's load.
+        rm = self.pywrapcp.RoutingModel
+        st = model.status()
+        if st == rm.ROUTING_FAIL_TIMEOUT or (
+            st == rm.ROUTING_PARTIAL_SUCCESS_LOCAL_OPTIMUM_NOT_REACHED and model.solver().Solutions() < imp
+        ):
+            self.n_time_capped += 1
         if sol is None:
             return None
         routes: list[list[int]] = []
@@ -365,6 +413,35 @@ def _check_inputs(
             )
 
 
+def _access_rounds(
+    pb: _Problem,
+    router: _Router,
+    keys: np.ndarray,
+    best: _Eval,
+    rounds: int,
+    improvements: int,
+    time_limit_ms: int,
+    subarea_id: int,
+    takeoff: Point,
+    landing: Point,
+    progress: Progress | None,
+) -> tuple[np.ndarray, _Eval]:
+    """Alternate the best access points for the routes (exact Euclidean DP) and a polish of the
+    routes with them; a round is kept only when the plan gets better, else the loop stops."""
+    from .access import exact_access_points
+
+    for _ in range(rounds):
+        check_canceled(progress)
+        plan = UavPlan(subarea_id, _sorties_from(pb, keys, best.routes, subarea_id, takeoff, landing))
+        ex = exact_access_points(plan, pb.trails, spacing=2.0, objective="euclidean")
+        new_keys, routes = _keys_of(ex.plan.sorties, pb.trails)
+        ev = router.solve(new_keys, routes, time_limit_ms=time_limit_ms, improvements=improvements)
+        if ev is None or ev.missing > 0 or not ev.fitness < best.fitness:
+            break
+        keys, best = new_keys, ev
+    return keys, best
+
+
 def plan_subarea(
     trails: Sequence[Trail],
     takeoff: Point,
@@ -373,17 +450,18 @@ def plan_subarea(
     *,
     subarea_id: int = 0,
     seed: int = 0,
-    population: int = 100,
-    iterations: int = 3,
-    elites: int = 10,
+    population: int = 20,
+    iterations: int = 2,
+    elites: int | None = None,
     crossover_rate: float = 0.7,
     mutation_rate: float = 0.1,
     solve_improvements: int = 10,
-    solve_time_limit_ms: int = 200,
+    solve_time_limit_ms: int = 2000,
     init_from_greedy: bool = False,
     elite_improvements: int = 0,
-    polish_improvements: int = 200,
-    polish_time_limit_ms: int = 1000,
+    polish_improvements: int = 1000,
+    polish_time_limit_ms: int = 20000,
+    access_rounds: int = 0,
     progress: Progress | None = None,
 ) -> UavPlan:
     """Assign the trails of one sub-area to the UAVs and order them (MVRP-RKGA).
@@ -395,22 +473,34 @@ def plan_subarea(
     fleet : the fleet; every sortie meets :meth:`Fleet.sortie_violations`.
     subarea_id : used in the sorties and in messages.
     seed : seeds every random choice; same inputs and seed give the same plan.
-    population : chromosomes per generation (the paper's GA100: 100).
+    population : chromosomes per generation. The paper's GA100 used 100; on the sample farm 20
+        chromosomes and 2 generations give plans as short (the polish of the best one matters
+        far more than the population; measured in bench/bench_uav.py) in a fifth of the work.
     iterations : generations after the initial population.
-    elites : best chromosomes carried unchanged into the next generation.
+    elites : best chromosomes carried unchanged into the next generation; default: a fifth of
+        the population (at least 1).
     crossover_rate : probability that an offspring's gene comes from its better parent
         (uniform, biased crossover; the other parent gives the rest).
     mutation_rate : probability that a gene is redrawn uniformly in [0, 1).
     solve_improvements : OR-Tools solution limit of one fitness solve (the warm start plus the
         improving local-search moves it may accept); deterministic, unlike a time limit.
-    solve_time_limit_ms : safety time limit of one fitness solve (normally not reached).
+    solve_time_limit_ms : safety time limit of one fitness solve. A solve normally ends on its
+        solution limit in about 10 ms; if the time limit stops one instead (a very slow or busy
+        machine), the plan may depend on the load, and ``stats`` and ``warnings`` say so.
     init_from_greedy : warm-start every chromosome of the first population from the greedy
         routes (less diverse); by default only the greedy seed is, the others are solved cold.
     elite_improvements : solution limit of the extra solve the best chromosome of every
         generation gets (its routes then warm-start its offspring); 0 switches it off.
     polish_improvements, polish_time_limit_ms : the same for the final solve of the best
-        chromosome (0 improvements: no polish).
-    progress : optional; reports the fraction done and honours cancel between solves.
+        chromosome (0 improvements: no polish). It normally reaches a local optimum (a few
+        hundred improving moves) before its solution limit.
+    access_rounds : after the polish, this many rounds of: the best access points for the
+        current routes (the exact Euclidean DP of :func:`access.exact_access_points` on a 2 m
+        grid), then a polish of the routes with them (kept only when the plan gets better).
+        Off by default: it makes the GA's access points near optimal for its order, which is
+        the MIQP's job in the paper's pipeline.
+    progress : optional; reports the fraction done and honours cancel between solves (and
+        during the polish).
 
     Returns
     -------
@@ -421,7 +511,8 @@ def plan_subarea(
         ``total_flight_m``, ``transit_ga_m`` (all transit, car legs included),
         ``inter_trail_ga_m`` (between trails only, the paper's figure),
         ``greedy_longest_m``, ``greedy_inter_trail_m`` (None when the greedy finds no plan),
-        ``idle_uavs``, ``warnings`` (list of str), ``keys`` (the best chromosome).
+        ``idle_uavs``, ``warnings`` (list of str), ``keys`` (the best chromosome),
+        ``n_time_capped`` (solves stopped by their time limit, normally 0) and ``time_capped``.
 
     Raises
     ------
@@ -436,6 +527,8 @@ def plan_subarea(
     landing = (float(landing[0]), float(landing[1]))
     trails = tuple(trails)
     _check_inputs(trails, takeoff, landing, fleet, subarea_id)
+    if elites is None:
+        elites = max(1, population // 5)
     if population < 2 or elites < 1 or elites >= population:
         raise InputError(
             f"GA settings: need population >= 2 and 1 <= elites < population (got {population}, {elites})."
@@ -445,6 +538,7 @@ def plan_subarea(
     rng = np.random.default_rng(seed)
     pb = _problem(trails, takeoff, landing, fleet)
     router = _Router(pb, solve_time_limit_ms, solve_improvements)
+    router.progress = progress
     n = len(trails)
     n_uavs = fleet.num_uavs
     notes: list[str] = []
@@ -532,6 +626,10 @@ def plan_subarea(
         if polished is not None and polished.fitness < best.fitness:
             best = polished
             history.append(longest(best))
+    if best is not None and best.missing == 0 and access_rounds > 0:
+        best_keys, best = _access_rounds(pb, router, best_keys, best, access_rounds, polish_improvements,
+                                         polish_time_limit_ms, subarea_id, takeoff, landing, progress)
+        history.append(longest(best))
     if best is None or best.missing > 0:
         need = float(sum(t.length for t in trails))
         left = f" (the best found leaves {best.missing} out)" if best is not None else ""
@@ -552,6 +650,13 @@ def plan_subarea(
         raise PlanCheckError(
             f"sub-area {subarea_id}: the assignment failed its check: " + "; ".join(problems)
         )
+    if router.n_time_capped:
+        msg = (f"sub-area {subarea_id}: {router.n_time_capped} of {router.n_solves} routing solves stopped on "
+               f"their time limit (the machine is slow or busy), so this plan may differ from run to run; "
+               f"raise the solve time limit to make it repeatable")
+        notes.append(msg)
+        if progress is not None:
+            progress.warn(msg)
     idle = n_uavs - len(sorties)
     if idle > 0:
         msg = f"sub-area {subarea_id}: {idle} of {n_uavs} UAVs have nothing to fly and stay on the car"
@@ -578,6 +683,8 @@ def plan_subarea(
         "warnings": notes,
         "keys": tuple(float(k) for k in best_keys),
         "seed": seed,
+        "n_time_capped": router.n_time_capped,
+        "time_capped": router.n_time_capped > 0,
     }
     return UavPlan(subarea_id, sorties, stats)
 

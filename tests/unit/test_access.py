@@ -143,8 +143,9 @@ def test_a_plan_with_nothing_to_gain_is_kept_with_a_reason():
     assert "kept the GA plan" in rep.message
     (r,) = rep.sorties
     assert not r.kept and ("nothing better" in r.reason or "would not get shorter" in r.reason)
-    assert r.status == "optimal" and r.gap <= 1e-6  # SCIP proved the input's point optimal
-    assert r.lower_bound == pytest.approx(squared_objective(best), rel=1e-6)
+    # SCIP proved that nothing beats the input's point by more than its gap limit
+    assert r.status == "optimal" and r.gap <= 5e-3 + 1e-9
+    assert squared_objective(best) * (1 - 5e-3) - 1e-6 <= r.lower_bound <= squared_objective(best) + 1e-6
 
 
 def test_exact_euclidean_dp_is_the_shortest_transit_for_the_order():
