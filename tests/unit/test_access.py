@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,7 +12,7 @@ from shapely.geometry import LineString, Point, box
 from coverage_planner.core.access import exact_access_points, refine_access_points, squared_objective
 from coverage_planner.core.assign import plan_subarea
 from coverage_planner.core.errors import InputError
-from coverage_planner.core.model import Fleet, UavPlan
+from coverage_planner.core.model import Fleet, Trail, UavPlan
 from coverage_planner.core.sorties import build_sortie, check_sorties, split_long_trails
 from coverage_planner.core.trails import offset_trails
 
@@ -91,14 +92,18 @@ def test_pruning_does_not_change_the_optimum():
     assert with_p.sorties[0].objective_after == pytest.approx(without.sorties[0].objective_after, rel=1e-6)
 
 
-@pytest.fixture(scope="module")
-def ga_case():
+def _ga_case():
     field = box(0, 0, 210, 170).difference(box(90, 60, 120, 95))
     trails = split_long_trails(offset_trails(field, FLEET.swath_width).trails, FLEET)
     car = (-15.0, 80.0)
     plan = plan_subarea(trails, car, car, FLEET, seed=2, population=16, iterations=2, elites=3,
                         solve_improvements=6, polish_improvements=40)
     return trails, plan
+
+
+@pytest.fixture(scope="module")
+def ga_case():
+    return _ga_case()
 
 
 def test_refined_plan_is_valid_and_never_longer(ga_case):
@@ -178,3 +183,122 @@ def test_bad_inputs_are_input_errors():
     with pytest.raises(InputError, match="no sorties"):
         refine_access_points(_plan([]), trails, FLEET)
     assert squared_objective(s) > 0
+
+
+def test_an_access_point_on_a_corner_is_the_vertex_itself():
+    # The car diagonal from the corner (100, 100): the optimum is the corner. SCIP's tolerances
+    # would leave it a micrometre off; the exact polish puts it on the vertex, and the path does
+    # not repeat the point.
+    loop = Trail(0, ((0.0, 0.0), (100.0, 0.0), (100.0, 100.0), (0.0, 100.0), (0.0, 0.0)), True)
+    car = (130.0, 130.0)
+    s = build_sortie(0, 1, car, car, [(loop, 0.3)])
+    out, rep = refine_access_points(_plan([s]), [loop], FLEET)
+    assert rep.accepted
+    (v,) = out.sorties[0].visits
+    assert v.entry == (100.0, 100.0)  # exactly
+    assert all(math.dist(a, b) > 1e-9 for a, b in zip(v.path[:-1], v.path[1:]))
+    assert check_sorties(out.sorties, [loop], FLEET) == []
+
+
+def test_report_keeps_the_start_and_scip_apart(ga_case):
+    trails, plan = ga_case
+    _, rep = refine_access_points(plan, trails, FLEET)
+    assert not rep.time_capped and rep.nodes >= 0
+    assert rep.objective_start <= rep.objective_before + 1e-6 and rep.start_gain >= -1e-6
+    for r in rep.sorties:
+        assert r.objective_start <= r.objective_before + 1e-6
+        assert r.objective_after <= r.objective_start + 1e-6  # SCIP never returns worse than its start
+        assert r.lower_bound <= r.objective_after + 1e-6  # a proven bound
+        assert r.status in ("optimal", "gaplimit", "nodelimit") and r.gap <= 5e-3 + 1e-9
+    # Started from the GA's own points, SCIP itself does the work, and its result is as good.
+    _, from_input = refine_access_points(plan, trails, FLEET, start="input")
+    assert from_input.objective_start == pytest.approx(from_input.objective_before)
+    assert from_input.miqp_gain > 0.1 * from_input.objective_before
+    for a, b in zip(from_input.sorties, rep.sorties):
+        if a.status in ("optimal", "gaplimit"):
+            assert a.objective_after <= b.objective_after / (1 - a.gap) + 1e-6
+
+
+def _load_script(burn: bool) -> str:
+    """A script that refines the ga_case plan and prints the access points (optionally under load)."""
+    root = Path(__file__).resolve().parents[2]
+    return f"""
+import json, multiprocessing as mp, sys
+sys.path.insert(0, {str(root)!r})
+from tests.unit.test_access import _ga_case
+from coverage_planner.core.access import refine_access_points
+from coverage_planner.core.model import Fleet
+
+def burn(stop):
+    x = 0
+    while not stop.is_set():
+        x += 1
+
+if __name__ == "__main__":
+    trails, plan = _ga_case()
+    stop = mp.Event()
+    procs = [mp.Process(target=burn, args=(stop,)) for _ in range({2 if burn else 0})]
+    for p in procs:
+        p.start()
+    out, rep = refine_access_points(plan, trails, Fleet())
+    stop.set()
+    for p in procs:
+        p.join()
+    print(json.dumps([[v.entry, v.path] for s in out.sorties for v in s.visits]))
+    print(json.dumps([r.time_capped for r in rep.sorties]))
+"""
+
+
+def test_same_access_points_in_another_process_under_load(ga_case, tmp_path):
+    # The result may not depend on timing: refine here, then again in a fresh process while two
+    # other processes keep the CPUs busy. Every limit that decides is a count, so the access
+    # points are identical (floats compared exactly, through JSON's round trip).
+    import json
+    import subprocess
+    import sys
+
+    trails, plan = ga_case
+    out, rep = refine_access_points(plan, trails, FLEET)
+    here = json.loads(json.dumps([[v.entry, v.path] for s in out.sorties for v in s.visits]))
+    script = tmp_path / "refine_under_load.py"
+    script.write_text(_load_script(burn=True))
+    proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    lines = proc.stdout.strip().splitlines()
+    capped = json.loads(lines[-1])
+    assert not any(capped), "SCIP hit its safety cap under load; the test machine is far too slow"
+    assert json.loads(lines[-2]) == here
+
+
+def test_the_wall_clock_cap_is_reported_and_the_plan_stays_valid(ga_case):
+    trails, plan = ga_case
+    out, rep = refine_access_points(plan, trails, FLEET, time_limit_s=1e-4, prune=False, mip_gap=0.0,
+                                    abs_gap=0.0, start="input")
+    assert rep.time_capped and any(r.time_capped and "timelimit" in r.status for r in rep.sorties)
+    assert "safety cap" in rep.message and out.stats["miqp_time_capped"]
+    assert check_sorties(out.sorties, trails, FLEET) == []
+    for before, after in zip(plan.sorties, out.sorties):
+        assert after.length <= before.length + 1e-9
+
+
+def test_windows_refine_long_sorties_locally(ga_case):
+    trails, plan = ga_case
+    out, rep = refine_access_points(plan, trails, FLEET, window=4)
+    assert check_sorties(out.sorties, trails, FLEET) == []
+    assert any(r.windows > 1 for r in rep.sorties)
+    for before, after in zip(plan.sorties, out.sorties):
+        assert after.length <= before.length + 1e-9
+    assert rep.objective_after <= rep.objective_before
+
+
+def test_cancel_is_honoured_between_sorties(ga_case):
+    from coverage_planner.core.errors import Canceled
+    from coverage_planner.core.progress import NullProgress
+
+    class CancelNow(NullProgress):
+        def canceled(self) -> bool:
+            return True
+
+    trails, plan = ga_case
+    with pytest.raises(Canceled):
+        refine_access_points(plan, trails, FLEET, progress=CancelNow())

@@ -163,3 +163,36 @@ def test_cancel_is_honoured():
 def test_bad_ga_settings_are_input_errors():
     with pytest.raises(InputError, match="elites"):
         plan_subarea(_trails(), (0.0, 0.0), (0.0, 0.0), FLEET, population=5, elites=5)
+
+
+def test_default_settings_give_a_checked_plan_with_no_time_cap(case):
+    trails, takeoff, landing, _ = case
+    plan = plan_subarea(trails, takeoff, landing, FLEET, subarea_id=5, seed=3)
+    assert check_sorties(plan.sorties, trails, FLEET) == []
+    # every solve ended on its solution limit or at a local optimum, never on the clock
+    assert plan.stats["n_time_capped"] == 0 and not plan.stats["time_capped"]
+    assert plan.stats["n_solves"] == 20 + 2 * (20 - 4) + 1  # population, offspring, polish (elites = 20 // 5)
+    greedy = greedy_sorties(trails, takeoff, landing, FLEET)
+    assert plan.stats["longest_sortie_m"] <= max(s.length for s in greedy) + 1e-9
+
+
+def test_a_solve_stopped_by_the_clock_is_reported(case):
+    trails, takeoff, landing, _ = case
+    progress = NullProgress()
+    plan = plan_subarea(trails, takeoff, landing, FLEET, subarea_id=5, seed=3, population=6, elites=2,
+                        iterations=1, solve_improvements=2000, solve_time_limit_ms=1, polish_improvements=0,
+                        progress=progress)
+    assert plan.stats["n_time_capped"] > 0 and plan.stats["time_capped"]
+    assert any("stopped on their time limit" in w for w in plan.stats["warnings"])
+    assert any("may differ from run to run" in w for w in progress.warnings)
+    assert check_sorties(plan.sorties, trails, FLEET) == []  # still a valid plan
+    assert plan.stats["longest_sortie_m"] <= plan.stats["greedy_longest_m"] + 1e-9
+
+
+def test_access_rounds_never_make_the_plan_worse(case):
+    trails, takeoff, landing, plan = case
+    better = plan_subarea(trails, takeoff, landing, FLEET, subarea_id=5, seed=3, access_rounds=2, **SMALL)
+    assert check_sorties(better.sorties, trails, FLEET) == []
+    assert better.stats["longest_sortie_m"] <= plan.stats["longest_sortie_m"] + 1e-9
+    hist = better.stats["best_fitness"]
+    assert all(b <= a + 1e-9 for a, b in zip(hist, hist[1:]))

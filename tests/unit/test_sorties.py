@@ -15,9 +15,11 @@ from coverage_planner.core.sorties import (
     build_sortie,
     check_sorties,
     decode_key,
+    dedupe_path,
     encode_point,
     greedy_sorties,
     split_long_trails,
+    visit_at,
     visit_for,
 )
 from coverage_planner.core.trails import offset_trails
@@ -100,6 +102,58 @@ def test_a_loop_visit_flies_the_whole_loop_and_returns(key, rotate):
     assert v.spray_length == pytest.approx(t.length, rel=1e-12, abs=1e-9)
     s = Sortie(0, 1, (0.0, 0.0), (0.0, 0.0), (v,))
     assert check_sorties([s], [t], FLEET) == []
+
+
+# --------------------------------------------------------------------------- no repeated point
+
+
+def _repeats(path, tol: float = 1e-9) -> int:
+    return sum(math.dist(a, b) <= tol for a, b in zip(path[:-1], path[1:]))
+
+
+# A loop with a repeated vertex (as offsetting or splitting can leave) and collinear vertices.
+DUP = Trail(4, ((0.0, 0.0), (50.0, 0.0), (50.0, 0.0), (100.0, 0.0), (100.0, 60.0), (0.0, 60.0), (0.0, 0.0)),
+            True)
+
+
+@pytest.mark.parametrize("key", [0.0, 50.0 / 320.0, 100.0 / 320.0, 160.0 / 320.0, 0.3, 0.999999999])
+def test_a_loop_entered_on_a_vertex_never_repeats_it(key):
+    v = visit_for(DUP, key)
+    assert _repeats(v.path) == 0
+    assert v.path[0] == v.path[-1] == v.entry
+    assert v.spray_length == pytest.approx(DUP.length, abs=1e-6)  # a point within POINT_TOL of a vertex is it
+    assert check_sorties([Sortie(0, 1, (-5.0, 0.0), (-5.0, 0.0), (v,))], [DUP], FLEET) == []
+
+
+@pytest.mark.parametrize("point", [(100.0, 0.0), (100.0 + 4e-7, 3e-7), (50.0, 0.0), (100.0, 60.0 - 1e-8),
+                                   (0.0, 0.0), (37.5, 60.0)])
+def test_visit_at_a_vertex_starts_there_exactly(point):
+    v = visit_at(DUP, point)
+    assert _repeats(v.path) == 0
+    near = min(DUP.coords, key=lambda q: math.dist(q, point))
+    if math.dist(near, point) <= 1e-6:
+        assert v.entry == near  # the vertex itself, not a point a hair off it
+    else:
+        assert v.entry == pytest.approx(point)
+    assert check_sorties([Sortie(0, 1, (-5.0, 0.0), (-5.0, 0.0), (v,))], [DUP], FLEET) == []
+
+
+def test_an_open_trail_with_a_repeated_vertex_is_flown_without_it():
+    t = Trail(8, ((0.0, 0.0), (10.0, 0.0), (10.0, 0.0), (20.0, 5.0), (20.0, 5.0 + 1e-10)), False, kind="centre")
+    for key in (0.0, 0.7):
+        v = visit_for(t, key)
+        assert _repeats(v.path) == 0 and len(v.path) == 3
+        assert {v.entry, v.exit} == {(0.0, 0.0), (20.0, 5.0 + 1e-10)}  # the trail's own ends
+        assert check_sorties([Sortie(0, 1, (0.0, -5.0), (0.0, -5.0), (v,))], [t], FLEET) == []
+
+
+def test_dedupe_keeps_the_ends_and_the_checker_rejects_a_repeat():
+    assert dedupe_path([(0.0, 0.0), (0.0, 0.0), (1.0, 0.0), (1.0, 1e-12), (1.0, 1e-12)]) == ((0.0, 0.0), (1.0, 1e-12))
+    assert dedupe_path([(2.0, 2.0), (2.0, 2.0)]) == ((2.0, 2.0), (2.0, 2.0))  # a degenerate path keeps two points
+    v = visit_for(SQUARE, 0.1)
+    doubled = Visit(v.trail_id, v.entry, v.exit, v.path[:2] + v.path[1:], v.key)
+    msgs = check_sorties([Sortie(0, 1, (-5.0, 0.0), (-5.0, 0.0), (doubled,))], [SQUARE], FLEET)
+    assert any("repeats a point" in m for m in msgs)
 
 
 # --------------------------------------------------------------------------- long trails
