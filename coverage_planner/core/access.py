@@ -125,7 +125,7 @@ class SortieRefine:
     solve_s: float = 0.0
     windows: int = 1  # chains solved for this sortie (1: the whole sortie at once)
     objective_start: float = math.nan
-    objective_miqp: float = math.nan  # SCIP's incumbent, before the exact polish
+    objective_scip: float = math.nan  # SCIP's own incumbent before the exact polish (nan: none beat its cutoff)
     lower_bound: float = math.nan  # proven: no access points give less (m²)
     nodes: int = 0  # SCIP's branch-and-bound nodes
     n_pieces: int = 0  # pieces of loops left after the pruning (the MIQP's candidate sets)
@@ -155,8 +155,8 @@ class RefineReport:
     sorties: tuple[SortieRefine, ...] = field(default_factory=tuple)
     time_capped: bool = False  # some SCIP solve stopped on the wall-clock cap: the result may vary
     objective_start: float = math.nan  # sum of the starts handed to SCIP, m²
-    objective_miqp: float = math.nan  # sum of SCIP's decisions (polished, before acceptance), m²
-    lower_bound: float = math.nan  # sum of the sorties' proven lower bounds, m²
+    objective_miqp: float = math.nan  # sum of the sorties' objective_after (the MIQP's result before acceptance)
+    lower_bound: float = math.nan  # sum of the sorties' proven lower bounds, m² (nan after windows)
     nodes: int = 0
 
     @property
@@ -829,7 +829,7 @@ class _ChainResult:
     sol: _Sol
     objective: float  # of ``sol`` (m², local frame)
     objective_start: float
-    objective_miqp: float
+    objective_scip: float
     lower_bound: float
     status: str
     gap: float
@@ -872,15 +872,14 @@ def _solve_chain(
     n_pieces = sum(len(p) for p in pieces if p is not None)
     n_pruned = sum(len(vis.ring) - 1 - len({e for e, _, _ in p}) for vis, p in zip(ch.visits, pieces) if p)
     res = _miqp(ch, pieces, dirs, start_sol, ub, target, scip_params)
-    sol, obj, obj_miqp = start_sol, ub, math.nan
+    sol, obj = start_sol, ub
     if res.sol is not None:
-        obj_miqp = res.objective
         polished = _polish(ch, res.sol)
         p_obj = _objective(ch, polished)
         if p_obj < ub:
             sol, obj = polished, p_obj
     lower = max(lower, res.dual_bound) if math.isfinite(res.dual_bound) else lower
-    return _ChainResult(sol, obj, ub, obj_miqp if math.isfinite(obj_miqp) else ub, min(lower, obj),
+    return _ChainResult(sol, obj, ub, res.objective if res.sol is not None else math.nan, min(lower, obj),
                         res.status, res.gap, res.nodes, res.n_binaries, n_pieces, n_pruned)
 
 
@@ -894,6 +893,17 @@ def _choices(ch: _Chain, sol: _Sol) -> list:
             p = _loop_point(vis, s[0], s[1], local=False)
             out.append((float(p[0]), float(p[1])))
     return out
+
+
+def _spans(m: int, window: int | None) -> list[tuple[int, int]]:
+    """The visits [k0, k1) of each chain a sortie of ``m`` visits is refined in."""
+    if window is None or window <= 0 or window >= m:
+        return [(0, m)]
+    step = max(1, window // 2)
+    ks = list(range(0, m - window + 1, step))
+    if ks[-1] != m - window:
+        ks.append(m - window)
+    return [(k, k + window) for k in ks]
 
 
 def _refine_sortie(
@@ -915,16 +925,11 @@ def _refine_sortie(
     with the access points just outside it held fixed, so the objective never grows.
     """
     m = len(sortie.visits)
-    spans = [(0, m)]
-    if window is not None and 0 < window < m:
-        step = max(1, window // 2)
-        ks = list(range(0, m - window + 1, step))
-        if ks[-1] != m - window:
-            ks.append(m - window)
-        spans = [(k, k + window) for k in ks]
+    spans = _spans(m, window)
     cur = sortie
     figs = {"status": set(), "gap": 0.0, "nodes": 0, "n_bin": 0, "n_pieces": 0, "n_pruned": 0,
-            "obj_start": 0.0, "obj_miqp": 0.0, "lower": 0.0, "windows": len(spans)}
+            "obj_start": 0.0, "obj_scip": math.nan, "lower": math.nan, "windows": len(spans)}
+    start_gain = 0.0
     improved = False
     for k0, k1 in spans:
         prev = cur.takeoff if k0 == 0 else cur.visits[k0 - 1].exit
@@ -940,18 +945,20 @@ def _refine_sortie(
                          ("n_pruned", r.n_pruned)):
             figs[key] += val
         if len(spans) == 1:
-            figs["obj_start"], figs["obj_miqp"], figs["lower"] = r.objective_start, r.objective_miqp, r.lower_bound
-        if r.objective < _objective(ch, before) - 1e-9:
+            figs["obj_start"], figs["obj_scip"], figs["lower"] = r.objective_start, r.objective_scip, r.lower_bound
+        before_obj = _objective(ch, before)
+        if r.objective < before_obj - 1e-9:
             new_sub = _sortie_with(sub, tmap, _choices(ch, r.sol))
             if squared_objective(new_sub) < squared_objective(sub) - 1e-9:
                 cur = Sortie(cur.subarea_id, cur.uav, cur.takeoff, cur.landing,
                              cur.visits[:k0] + new_sub.visits + cur.visits[k1:])
                 improved = True
+                start_gain += before_obj - r.objective_start
     if len(spans) > 1:
-        # Windows: the start, SCIP's objective and the bound are not those of the whole sortie;
-        # the gap is that of the worst window (each is optimal only locally).
-        figs["obj_start"] = figs["obj_miqp"] = squared_objective(cur)
-        figs["lower"] = math.nan
+        # Windows: a window changes only the legs in and around it, so the start's share adds up
+        # over the windows; there is no bound for the whole sortie (each window is optimal only
+        # locally), and the gap is that of the worst window.
+        figs["obj_start"] = squared_objective(sortie) - start_gain
     return (cur if improved else None), figs
 
 
@@ -1027,11 +1034,7 @@ def refine_access_points(
             and prune_rounds >= 0):
         raise InputError("MIQP settings: need time_limit_s > 0, node_limit >= 1, mip_gap >= 0, abs_gap >= 0, "
                          "start_spacing > 0 and prune_rounds >= 0.")
-    n_chains = sum(
-        1 if not window or len(s.visits) <= window
-        else len(range(0, len(s.visits) - window + 1, max(1, window // 2))) + 1
-        for s in plan.sorties
-    )
+    n_chains = sum(len(_spans(len(s.visits), window)) for s in plan.sorties)
     scip_params = {
         "limits/nodes": int(node_limit),
         "limits/gap": float(mip_gap),
@@ -1054,14 +1057,16 @@ def refine_access_points(
         status = ",".join(sorted(f["status"]))
         capped = "timelimit" in f["status"]
         common = dict(solve_s=time.perf_counter() - t_s, windows=f["windows"], objective_start=f["obj_start"],
-                      objective_miqp=f["obj_miqp"], lower_bound=f["lower"], nodes=f["nodes"],
+                      objective_scip=f["obj_scip"], lower_bound=f["lower"], nodes=f["nodes"],
                       n_pieces=f["n_pieces"], time_capped=capped)
         if new is None:
             out_sorties.append(s)
-            why = f"SCIP found nothing better than the input's access points ({status})"
+            why = f"no better access points than the input's (SCIP: {status})"
+            common["objective_start"] = min(obj_before, f["obj_start"])
             rep.append(SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_before, s.length,
                                     s.length, False, why, **common))
-            rep[-1] = replace(rep[-1], objective_start=min(obj_before, f["obj_start"]))
+            if progress is not None:
+                progress.set_fraction((k + 1) / len(plan.sorties))
             continue
         obj_after = squared_objective(new)
         why = ""

@@ -38,8 +38,10 @@ is <= 2 s, measured in ``bench/bench_uav.py``):
 * identical decoded chromosomes (open trails only differ by direction, elites survive) are
   looked up in a cache instead of solved again;
 * a small population (20, 2 generations) and a long polish of the best chromosome: on the sample
-  farm the polish to a local optimum shortens the longest sortie far more than a larger
-  population does (GA100 with short solves gave longer sorties in four times the work).
+  farm the polish to a local optimum shortens the longest sortie far more than the generations
+  do (the best chromosome rarely changes after the first population), and GA100 with 3
+  generations gave sorties about as long (within 1 % on average, either way) in five times the
+  work.
 
 The greedy baseline (:func:`greedy_sorties`) seeds the initial population and stays the
 incumbent, so the GA never returns a plan whose longest sortie is longer than the witness's.
@@ -474,8 +476,9 @@ def plan_subarea(
     subarea_id : used in the sorties and in messages.
     seed : seeds every random choice; same inputs and seed give the same plan.
     population : chromosomes per generation. The paper's GA100 used 100; on the sample farm 20
-        chromosomes and 2 generations give plans as short (the polish of the best one matters
-        far more than the population; measured in bench/bench_uav.py) in a fifth of the work.
+        chromosomes and 2 generations give plans about as short (the polish of the best one
+        matters far more than the population; measured in bench/bench_uav.py) in a fifth of the
+        work.
     iterations : generations after the initial population.
     elites : best chromosomes carried unchanged into the next generation; default: a fifth of
         the population (at least 1).

@@ -147,7 +147,7 @@ def test_a_plan_with_nothing_to_gain_is_kept_with_a_reason():
     assert not rep.accepted and out.sorties == (best,)
     assert "kept the GA plan" in rep.message
     (r,) = rep.sorties
-    assert not r.kept and ("nothing better" in r.reason or "would not get shorter" in r.reason)
+    assert not r.kept and ("no better access points" in r.reason or "would not get shorter" in r.reason)
     # SCIP proved that nothing beats the input's point by more than its gap limit
     assert r.status == "optimal" and r.gap <= 5e-3 + 1e-9
     assert squared_objective(best) * (1 - 5e-3) - 1e-6 <= r.lower_bound <= squared_objective(best) + 1e-6
