@@ -93,8 +93,8 @@ def decode_key(trail: Trail, key: float) -> Point:
     return p
 
 
-def _project(coords: Sequence[Point], cum: Sequence[float], point: Point) -> tuple[float, float]:
-    """Arc position of the point of the polyline nearest to ``point`` and the distance to it."""
+def _nearest(coords: Sequence[Point], point: Point) -> tuple[int, float, np.ndarray, float]:
+    """The point of the polyline nearest to ``point``: (segment index, fraction along it, foot, distance)."""
     xy = np.asarray(coords, dtype=float)
     a, b = xy[:-1], xy[1:]
     d = b - a
@@ -106,7 +106,14 @@ def _project(coords: Sequence[Point], cum: Sequence[float], point: Point) -> tup
     foot = a + t[:, None] * d
     dist = np.hypot(foot[:, 0] - p[0], foot[:, 1] - p[1])
     i = int(np.argmin(dist))
-    return float(cum[i] + t[i] * math.sqrt(len2[i])), float(dist[i])
+    return i, float(t[i]), foot[i], float(dist[i])
+
+
+def _project(coords: Sequence[Point], cum: Sequence[float], point: Point) -> tuple[float, float]:
+    """Arc position of the point of the polyline nearest to ``point`` and the distance to it."""
+    i, t, _, dist = _nearest(coords, point)
+    a, b = coords[i], coords[i + 1]
+    return float(cum[i] + t * math.hypot(b[0] - a[0], b[1] - a[1])), dist
 
 
 def encode_point(trail: Trail, point: Point) -> float:
@@ -199,17 +206,8 @@ def visit_at(trail: Trail, point: Point) -> Visit:
         raise ValueError(f"trail {trail.trail_id}: visit_at is for closed trails; use visit_for")
     coords = trail.coords
     cum = _cumulative(coords)
-    xy = np.asarray(coords, dtype=float)
-    a, b = xy[:-1], xy[1:]
-    d = b - a
-    len2 = np.einsum("ij,ij->i", d, d)
-    p = np.asarray(point, dtype=float)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        t = np.where(len2 > 0, np.einsum("ij,ij->i", p - a, d) / np.where(len2 > 0, len2, 1.0), 0.0)
-    t = np.clip(t, 0.0, 1.0)
-    foot = a + t[:, None] * d
-    i = int(np.argmin(np.hypot(foot[:, 0] - p[0], foot[:, 1] - p[1])))
-    q: Point = (float(foot[i, 0]), float(foot[i, 1]))
+    i, _, foot, _ = _nearest(coords, point)
+    q: Point = (float(foot[0]), float(foot[1]))
     if _same(q, coords[i + 1]):  # on the segment's end vertex: start the path there
         i += 1
         q = coords[i]
