@@ -993,7 +993,8 @@ def refine_access_points(
         access points within 0.5 % of the optimum (SCIP looks only for chains better than the
         start by more than this; see the module docstring).
     abs_gap : SCIP's absolute gap limit (``limits/absgap``, m²): 1 m² is a few centimetres of leg.
-    node_limit : SCIP's node budget per sortie (``limits/nodes``): the deterministic work limit.
+    node_limit : SCIP's node budget per sortie (``limits/nodes`` and ``limits/totalnodes``): the
+        deterministic work limit.
     prune : drop the loop stretches a lower bound proves cannot hold a solution better than the
         start (exact); False gives SCIP every edge of every loop.
     prune_rounds : how often the surviving stretches are split in four and bounded again.
@@ -1037,6 +1038,7 @@ def refine_access_points(
     n_chains = sum(len(_spans(len(s.visits), window)) for s in plan.sorties)
     scip_params = {
         "limits/nodes": int(node_limit),
+        "limits/totalnodes": int(node_limit),  # restarts included
         "limits/gap": float(mip_gap),
         "limits/absgap": float(abs_gap),
         # A fixed share, not "what is left": the settings, and so the result, never depend on
