@@ -49,7 +49,13 @@ clock, so the same plan always gives the same access points):
 
 The report keeps the two contributions apart: ``objective_before`` (the input), ``objective_start``
 (after step 1) and ``objective_after`` (SCIP's decision, polished); SCIP's own gain is
-``objective_start - objective_after``, its proven gap ``gap``.
+``objective_start - objective_after``, its proven gap ``gap``. Measured on the sample farm
+(``bench/bench_uav.py``): the start is within 0.002 % of the optimum of the 0.5 m DP, SCIP proves
+every sortie within 0.5 % in 3-56 nodes and finds nothing better, so all of the cut comes from
+the start; started from the GA's own points instead (``start="input"``), SCIP stops on its node
+budget with access points 11-65 % (squared objective) above that optimum. SCIP sees the chain in
+coordinates divided by its extent: with metres, its LP solver asked for tolerances below its floor
+and the search was several times slower.
 
 A sortie may also be refined in overlapping windows of ``window`` trails (a rolling horizon;
 each window is the same chain with the access points around it fixed). It is off by default:
