@@ -157,7 +157,9 @@ def loop_path_from(trail: Trail, point: Point, seg: int) -> tuple[Point, ...]:
     """The whole loop flown from ``point`` (lying on segment ``seg``) back to ``point``.
 
     Vertices within :data:`POINT_TOL` of the previous point (the access point on a vertex, a
-    repeated vertex of the trail) are flown once: the path never repeats a point.
+    repeated vertex of the trail) are flown once: the path never repeats a point. A vertex
+    within :data:`POINT_TOL` of the access point is stood for by it, so the path may be shorter
+    than the loop by up to twice that (never longer).
     """
     coords = trail.coords
     n = len(coords)  # coords[n-1] == coords[0]

@@ -99,7 +99,10 @@ def test_a_loop_visit_flies_the_whole_loop_and_returns(key, rotate):
     t = nested_loops(10.0, 20.0, 130.0, 70.0, 6.5, 3, rotate=rotate)[-1]
     v = visit_for(t, key)
     assert v.entry == v.exit == v.path[0] == v.path[-1]
-    assert v.spray_length == pytest.approx(t.length, rel=1e-12, abs=1e-9)
+    # An access point within POINT_TOL of a corner stands for the corner: the path may cut it by
+    # that much (found by hypothesis: key 7.8e-10 on a 296 m loop), never more.
+    assert v.spray_length == pytest.approx(t.length, rel=1e-12, abs=2e-6)
+    assert v.spray_length <= t.length + 1e-9
     s = Sortie(0, 1, (0.0, 0.0), (0.0, 0.0), (v,))
     assert check_sorties([s], [t], FLEET) == []
 
