@@ -2,9 +2,12 @@
 
 Tables:
 
-1. Offset trails per data set: fields, total and worst per-field trail time (best of 3 runs per
-   field, coverage metrics not timed), ms per 100,000 m², area-weighted and worst coverage,
-   worst overspray.
+0. Offset trails on small shapes (a paddy, a rectangle, an L, a triangle), corners pulled and plain
+   mitred loops: trails, length, turns, coverage.
+1. Offset trails per data set, as flown (corners pulled) and with plain mitred loops (the pattern
+   before corner pulling): loops, centre passes, trails, length, turns, total and worst per-field
+   trail time (best of 3 runs per field, coverage metrics not timed), ms per 100,000 m², coverage of
+   the loops alone, area-weighted and worst coverage, worst overspray, area sprayed twice.
 2. Zigzag trails per data set, with and without a headland: trails, turns, length, time (one
    run per field), area-weighted and worst coverage, worst overspray.
 3. The four Fields2Cover test fields next to Fields2Cover 2.1.0's own boustrophedon figures
@@ -136,19 +139,36 @@ def _table(title: str, head: list[str], rows: list[list[str]]) -> None:
         print(_row(r, widths))
 
 
+def _sprayed_twice(trails) -> float:
+    """m² sprayed by more than one trail (counted once per extra trail): the trails' swath areas
+    less the area of their union."""
+    bands = [shapely.buffer(shapely.linestrings(t.coords), W / 2, quad_segs=16) for t in trails]
+    return float(sum(b.area for b in bands) - shapely.union_all(bands).area) if bands else 0.0
+
+
+#: The offset pattern as flown (corners pulled) and with plain mitred loops (the code before corner pulling).
+OFFSET_VARIANTS = (("pulled corners", True), ("plain loops", False))
+
+
 def offset_table(sets: dict[str, list | str]) -> None:
     head = [
         "data set",
+        "loops",
         "fields",
         "m²",
         "loops",
         "centre",
+        "trails",
+        "m",
+        "turns",
         "trail s",
         "max field ms",
         "ms/100,000 m²",
+        "loops-only cov",
         "coverage",
         "worst cov (>=5,000 m²)",
         "worst overspray",
+        "sprayed twice",
         "narrow m²",
     ]
     rows = []
@@ -156,33 +176,79 @@ def offset_table(sets: dict[str, list | str]) -> None:
         if isinstance(fields, str):
             rows.append([name, "absent: " + fields[:60]] + [""] * (len(head) - 2))
             continue
-        area = total = worst_t = narrow = 0.0
-        loops = centre = 0
-        tally = _Tally()
-        for fid, poly in fields:
-            res, dt = _timed(lambda poly=poly, fid=fid: offset_trails(poly, W, field_id=fid))
-            total += dt
-            worst_t = max(worst_t, dt)
-            area += poly.area
-            narrow += res.narrow_area
-            loops += sum(t.kind == "loop" for t in res.trails)
-            centre += sum(t.kind == "centre" for t in res.trails)
-            tally.add(poly, res)
-        rows.append(
-            [
-                name,
-                str(len(fields)),
-                f"{area:,.0f}",
-                str(loops),
-                str(centre),
-                f"{total:.3f}",
-                f"{worst_t * 1e3:.1f}",
-                f"{total / area * 1e8:.1f}",
-                *tally.cells(),
-                f"{narrow:,.0f}",
-            ]
-        )
-    _table("Offset trails (time: best of 3 runs per field, coverage metrics not timed)", head, rows)
+        for label, pull in OFFSET_VARIANTS:
+            area = total = worst_t = narrow = length = twice = 0.0
+            loops = centre = turns = 0
+            tally, alone = _Tally(), _Tally()
+            for fid, poly in fields:
+                def plan(poly=poly, fid=fid, pull=pull) -> TrailResult:
+                    return offset_trails(poly, W, pull_corners=pull, field_id=fid)
+
+                res, dt = _timed(plan)
+                total += dt
+                worst_t = max(worst_t, dt)
+                area += poly.area
+                narrow += res.narrow_area
+                loops += sum(t.kind == "loop" for t in res.trails)
+                centre += sum(t.kind == "centre" for t in res.trails)
+                ln, tu, _ = _totals(res)
+                length += ln
+                turns += tu
+                tally.add(poly, res)
+                loops_only = tuple(t for t in res.trails if t.kind == "loop")
+                alone.add(poly, TrailResult(loops_only, (), 0.0, res.skipped))
+                twice += _sprayed_twice(res.trails)
+            rows.append(
+                [
+                    name,
+                    label,
+                    str(len(fields)),
+                    f"{area:,.0f}",
+                    str(loops),
+                    str(centre),
+                    str(loops + centre),
+                    f"{length:,.0f}",
+                    str(turns),
+                    f"{total:.3f}",
+                    f"{worst_t * 1e3:.1f}",
+                    f"{total / area * 1e8:.1f}",
+                    alone.cells()[0],
+                    *tally.cells(),
+                    f"{twice / area:.4f}",
+                    f"{narrow:,.0f}",
+                ]
+            )
+    _table(
+        "Offset trails, corners pulled vs plain mitred loops (time: best of 3 runs per field, coverage "
+        "metrics not timed; loops-only cov: the loops without their centre passes; sprayed twice: area "
+        "in two trails' swaths, share of the field area)",
+        head,
+        rows,
+    )
+
+
+#: Small shapes where the corner wedges weigh most (local metres).
+CORNER_SHAPES = {
+    "paddy 40 m x 35 m": [(0, 0), (40, 0), (40, 35), (0, 35)],
+    "rectangle 100 m x 60 m": [(0, 0), (100, 0), (100, 60), (0, 60)],
+    "L 80 m x 80 m, 30 m arms": [(0, 0), (80, 0), (80, 30), (30, 30), (30, 80), (0, 80)],
+    "triangle, 180 m sides": [(0, 0), (180, 0), (90, 156)],
+}
+
+
+def corner_table() -> None:
+    from shapely.geometry import Polygon
+
+    head = ["shape", "loops", "trails", "m", "turns", "coverage"]
+    rows = []
+    for name, ring in CORNER_SHAPES.items():
+        poly = Polygon(ring)
+        for label, pull in OFFSET_VARIANTS:
+            res = offset_trails(poly, W, pull_corners=pull)
+            ln, tu, _ = _totals(res)
+            cov = coverage_stats(poly, res.trails, W).coverage
+            rows.append([name, label, str(len(res.trails)), f"{ln:,.1f}", str(tu), f"{cov:.4f}"])
+    _table("Offset trails on small shapes, corners pulled vs plain mitred loops", head, rows)
 
 
 ZIGZAG_VARIANTS = (("zigzag + headland", True), ("zigzag, no headland", False))
@@ -372,6 +438,7 @@ def main() -> None:
         "sample farm": _sample_farm(),
     }
     print(f"swath width {W} m; shapely {shapely.__version__}, GEOS {shapely.geos_version_string}")
+    corner_table()
     offset_table(sets)
     zigzag_table(sets)
     f2c_table(f2c)

@@ -12,38 +12,81 @@ Offset loops
     piece gets its own loops. Offsets are computed with pyclipper in integer millimetres (a feature
     narrower than that grid, such as a zero-width slit in a boundary, is closed).
 
-    *Join type.* At a convex corner an inward offset is an exact sharp (mitred) corner whatever
-    the join type: Clipper applies a join only where the offset edges diverge, i.e. at a reflex
-    corner of the area (a notch in the edge, and every corner of an obstacle). The first loop
-    uses a **round** join there (arc tolerance 1 cm, so an arc step turns by under 10 degrees
-    and is never counted as a turn): the loop is then ``r`` from the boundary everywhere (an arc's
-    chords cut it by at most the 1 cm tolerance, so a swath may graze an obstacle corner by 1 cm)
-    and its swath meets the edge without a gap. A mitre would also keep the loop inside (it lies
-    farther from the corner), but leaves a dry wedge of ``(tan(φ/2) − φ/2)·r²`` between every two
-    loops at a corner turning by φ (2.3 m² at a right-angled obstacle corner, per loop) and adds a
-    sharp turn; on the fiboa de_sh fields plain loops (every loop offset from the boundary) cover
-    0.9902 of the coverable area with round joins and 0.9890 with mitres. Each further loop is the
-    **mitred** offset of the previous loop by one swath: its reflex vertices are the 9-degree arc
-    steps of the first loop, where a mitre lies within 2 cm of a round join. Successive loops thus
-    stay exactly one swath apart (their edges are parallel at ``w``); round an obstacle a loop far
-    out is a polygon with the first loop's steps, circumscribing the exact circle (0.3 % of its
-    radius out at the vertices); and the vertex count stays that of the first loop instead of
-    growing with every arc (offsetting the boundary afresh for every loop takes 1.5 times as long).
+    *Join type.* At a convex corner an inward offset is an exact sharp (mitred) corner whatever the
+    join type: Clipper applies a join only where the offset edges diverge, i.e. at a reflex corner
+    of the area (a notch in the edge, and every corner of an obstacle). The first loop uses a
+    **round** join there (arc tolerance 1 cm, so an arc step turns by under 10 degrees and is never
+    counted as a turn): the loop is then ``r`` from the boundary everywhere (an arc's chords cut it
+    by the 1 cm tolerance, up to 2.3 cm where Clipper flies a short arc in one step, so a swath may
+    graze an obstacle corner by that much) and its swath meets the edge without a gap. A mitre would
+    also keep the loop inside (it lies farther from the corner), but leaves a dry wedge of
+    ``(tan(φ/2) − φ/2)·r²`` between every two loops at a corner turning by φ (2.3 m² at a
+    right-angled obstacle corner, per loop) and adds a sharp turn; on the fiboa de_sh fields plain
+    loops (every loop offset from the boundary) cover 0.9902 of the coverable area with round joins
+    and 0.9890 with mitres. Each further loop is the **mitred** offset of the previous (reference)
+    loop by one swath: its reflex vertices are the 9-degree arc steps of the first loop, where a mitre lies
+    within 2 cm of a round join. Successive loops thus stay exactly one swath apart (their edges are
+    parallel at ``w``); round an obstacle a loop far out is a polygon with the first loop's steps,
+    circumscribing the exact circle (0.3 % of its radius out at the vertices); and the vertex count
+    stays that of the first loop instead of growing with every arc (offsetting the boundary afresh
+    for every loop takes 1.5 times as long). These mitred offsets are the *reference* loops; the
+    loops flown are the reference loops with their corners pulled.
+
+Pulled corners
+    A swath turning on the spot sweeps a disc, so behind a convex corner turning by φ the swath of
+    loop k has a round outer side and a sharp inner side: the tip ``T`` of its band lies
+    ``r/cos(φ/2)`` inside the corner, on its bisector. Loop k+1's corner, ``w/cos(φ/2)`` inside, has
+    its disc ``r/cos(φ/2) − r`` short of ``T``: a dry wedge of ``(tan(φ/2) − φ/2)·r²`` (2.3 m² at a
+    right angle), behind every corner of every loop. So every loop but the first has each corner
+    turning by ``PULL_MIN_TURN_DEG`` or more moved out along its bisector until its disc reaches the
+    inner edge of loop k's band there: by ``d = r·(1/cos(φ/2) − 1)`` (1.35 m at a right angle;
+    ``r·(1/sin(α/2) − 1)`` for an interior angle α), which puts ``T`` on its disc, and less where
+    loop k's corner is blunter than a plain corner (vertices that merge one level in; the distance
+    is measured along the bisector, never more than ``d``). The disc and the bands of the two edges
+    then cover the wedge.
+    Moving only the vertex would tilt both edges all the way to the next vertices: on a rectangle,
+    whose neighbours are corners too, it moves whole edges, so that loops built from the pulled ones
+    run ``r·(1 − cos(φ/2))`` closer than a swath (0.95 m at right angles, 17 % more loops; on the
+    fiboa de_sh fields 4 % more length and 37 % more turns for 0.9990 coverage), while loops built
+    from the unpulled ones keep the wedges. Instead two *knees* on the edges,
+    ``r·tan(φ/2)`` from the corner, keep the rest of each edge where it was. That is where the feet
+    of ``T`` lie on the edges, and the tilted pieces between knee and corner lie outside the
+    reference edges, so the band of a pulled loop still has its inner tip exactly at its reference
+    loop's ``T``: loop k+1 is built from loop k's *reference* loop (a mitred offset, as before) and
+    the same pull ``d`` reaches the pulled loop's tip; the pulls never compound. A knee bends the loop
+    by β, ``tan β = (1 − cos(φ/2)) / (2·tan(φ/2) − sin(φ/2))``: at most 12.8 degrees (near φ = 90°),
+    so no knee is a turn and no loop gets more turns; the pulled corner turns by ``φ + 2β``. The
+    detour costs ``2·(√((L + d·sin(φ/2))² + (d·cos(φ/2))²) − L)`` of length, ``L = r·tan(φ/2)``, about
+    as many metres as the wedge has m² (2.1 m for 2.3 m² at a right angle).
+
+    So near corners "one swath apart" means: every vertex of loop k+1 but its pulled corners, knees
+    included, lies one swath from loop k; a pulled corner lies closer, ``r·(1 + cos(φ/2))`` from
+    loop k behind a plain corner (5.5 m at a right angle), its disc through the tip of loop k's band;
+    no vertex lies farther than a swath (but where the mitred offsets themselves do, at reflex
+    mitres). Sharper corners are pulled as if they turned by ``PULL_CAP_TURN_DEG`` (the pull grows
+    without bound as φ → 180 degrees). Where an edge is too short for the knees of both its ends the
+    two pulled corners are joined straight; where a neighbour that is no corner is closer than the
+    knee, it serves as the knee; either way the pull is cut to keep every knee's bend under
+    ``KNEE_TURN_DEG`` and every vertex that was no turn below the turn threshold, and a corner is
+    left unpulled where pulling would add a turn or turn a corner the other way (checked on the
+    millimetre grid, as flown). A level whose pulled loops would not be valid polygons inside the
+    loops one level out, or would overlap each other, keeps its reference loops there; a loop's
+    swath thus never leaves the area shrunk by ``r`` nor enters an obstacle.
 
 Centre-line passes
-    Loops one swath apart leave two kinds of dry ground: strips along the ridge of the field, where
-    the loops pinch off, and wedges behind the convex corners of the loops (a swath turning on the
-    spot sweeps a disc, so the outer side of a corner is round while the inner side of the previous
-    loop's swath is sharp). For level ``k`` they are exactly ``R_k`` minus the reach of the loop
-    inside it, ``R_k`` being the area shrunk by ``k`` swaths. Each dry piece gets a pass whose
+    The loops leave two kinds of dry ground: strips along the ridge of the field, where the loops
+    pinch off, and what is left of the wedges behind corners that could not be pulled fully (sharp
+    corners, short edges). For level ``k`` they are exactly ``R_k`` minus the reach of the loop
+    inside it, ``R_k`` being the ground inside the inner edge of the level ``k − 1`` swaths (the
+    area shrunk by ``k`` swaths when no corner is pulled). Each dry piece gets a pass whose
     ``r`` band covers it: a straight segment where one reaches the whole piece (the set within
     ``r`` of a segment is convex, so reaching every vertex is enough), else a centre line along the
     piece's medial axis, taken from a Voronoi diagram of its densified boundary (scipy) and pruned
     *without losing coverage*: a leaf branch is cut only when the discs it carries fit in the
     ``r`` disc of the node it hangs on. Every dry piece lies at least one swath inside the area, so
     its pass never sprays outside. Passes whose ends nearly meet are flown as one. Small passes
-    are flown only while they matter (see ``offset_trails``), so that the 2.3 m² wedge behind
-    every right-angled loop corner does not each become a trail of a metre.
+    are flown only while they matter (see ``offset_trails``), so that a small wedge left behind a
+    corner does not become a trail of a metre.
 
 Zigzag baseline
     What spraying contractors fly, and Fields2Cover plans: a headland, then straight passes. The
@@ -114,6 +157,18 @@ MIN_LOOP_FRACTION = 0.5
 NARROW_WARN_FACTOR = 1.0
 #: Tolerance (m) for "inside": trails may touch the boundary within this distance.
 INSIDE_TOL = 1e-6
+#: A vertex turning by more than this (degrees) is a turn (see :func:`trail_metrics`).
+TURN_THRESHOLD_DEG = 15.0
+#: Loop corners turning by at least this (degrees) are pulled: a 30-degree corner leaves a wedge of
+#: only 0.06 m² at r = 3.25 m.
+PULL_MIN_TURN_DEG = 30.0
+#: Sharper corners are pulled as if they turned by this much (degrees): a pull of 2.9·r, knees 3.7·r
+#: from the corner; the rest of their wedge gets a centre pass.
+PULL_CAP_TURN_DEG = 150.0
+#: A knee bends a loop by at most this (degrees), so that it is never a turn.
+KNEE_TURN_DEG = 14.0
+#: Knees keep at least this far (m) from the next vertex (no millimetre edges, no turn noise).
+KNEE_GAP = 0.05
 NARROW_MODES = ("skip", "centreline")
 
 
@@ -877,6 +932,197 @@ def _fill_passes(
 
 
 # --------------------------------------------------------------------------------------------
+# Corner pulling
+# --------------------------------------------------------------------------------------------
+
+
+def _ring_turns(a: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Signed turn at every vertex of the open ring ``a`` (left positive), the unit direction and
+    the length of every edge (edge ``i`` runs from vertex ``i`` to ``i + 1``)."""
+    e = np.concatenate([a[1:], a[:1]]) - a
+    ln = np.hypot(e[:, 0], e[:, 1])
+    u = e / np.maximum(ln, 1e-12)[:, None]
+    u_in = np.concatenate([u[-1:], u[:-1]])
+    phi = np.arctan2(u_in[:, 0] * u[:, 1] - u_in[:, 1] * u[:, 0], (u_in * u).sum(axis=1))
+    return phi, u, ln
+
+
+def _pull_limit(c: np.ndarray, s: np.ndarray, lever: np.ndarray, bend: np.ndarray | float) -> np.ndarray:
+    """The largest pull of a corner (``c, s`` = cos, sin of half its turn) whose knee ``lever`` m from
+    the corner bends the loop by at most ``bend`` rad: the knee bends by β, tan β = d·c / (lever + d·s)."""
+    t = np.tan(np.maximum(bend, 0.0))
+    den = c - t * s
+    return np.where(den > 1e-9, t * lever / np.maximum(den, 1e-9), np.inf)
+
+
+def _pulled_ring(
+    a: np.ndarray,
+    turns: tuple[np.ndarray, np.ndarray, np.ndarray],
+    r: float,
+    sel: np.ndarray,
+    reach: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """Reference loop ``a`` (open coordinates, its region on the left) with its convex corners pulled.
+
+    A corner ``sel`` (turning by φ >= ``PULL_MIN_TURN_DEG``; ``turns`` is :func:`_ring_turns` of ``a``)
+    moves out along its bisector by ``reach`` (see :func:`_pull_ring`), at most
+    ``r·(1/cos(φ/2) − 1)``, and two knees on its edges, ``r·tan(φ/2)`` from it, keep the rest of the
+    edges where they were. Where an edge is too short for the knees of both its ends, two pulled
+    corners are joined straight, and a neighbour that is no corner becomes the knee itself. A knee
+    bends the loop by at most ``KNEE_TURN_DEG`` (a neighbour used as knee keeps its own bend below the
+    turn threshold); the pull is cut to keep it so.
+
+    Returns (flown ring, source vertex of every flown vertex, True where the flown vertex is the
+    corner or the vertex itself rather than a knee), or None when no corner is pulled.
+    """
+    n = len(a)
+    nx, pv = np.arange(1, n + 1) % n, np.arange(-1, n - 1) % n  # next and previous vertex
+    phi, u, ln = turns
+    u_in = u[pv]
+    ph = np.minimum(phi, math.radians(PULL_CAP_TURN_DEG))
+    c, s = np.cos(ph / 2.0), np.sin(ph / 2.0)
+    d = np.where(sel, np.minimum(reach, r * (1.0 / c - 1.0)), 0.0)
+    want = np.where(sel, r * np.tan(ph / 2.0), 0.0)  # knee distance from the corner
+    sel_next, sel_prev = sel[nx], sel[pv]
+    fits = want + want[nx] <= ln - KNEE_GAP  # edge i holds the knees of both its ends
+    fits_in = fits[pv]
+    knee, turn = math.radians(KNEE_TURN_DEG), math.radians(TURN_THRESHOLD_DEG)
+    budget = np.where(np.abs(phi) <= turn, knee + phi, knee)  # bend allowed at a vertex used as knee
+    lean_prev = sel_prev & ~sel & ~fits_in  # the corner before this vertex uses it as knee
+    lean_next = sel_next & ~sel & ~fits
+    budget = budget * np.where(lean_prev & lean_next, 0.5, 1.0)
+    out_knee, in_knee = sel & fits, sel & fits_in
+    lim = np.where(out_knee | in_knee, _pull_limit(c, s, want, knee), np.inf)
+    lean_out, lean_in = sel & ~fits & ~sel_next, sel & ~fits_in & ~sel_prev
+    lim = np.minimum(lim, np.where(lean_out, _pull_limit(c, s, ln, budget[nx]), np.inf))
+    lim = np.minimum(lim, np.where(lean_in, _pull_limit(c, s, ln[pv], budget[pv]), np.inf))
+    d = np.minimum(d, lim)
+    sel = sel & (d > 1e-3)
+    if not sel.any():
+        return None
+    b = _outward_bisectors(u_in, u)
+    knee_in, knee_out = a - want[:, None] * u_in, a + want[:, None] * u
+    pts = np.stack([knee_in, a + np.where(sel, d, 0.0)[:, None] * b, knee_out], axis=1)
+    mask = np.column_stack([sel & fits_in, np.ones(n, dtype=bool), sel & fits])
+    src = np.repeat(np.arange(n), mask.sum(axis=1))
+    main = np.column_stack([np.zeros(n, dtype=bool), np.ones(n, dtype=bool), np.zeros(n, dtype=bool)])[mask]
+    return pts[mask], src, main
+
+
+def _outward_bisectors(u_in: np.ndarray, u_out: np.ndarray) -> np.ndarray:
+    """Unit outward bisector at every vertex turning left from ``u_in`` to ``u_out``."""
+    b = u_in - u_out
+    return b / np.maximum(np.hypot(b[:, 0], b[:, 1]), 1e-12)[:, None]
+
+
+def _ray_hits(p: np.ndarray, b: np.ndarray, seg: np.ndarray, length: float) -> np.ndarray:
+    """Distance along every ray ``p + t·b`` (unit ``b``, ``0 <= t <= length``) to the first of the
+    segments ``seg`` (rows x0, y0, x1, y1) it meets, ``length`` where it meets none."""
+    if not len(seg):
+        return np.full(len(p), length)
+    a0, e = seg[None, :, :2], seg[None, :, 2:] - seg[None, :, :2]
+    q = a0 - p[:, None, :]
+    bx, by = b[:, None, 0], b[:, None, 1]
+    den = bx * e[..., 1] - by * e[..., 0]
+    ok = np.abs(den) > 1e-12
+    den = np.where(ok, den, 1.0)
+    t = (q[..., 0] * e[..., 1] - q[..., 1] * e[..., 0]) / den
+    s = (q[..., 0] * by - q[..., 1] * bx) / den
+    t = np.where(ok & (s >= 0.0) & (s <= 1.0) & (t >= 0.0) & (t <= length), t, length)
+    return t.min(axis=1)
+
+
+def _pull_ring(a: np.ndarray, frame: _Frame, r: float, edge: np.ndarray) -> np.ndarray | None:
+    """Reference loop ``a`` (open coordinates on the millimetre grid) with its corners pulled (see
+    :func:`_pulled_ring`), on the grid, or None when no corner is pulled.
+
+    A corner moves out just far enough for its disc to reach ``edge`` (segments x0, y0, x1, y1), the
+    inner edge of the swath band of the loops one level out, along its bisector: the tip of that band
+    when the corner is the mitred offset of a corner out there, ``r·(1/cos(φ/2) − 1)`` away; less
+    where that level's corner was blunter (vertices that merged one level in). A corner whose pull
+    would add a turn or turn a corner the other way (checked on the grid, as flown) is left as it is."""
+    if len(a) < 3:
+        return None
+    turns = _ring_turns(a)
+    phi, u, _ = turns
+    is_corner = phi >= math.radians(PULL_MIN_TURN_DEG)
+    corner = np.nonzero(is_corner)[0]
+    if not len(corner):
+        return None
+    cap = r * (1.0 / math.cos(math.radians(PULL_CAP_TURN_DEG) / 2.0) - 1.0)
+    reach = np.zeros(len(a))
+    hits = _ray_hits(a[corner], _outward_bisectors(u[corner - 1], u[corner]), edge, cap + r)
+    reach[corner] = np.maximum(hits - r, 0.0)
+    turn = math.radians(TURN_THRESHOLD_DEG)
+    was_turn = np.abs(phi) > turn
+    sel = is_corner.copy()
+    origin = np.array([frame.ox, frame.oy])
+    for _ in range(4):
+        pulled = _pulled_ring(a, turns, r, sel, reach)
+        if pulled is None:
+            return None
+        pts, src, main = pulled
+        flown = np.rint((pts - origin) * frame.scale) / frame.scale + origin  # on the grid, as flown
+        step = flown - np.concatenate([flown[-1:], flown[:-1]])
+        keep = np.hypot(step[:, 0], step[:, 1]) > 1e-9
+        flown, src, main = flown[keep], src[keep], main[keep]
+        now = _ring_turns(flown)[0]
+        # no new turn, and no corner turning the other way (two corners pulled past a third)
+        bad = (np.abs(now) > turn) & ~(main & was_turn[src] & (now * phi[src] > 0))
+        bad |= main & is_corner[src] & (now <= 0)
+        if not bad.any():
+            return flown
+        j = np.unique(src[bad])  # the corner itself, or the corners leaning on j
+        sel[np.concatenate([j - 1, j, (j + 1) % len(a)])] = False
+    return None
+
+
+def _pull_level(comps, frame: _Frame, r: float, w: float, region: BaseGeometry | None, edge: np.ndarray):
+    """Level components ``comps`` (outer path, hole paths) with their loops' corners pulled toward
+    ``edge`` (see :func:`_pull_ring`), and the region the pulled loops enclose.
+
+    A component keeps its reference loops where the pulled ones would not be a valid polygon inside
+    ``region`` (the region of the loops one level out), or would overlap another component; summits
+    (see :func:`_level_loops`) are never pulled.
+    """
+    out = list(comps)
+    polys: list[Polygon | None] = []
+    refs: list[Polygon | None] = []
+    for ci, (outer, holes) in enumerate(comps):
+        rings = [_dedupe(frame.to_float(q)) for q in (outer, *holes)]
+        if not holes and _length(np.vstack([rings[0], rings[0][:1]])) < MIN_LOOP_FRACTION * w:
+            polys.append(None)
+            refs.append(None)
+            continue
+        ref = Polygon(rings[0], rings[1:])
+        refs.append(ref)
+        polys.append(ref)
+        pulled = [_pull_ring(a, frame, r, edge) for a in rings]
+        if all(p is None for p in pulled):
+            continue
+        fl = [a if p is None else p for a, p in zip(rings, pulled)]
+        poly = Polygon(fl[0], fl[1:])
+        if poly.is_valid and (region is None or region.covers(poly)):
+            out[ci] = tuple(q if p is None else frame.to_int(p) for q, p in zip((outer, *holes), pulled))
+            out[ci] = (out[ci][0], list(out[ci][1:]))
+            polys[ci] = poly
+    live = [i for i, p in enumerate(polys) if p is not None]
+    if len(live) > 1 and any(out[i] is not comps[i] for i in live):
+        geoms = np.array([polys[i] for i in live], dtype=object)
+        pa, pb = shapely.STRtree(geoms).query(geoms, predicate="intersects")
+        for x, y in zip(pa.tolist(), pb.tolist()):
+            for i in (live[x], live[y]) if x < y else ():
+                if out[i] is not comps[i]:  # a pulled component meets another: keep its reference
+                    out[i], polys[i] = comps[i], refs[i]
+    kept = [p for p in polys if p is not None]
+    geom = None
+    if kept:
+        geom = MultiPolygon(kept) if len(kept) > 1 else kept[0]
+        shapely.prepare(geom)
+    return out, geom
+
+
+# --------------------------------------------------------------------------------------------
 # Offset trails
 # --------------------------------------------------------------------------------------------
 
@@ -886,6 +1132,7 @@ def offset_trails(
     swath_width: float,
     *,
     narrow: str = "skip",
+    pull_corners: bool = True,
     field_id: int | str = 0,
     first_id: int = 0,
     progress: Progress | None = None,
@@ -898,6 +1145,9 @@ def offset_trails(
     swath_width : spray width ``w`` (m).
     narrow : ``"skip"`` leaves parts narrower than a swath unsprayed, with a warning;
         ``"centreline"`` gives them a centre-line pass (the swath then sprays past their edges).
+    pull_corners : True (default): the convex corners of every loop but the first are pulled out
+        so that their swath reaches the tip of the previous loop's swath (see the module docstring);
+        False: plain mitred loops, with a dry wedge behind every corner (for comparison).
     field_id : names the field in trails and warnings.
     first_id : id of the first trail; the next ones count up.
     progress : optional progress and cancel.
@@ -916,9 +1166,12 @@ def offset_trails(
     ``CHAIN_GAP_FACTOR·w`` of each other, with a link that stays half a swath inside the area and
     turns by under 60 degrees, are flown as one; then, largest first, every pass serving at least
     ``MIN_PASS_SHARE·w²`` (10.6 m² at 6.5 m) is flown, and smaller ones down to half that while
-    more than ``DRY_SHARE`` (0.5 %) of the coverable area would stay dry. What stays dry is mostly
-    the 2.3 m² wedges behind the right-angled corners of the loops: on the fiboa de_sh and dk
-    fields 0.24 % and 0.29 % of the coverable area, on 60 m square fields about 1 %.
+    more than ``DRY_SHARE`` (0.5 %) of the coverable area would stay dry. With pulled corners the
+    fiboa de_sh and dk fields keep 0.08 % and 0.07 % of their coverable area dry (plain loops:
+    0.24 % and 0.29 %, mostly the 2.3 m² wedges behind right-angled corners), with half the centre
+    passes (378 and 219 instead of 766 and 431), 1.2 % and 1.5 % more length and no more turns; a
+    40 m × 35 m paddy is covered whole (plain loops: 0.987) for 7.6 % more length. Pulling takes about
+    two thirds as long again as the plain loops (``bench/bench_trails.py``).
     """
     w = _check_width(swath_width)
     if narrow not in NARROW_MODES:
@@ -936,21 +1189,27 @@ def offset_trails(
     loops: list[np.ndarray] = list(first.rings)
     dry: list[_Piece] = list(first.summit_dry)
     narrow_parts = first.narrow_parts
-    prev = first.inner
+    prev = flown = first.inner  # the reference loops of the last level, and the loops flown there
+    region = _paths_geometry(first.inner, frame) if pull_corners else None
     if progress is not None:
         progress.set_fraction(min(0.9, 0.9 / est_levels))
     k = 1
     while True:
         check_canceled(progress)
-        # R_k is the area shrunk by k swaths (R_0 the area itself); loop k runs r inside R_k.
-        ring_k = _offset(prev, -r, frame, join=pyclipper.JT_MITER)
+        # R_k: the ground inside the inner edge of the level k-1 swaths, the area shrunk by k
+        # swaths when nothing is pulled; loop k runs r inside it.
+        ring_k = _offset(flown, -r, frame, join=pyclipper.JT_MITER)
         if not ring_k:
             break
         comps = _components(_offset(prev, -w, frame, tree=True, join=pyclipper.JT_MITER))
         prev = [q for outer, holes in comps for q in (outer, *holes)]
+        if pull_corners:
+            edge = np.vstack([np.hstack([q, np.roll(q, -1, axis=0)]) for q in map(frame.to_float, ring_k)])
+            comps, region = _pull_level(comps, frame, r, w, region, edge)
+        flown = [q for outer, holes in comps for q in (outer, *holes)]
         kept, _, rings = _level_loops(comps, frame, w)
         loops.extend(rings)
-        # What of R_k no loop-k swath reaches: R_k minus its opening by a disc of radius r.
+        # What of R_k no loop-k swath reaches.
         reached = _offset(kept, r + eps, frame, arc_tolerance=eps)
         dry.extend(_piece_list(_boolean(ring_k, reached, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA))
         if progress is not None:
@@ -1289,7 +1548,7 @@ def zigzag_trails(
 
 
 def trail_metrics(
-    coords: Sequence[Point] | np.ndarray, closed: bool, *, turn_threshold_deg: float = 15.0
+    coords: Sequence[Point] | np.ndarray, closed: bool, *, turn_threshold_deg: float = TURN_THRESHOLD_DEG
 ) -> TrailMetrics:
     """Length, turns and total heading change of one trail.
 

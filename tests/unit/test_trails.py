@@ -46,7 +46,8 @@ def assert_covers(area, trails, *, coverage=0.99, overspray=0.002):
 
 
 def loop_levels(area, trails):
-    """Level k of every loop, from its distance to the area boundary (w/2 + k·w)."""
+    """Level k of every plain loop (``pull_corners=False``), from its distance to the area boundary
+    (w/2 + k·w)."""
     boundary = area.boundary
     out = {}
     for t in trails:
@@ -60,11 +61,37 @@ def loop_levels(area, trails):
     return out
 
 
+def pulled_levels(area, trails):
+    """Level k of every loop of ``offset_trails(area, W)``: that of the plain loop it was pulled from
+    (pulling changes neither the number nor the order of the loops)."""
+    plain = [t for t in offset_trails(area, W, pull_corners=False).trails if t.kind == "loop"]
+    loops = [t for t in trails if t.kind == "loop"]
+    assert len(loops) == len(plain)
+    levels = loop_levels(area, plain)
+    return {t.trail_id: levels[p.trail_id] for t, p in zip(loops, plain)}
+
+
+def vertex_turns(coords):
+    """Signed heading change (rad, left positive) at every vertex of a closed trail."""
+    c = np.asarray(coords)[:-1]
+    e = np.roll(c, -1, axis=0) - c
+    h = np.arctan2(e[:, 1], e[:, 0])
+    return (h - np.roll(h, 1) + np.pi) % (2 * np.pi) - np.pi
+
+
 def assert_loops_one_swath_apart(area, trails, tol=0.05):
-    """Every vertex of a level-k loop lies one swath (± tol) from the level k-1 loops; level 0 lies
-    half a swath from the boundary everywhere."""
-    levels = loop_levels(area, trails)
+    """What "one swath apart" means with pulled corners.
+
+    Level 0 lies half a swath from the boundary everywhere. Every vertex of a level-k loop (k >= 1)
+    lies at most one swath (+ tol) from the level k-1 loops, and exactly one swath (± tol) but at its
+    pulled corners: a pulled corner lies closer, turns left (a convex vertex), and each of its
+    neighbours either lies one swath out (a knee, or the vertex it leans on) or is a pulled corner
+    itself (two corners joined straight across a short edge). Returns the loops by level and the
+    pulled corners by level (vertex, distance to the level before).
+    """
+    levels = pulled_levels(area, trails)
     by_level: dict[int, list] = {}
+    pulled: dict[int, list] = {}
     for t in trails:
         if t.trail_id in levels:
             by_level.setdefault(levels[t.trail_id], []).append(t)
@@ -72,12 +99,23 @@ def assert_loops_one_swath_apart(area, trails, tol=0.05):
         ref = area.boundary if k == 0 else shapely.union_all([LineString(t.coords) for t in by_level[k - 1]])
         want = R if k == 0 else W
         for t in ts:
-            d = shapely.distance(shapely.points(np.asarray(t.coords)), ref)
-            assert np.all(np.abs(d - want) < tol), (
-                f"loop {t.trail_id} (level {k}): {d.min():.3f}..{d.max():.3f} m from the level "
-                f"before, want {want}"
-            )
-    return by_level
+            c = np.asarray(t.coords)[:-1]
+            d = shapely.distance(shapely.points(c), ref)
+            msg = f"loop {t.trail_id} (level {k}): {d.min():.3f}..{d.max():.3f} m from the level before"
+            if k == 0:
+                assert np.all(np.abs(d - want) < tol), msg
+                continue
+            assert np.all(d < W + tol), msg
+            close = d < W - tol
+            turn = vertex_turns(t.coords)
+            assert np.all(turn[close] > 0), msg + ": a pulled vertex that is no left turn"
+            idx = np.nonzero(close)[0]
+            for i in idx:
+                for j in ((i - 1) % len(c), (i + 1) % len(c)):
+                    assert close[j] or abs(d[j] - W) < tol, f"{msg}: neighbour of pulled corner {c[i]} off w"
+            if len(idx):
+                pulled.setdefault(k, []).extend((tuple(c[i]), float(d[i])) for i in idx)
+    return by_level, pulled
 
 
 def route_turns(trails):
@@ -161,9 +199,9 @@ def test_coverage_stats_hand_computed():
 # ---------------------------------------------------------------- offset trails: simple shapes
 
 
-def test_rectangle_loops_hand_computed():
+def test_rectangle_plain_loops_hand_computed():
     area = box(0, 0, 100, 60)
-    res = offset_trails(area, W, field_id="A", first_id=5)
+    res = offset_trails(area, W, pull_corners=False, field_id="A", first_id=5)
     loops = [t for t in res.trails if t.kind == "loop"]
     # loops at 3.25, 9.75, ..., 29.25 m from the edge: 5 rectangles of perimeter 320 - 8 d
     assert len(loops) == 5
@@ -177,10 +215,124 @@ def test_rectangle_loops_hand_computed():
     assert all(t.field_id == "A" for t in res.trails)
     assert res.warnings == () and res.narrow_area == 0 and not res.skipped
     assert_inside(area, res.trails)
+    _, pulled = assert_loops_one_swath_apart(area, res.trails)
+    assert pulled == {}
+    # a (tan 45° - 45°)·r² wedge behind each corner of loops 1..4 stays dry: 16 of 2.27 m²
+    cs = coverage_stats(area, res.trails, W)
+    wedge = (1 - math.pi / 4) * R * R
+    assert cs.coverable_area * (1 - cs.coverage) == pytest.approx(16 * wedge, rel=0.01)
+
+
+def test_rectangle_pulled_corners_hand_computed():
+    area = box(0, 0, 100, 60)
+    res = offset_trails(area, W, field_id="A", first_id=5)
+    loops = [t for t in res.trails if t.kind == "loop"]
+    assert [t.kind for t in res.trails] == ["loop"] * 5  # no centre pass: nothing is left dry
+    assert [t.trail_id for t in res.trails] == list(range(5, 10))
+    d = R * (math.sqrt(2) - 1)  # the pull of a right-angled corner, r·(1/cos 45° - 1) = 1.346 m
+    q = d / math.sqrt(2)  # ... in x and in y
+    ell = math.hypot(R + q, q)  # knee (r from the corner) to pulled corner
+    beta = math.atan2(q, R + q)  # the bend at a knee: 12.8 degrees
+    assert math.degrees(beta) == pytest.approx(12.76, abs=0.01)
+    assert trail_metrics(loops[0].coords, True).length == pytest.approx(2 * (93.5 + 53.5), abs=0.01)
+    for k, t in enumerate(loops[1:], start=1):
+        e = R + k * W
+        x0, y0, x1, y1 = e, e, 100 - e, 60 - e
+        corners = [((x0, y0), (-1, -1)), ((x1, y0), (1, -1)), ((x1, y1), (1, 1)), ((x0, y1), (-1, 1))]
+        want = set()
+        for (cx, cy), (sx, sy) in corners:
+            want.add((cx + sx * q, cy + sy * q))  # pulled along the bisector
+            want.add((cx - sx * R, cy))  # knees r·tan 45° = r from the corner
+            if y1 - y0 > 2 * R:  # the 1.5 m ends of the last loop have no room: corners joined straight
+                want.add((cx, cy - sy * R))
+        got = {(round(x, 3), round(y, 3)) for x, y in t.coords}
+        assert got == {(round(x, 3), round(y, 3)) for x, y in want}, k
+        m = trail_metrics(t.coords, True)
+        assert m.turns == 4  # the knees are no turns
+        if k < 4:
+            assert m.length == pytest.approx(2 * (x1 - x0 + y1 - y0) - 8 * R + 8 * ell, abs=0.01)
+            assert m.turning_rad == pytest.approx(2 * math.pi + 16 * beta, abs=1e-3)  # the millimetre grid
+        else:
+            short = y1 - y0 + 2 * q  # the end joined straight between two pulled corners
+            assert m.length == pytest.approx(2 * (x1 - x0 - 2 * R) + 4 * ell + 2 * short, abs=0.01)
+            assert m.turning_rad == pytest.approx(2 * math.pi + 8 * beta, abs=1e-3)
+        # every pulled corner's disc passes through the tip of the previous loop's swath band, at
+        # (e - r, e - r) for the bottom-left corner; it lies r·(1 + cos 45°) from that loop
+        prev = LineString(loops[k - 1].coords)
+        for (cx, cy), (sx, sy) in corners:
+            v, tip = Point(cx + sx * q, cy + sy * q), Point(cx + sx * R, cy + sy * R)
+            assert v.distance(tip) == pytest.approx(R, abs=0.002)
+            assert tip.distance(prev) == pytest.approx(R, abs=0.002)
+            assert v.distance(prev) == pytest.approx(R * (1 + math.sqrt(0.5)), abs=0.002)
+    assert_inside(area, res.trails)
+    _, pulled = assert_loops_one_swath_apart(area, res.trails)
+    assert sorted(pulled) == [1, 2, 3, 4] and all(len(v) == 4 for v in pulled.values())
+    # the wedges are gone: the loops cover all they can (less millimetre slivers between them)
+    cs = assert_covers(area, res.trails, coverage=0.99995, overspray=1e-9)
+    plain = offset_trails(area, W, pull_corners=False)
+    assert cs.coverage > coverage_stats(area, plain.trails, W).coverage + 0.006
+    assert sum(trail_metrics(t.coords, True).turns for t in loops) == 20 == sum(
+        trail_metrics(t.coords, True).turns for t in plain.trails
+    )
+
+
+CORNER_SHAPES = {
+    "rotated rectangle": affinity.rotate(box(0, 0, 160, 90), 23),
+    "triangle": Polygon([(0, 0), (180, 0), (90, 156)]),  # 120-degree turns
+    "rhombus": Polygon([(0, 0), (120, 0), (180, 104), (60, 104)]),  # 60- and 120-degree turns
+    "pentagon": Polygon([(0, 0), (120, 15), (150, 70), (90, 110), (10, 80)]),
+}
+
+
+@pytest.mark.parametrize("name", sorted(CORNER_SHAPES))
+def test_pulled_corners_follow_the_derivation(name):
+    """Every corner with room for its knees: pulled by r·(1/cos(φ/2) - 1) along its bisector, knees
+    r·tan(φ/2) out on its edges, its disc through the tip of the previous loop's band (r/cos(φ/2)
+    out from the reference corner, r from the previous loop) and r·(1 + cos(φ/2)) from that loop."""
+    area = CORNER_SHAPES[name]
+    plain = [t for t in offset_trails(area, W, pull_corners=False).trails if t.kind == "loop"]
+    res = offset_trails(area, W)
+    loops = [t for t in res.trails if t.kind == "loop"]
+    assert len(loops) == len(plain)
+    levels = loop_levels(area, plain)
+    lines = {t.trail_id: LineString(t.coords) for t in loops}
+    checked = 0
+    for ref, t in zip(plain, loops):
+        k = levels[ref.trail_id]
+        flown = np.asarray(t.coords)
+        m0, m1 = trail_metrics(ref.coords, True), trail_metrics(t.coords, True)
+        assert m1.turns == m0.turns
+        if k == 0:
+            assert t.coords == ref.coords  # the first loop is never pulled
+            continue
+        out = [lines[q.trail_id] for p, q in zip(plain, loops) if levels[p.trail_id] == k - 1]
+        prev = shapely.union_all(out)
+        c = np.asarray(ref.coords)[:-1]
+        phi = vertex_turns(ref.coords)
+        e = np.roll(c, -1, axis=0) - c
+        ln = np.hypot(*e.T)
+        u = e / ln[:, None]
+        want = np.where(phi >= math.radians(30), R * np.tan(np.minimum(phi, math.radians(150)) / 2), 0.0)
+        room = want + np.roll(want, -1) <= ln - 0.05
+        for i in np.nonzero((phi >= math.radians(30)) & room & np.roll(room, 1))[0]:
+            half = phi[i] / 2
+            b = np.roll(u, 1, axis=0)[i] - u[i]
+            b /= np.hypot(*b)
+            v = c[i] + R * (1 / math.cos(half) - 1) * b
+            knees = [c[i] - want[i] * np.roll(u, 1, axis=0)[i], c[i] + want[i] * u[i]]
+            for p in (v, *knees):
+                assert np.min(np.hypot(*(flown - p).T)) < 0.002, (name, k, c[i])
+            tip = Point(c[i] + R / math.cos(half) * b)
+            assert tip.distance(Point(v)) == pytest.approx(R, abs=0.002)
+            assert tip.distance(prev) == pytest.approx(R, abs=0.002)
+            assert Point(v).distance(prev) == pytest.approx(R * (1 + math.cos(half)), abs=0.002)
+            checked += 1
+    assert checked >= 8
+    assert_inside(area, res.trails)
     assert_loops_one_swath_apart(area, res.trails)
-    # only the 2.3 m² wedges behind the loop corners stay dry
-    cs = assert_covers(area, res.trails)
-    assert cs.coverage > 0.993
+    # the loops alone now cover what plain loops and their centre passes covered
+    alone = coverage_stats(area, loops, W).coverage
+    assert alone >= coverage_stats(area, offset_trails(area, W, pull_corners=False).trails, W).coverage - 1e-4
 
 
 def test_rectangle_centre_strip_gets_one_straight_pass():
@@ -219,7 +371,7 @@ def test_field_with_hole_loops_round_the_obstacle():
     res = offset_trails(area, W, field_id=2)
     assert_inside(area, res.trails)
     assert_covers(area, res.trails)
-    by_level = assert_loops_one_swath_apart(area, res.trails)
+    by_level, _ = assert_loops_one_swath_apart(area, res.trails)
     # level 0: the field's outer loop and one loop round the obstacle, a rounded square with no turn
     assert len(by_level[0]) == 2
     around = [t for t in by_level[0] if LineString(t.coords).distance(hole) < R + 0.1]
@@ -240,7 +392,7 @@ def test_pinched_area_gives_each_piece_its_own_loops():
     assert_inside(area, res.trails)
     # small squares lose about 1 % in the 2.3 m² wedges behind the loop corners (16 per square)
     assert_covers(area, res.trails, coverage=0.985)
-    by_level = assert_loops_one_swath_apart(area, res.trails)
+    by_level, _ = assert_loops_one_swath_apart(area, res.trails)
     assert len(by_level[0]) == 1  # one loop round the whole area, through the neck
     for k in range(1, max(by_level) + 1):  # the neck closes at level 1: a loop on each side
         sides = sorted("L" if Polygon(t.coords).within(left) else "R" for t in by_level[k])
@@ -495,7 +647,7 @@ def test_headland_is_the_first_offset_loop_and_pass_ends_meet_its_swath(name):
     res = zigzag_trails(area, W)
     heads = [t for t in res.trails if t.kind == "loop"]
     off = offset_trails(area, W)
-    levels = loop_levels(area, off.trails)
+    levels = pulled_levels(area, off.trails)
     first = [t.coords for t in off.trails if levels.get(t.trail_id) == 0]
     assert [t.coords for t in heads] == first  # the same loops, in the same order
     assert all(t.closed for t in heads) and res.trails[: len(heads)] == tuple(heads)
@@ -581,6 +733,19 @@ def test_offset_trails_properties(case):
             assert not LineString(t.coords).crosses(h) and not h.contains(Point(t.coords[0]))
     assert_covers(area, res.trails, coverage=0.99, overspray=0.002)
     assert_loops_one_swath_apart(area, res.trails)
+    # pulled loops: simple rings, half a swath inside the area (less the chords of the first loop's
+    # round joins, up to 2.3 cm inside where Clipper flies a short arc in one step), no more turns and
+    # no fewer vertices than the loops they come from
+    inner = area.buffer(-(R - 0.025), quad_segs=32)
+    plain = [t for t in offset_trails(area, W, pull_corners=False).trails if t.kind == "loop"]
+    loops = [t for t in res.trails if t.kind == "loop"]
+    for t, p in zip(loops, plain):
+        assert inner.covers(LineString(t.coords)), t.trail_id
+        assert t.coords == p.coords or Polygon(t.coords).is_valid, t.trail_id  # no pull makes it cross itself
+        assert trail_metrics(t.coords, True).turns <= trail_metrics(p.coords, True).turns, t.trail_id
+        assert len(t.coords) >= len(p.coords)
+    cs, cs0 = coverage_stats(area, loops, W), coverage_stats(area, plain, W)
+    assert cs.coverage >= cs0.coverage - 1e-4  # the loops alone never cover less
 
 
 @settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])

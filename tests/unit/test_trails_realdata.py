@@ -11,7 +11,7 @@ import pytest
 from shapely.geometry import LineString, shape
 
 from coverage_planner.core.geometry import prepare_farm
-from coverage_planner.core.trails import coverage_stats, offset_trails, zigzag_trails
+from coverage_planner.core.trails import coverage_stats, offset_trails, trail_metrics, zigzag_trails
 from tests import datasets
 
 W = 6.5
@@ -68,7 +68,7 @@ def test_trails_cover_real_fields(name, pattern):
     assert not low, f"{name}, {pattern}: fields of 5,000 m² or more below 0.98 coverage: {low}"
 
 
-def test_zigzag_with_headland_covers_the_sample_farm():
+def _sample_farm() -> list[tuple[object, object]]:
     if not (SAMPLE_FARM / "fields.geojson").exists():
         pytest.skip(f"{SAMPLE_FARM} has no fields.geojson")
 
@@ -80,7 +80,46 @@ def test_zigzag_with_headland_covers_the_sample_farm():
     farm = prepare_farm(layer("fields.geojson"), layer("obstacles.geojson"), crs="EPSG:4326")
     fields = [(fa.fid, fa.sprayable) for fa in farm.fields if not fa.sprayable.is_empty]
     assert len(fields) == 65
-    coverage, overspray, low = _check(fields, PATTERNS["zigzag"][0])
-    assert coverage >= 0.99, coverage
+    return fields
+
+
+@pytest.mark.parametrize("pattern", sorted(PATTERNS))
+def test_trails_cover_the_sample_farm(pattern):
+    plan, least = PATTERNS[pattern]
+    coverage, overspray, low = _check(_sample_farm(), plan)
+    assert coverage >= least, coverage
     assert overspray <= 0.002, overspray
     assert not low, f"fields of 5,000 m² or more below 0.98 coverage: {low}"
+
+
+def _totals(fields, **options) -> tuple[float, float, int, int, float]:
+    """Coverage of the loops alone and with their centre passes (area-weighted), centre passes, turns
+    and length of ``offset_trails`` over ``fields``."""
+    alone = both = den = length = 0.0
+    centre = turns = 0
+    for name, poly in fields:
+        trails = offset_trails(poly, W, field_id=name, **options).trails
+        loops = [t for t in trails if t.kind == "loop"]
+        cs, cl = coverage_stats(poly, trails, W), coverage_stats(poly, loops, W)
+        both += cs.coverage * cs.coverable_area
+        alone += cl.coverage * cl.coverable_area
+        den += cs.coverable_area
+        centre += len(trails) - len(loops)
+        turns += sum(trail_metrics(t.coords, t.closed).turns for t in trails)
+        length += sum(t.length for t in trails)
+    return alone / den, both / den, centre, turns, length
+
+
+@pytest.mark.parametrize("name", ["fields2cover", "sample farm"])
+def test_pulled_corners_cover_more_with_fewer_trails(name):
+    """Against plain mitred loops: the loops alone cover more than plain loops with their centre passes,
+    with at most 60 % of the centre passes (19 -> 3 on the Fields2Cover fields, 49 -> 28 on the sample
+    farm), no more turns, and at most 4 % more length (the detours round the corners)."""
+    fields = _sample_farm() if name == "sample farm" else _real(name)
+    alone, both, centre, turns, length = _totals(fields)
+    alone0, both0, centre0, turns0, length0 = _totals(fields, pull_corners=False)
+    assert alone > both0 > alone0, (alone, both0, alone0)
+    assert both > both0 + 0.001, (both, both0)
+    assert centre <= 0.6 * centre0, (centre, centre0)
+    assert turns <= turns0, (turns, turns0)
+    assert length0 < length <= 1.04 * length0, (length, length0)
