@@ -142,10 +142,10 @@ class MissionSettings:
     seed: int = 0
     partition_population: int = 200
     partition_iterations: int = 15
-    uav_population: int = 100
-    uav_iterations: int = 3
-    solve_time_limit_ms: int = 200
-    miqp_time_limit_s: float = 3.0
+    uav_population: int = 20  # the GA's generations rarely improve on its polish (bench_uav)
+    uav_iterations: int = 2
+    solve_time_limit_ms: int = 2000  # a safety cap: solves stop on deterministic counts
+    miqp_time_limit_s: float = 10.0  # a safety cap: SCIP stops on a node budget
     drivable: tuple[str, ...] | None = None  # default roads.DRIVABLE_HIGHWAYS
     depot_snap_warn_m: float = 500.0
 

@@ -390,7 +390,7 @@ def run_uav_paths(
     settings = _settings(settings)
     fleet = settings.fleet
     progress = progress or NullProgress()
-    _whole("UAV_POPULATION", settings.uav_population, 11, " (the GA keeps its 10 best each generation)")
+    _whole("UAV_POPULATION", settings.uav_population, 2, " (the GA keeps its best fifth each generation)")
     _whole("UAV_ITERATIONS", settings.uav_iterations, 1)
     _whole("SOLVE_TIME_LIMIT_MS", settings.solve_time_limit_ms, 1)
     _positive("MIQP_TIME_LIMIT_S", settings.miqp_time_limit_s)

@@ -27,10 +27,10 @@ class MissionParameters:
     ADVANCED = (
         ("PARTITION_POPULATION", "Partition GA: population", 200, True),
         ("PARTITION_ITERATIONS", "Partition GA: iterations", 15, True),
-        ("UAV_POPULATION", "UAV plan GA (RKGA): population", 100, True),
-        ("UAV_ITERATIONS", "UAV plan GA (RKGA): iterations", 3, True),
-        ("SOLVE_TIME_LIMIT_MS", "OR-Tools routing: time limit per solve (ms)", 200, True),
-        ("MIQP_TIME_LIMIT_S", "Access-point MIQP (SCIP): time limit per sub-area (s)", 3.0, False),
+        ("UAV_POPULATION", "UAV plan GA (RKGA): population", 20, True),
+        ("UAV_ITERATIONS", "UAV plan GA (RKGA): iterations", 2, True),
+        ("SOLVE_TIME_LIMIT_MS", "OR-Tools routing: safety time limit per solve (ms)", 2000, True),
+        ("MIQP_TIME_LIMIT_S", "Access-point MIQP (SCIP): safety time limit per sub-area (s)", 10.0, False),
     )
 
     @staticmethod

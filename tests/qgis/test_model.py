@@ -19,7 +19,7 @@ pytestmark = pytest.mark.qgis
 
 MODEL = ROOT / "resources" / "models" / "coverage_mission.model3"
 FAST = {"PARTITION_POPULATION": 60, "PARTITION_ITERATIONS": 5, "UAV_POPULATION": 20, "UAV_ITERATIONS": 1,
-        "MIQP_TIME_LIMIT_S": 0.5}
+        "MIQP_TIME_LIMIT_S": 10.0}
 OUTPUTS = ("partitionfarm:SUBAREAS", "planuavpaths:TRAILS", "routecar:UAV_PATHS", "routecar:CAR_ROUTE",
            "routecar:STOPS")
 

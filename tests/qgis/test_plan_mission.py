@@ -15,7 +15,7 @@ from .conftest import FARM, ROOT, memory_layer
 pytestmark = pytest.mark.qgis
 
 FAST = {"PARTITION_POPULATION": 60, "PARTITION_ITERATIONS": 6, "UAV_POPULATION": 20, "UAV_ITERATIONS": 1,
-        "MIQP_TIME_LIMIT_S": 0.5}
+        "MIQP_TIME_LIMIT_S": 10.0}
 OUTS = ("SUBAREAS", "TRAILS", "UAV_PATHS", "CAR_ROUTE", "STOPS")
 CONTRACT = {
     "SUBAREAS": ["subarea_id", "visit_order", "area_m2", "n_trails"],

@@ -13,7 +13,7 @@ from coverage_planner.core.pipeline import MissionSettings, mission_rows, plan_m
 
 X0, Y0 = 500_000.0, 4_180_000.0  # UTM 54N, metres
 FAST = MissionSettings(partition_population=30, partition_iterations=4, uav_population=12, uav_iterations=1,
-                       miqp_time_limit_s=0.3)
+                       miqp_time_limit_s=10.0)
 
 
 @st.composite

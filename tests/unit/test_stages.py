@@ -20,7 +20,7 @@ from tests.farms import ll, ll_box, ll_line, mini_farm
 CRS = "EPSG:4326"
 ONE = Fleet(num_uavs=1)
 FAST = MissionSettings(fleet=ONE, partition_population=40, partition_iterations=3, uav_population=12,
-                       uav_iterations=1, miqp_time_limit_s=0.3)
+                       uav_iterations=1, miqp_time_limit_s=10.0)
 
 
 def rows_as_features(rows):
@@ -204,8 +204,8 @@ def test_uav_stage_bad_input_is_named():
         stages.run_uav_paths(subs, crs=CRS, subarea_ids=[1, "x"], settings=FAST)
     from dataclasses import replace
 
-    with pytest.raises(InputError, match="UAV_POPULATION must be a whole number of at least 11"):
-        stages.run_uav_paths(subs, crs=CRS, settings=replace(FAST, uav_population=10))
+    with pytest.raises(InputError, match="UAV_POPULATION must be a whole number of at least 2"):
+        stages.run_uav_paths(subs, crs=CRS, settings=replace(FAST, uav_population=1))
     big = [(1, ll_box(0, 0, 300, 250))]
     with pytest.raises(InfeasibleError, match=r"sub-area 1: its trails need .* 2 UAVs spray 7\.20 km"):
         stages.run_uav_paths(big, crs=CRS, settings=replace(FAST, fleet=Fleet(num_uavs=2)))
