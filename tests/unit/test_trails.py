@@ -105,9 +105,12 @@ def assert_loops_one_swath_apart(area, trails, tol=0.05):
             if k == 0:
                 assert np.all(np.abs(d - want) < tol), msg
                 continue
-            assert np.all(d < W + tol), msg
-            close = d < W - tol
             turn = vertex_turns(t.coords)
+            # A reflex vertex (right turn by θ) is a mitre join of the level before: it may lie up to
+            # w·(1/cos(θ/2) − 1) beyond one swath (Clipper's mitre of that level's reflex vertex).
+            over = np.where(turn < 0, W * (1.0 / np.cos(np.minimum(np.abs(turn), 3.0) / 2.0) - 1.0), 0.0)
+            assert np.all(d < W + over + tol), msg
+            close = d < W - tol
             assert np.all(turn[close] > 0), msg + ": a pulled vertex that is no left turn"
             idx = np.nonzero(close)[0]
             for i in idx:
