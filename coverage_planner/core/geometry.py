@@ -1,12 +1,15 @@
 """Geometry preparation: local metric frame, polygon cleaning, sprayable area.
 
-The planner works in metres. Geographic input (or any CRS whose unit is not the metre)
-is projected to the UTM zone of the data's centre with pyproj; results go back to the
-input CRS with the inverse transform.
+The planner works in ground metres. A projected CRS in metres whose scale error over the
+data's extent is at most :data:`MAX_SCALE_ERROR` is planned as it is; anything else
+(geographic, Web Mercator, feet, a national grid far from its centre) is projected to the
+UTM zone of the data's centre with pyproj. Results go back to the input CRS with the inverse
+transform.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Iterable, Sequence
 
@@ -29,11 +32,34 @@ def utm_crs_for(lon: float, lat: float) -> CRS:
     return CRS.from_epsg((32700 if south else 32600) + zone)
 
 
+#: A metric input CRS is planned as it is only when its point scale (along the meridian and
+#: the parallel) is within this of 1 everywhere over the data (UTM within its zone: <= 0.1 %).
+MAX_SCALE_ERROR = 1e-3
+
+
 def _is_metric(crs: CRS) -> bool:
     if not crs.is_projected:
         return False
     units = {ax.unit_name.lower() for ax in crs.axis_info}
     return bool(units) and all(u in ("metre", "meter", "m") for u in units)
+
+
+def scale_error(crs: CRS, lonlat: np.ndarray) -> float:
+    """The largest |scale - 1| of the projected ``crs`` at the WGS 84 points ``lonlat`` (n, 2).
+
+    Both the meridional and the parallel scale count, so a non-conformal grid is judged by its
+    worse direction. Points the projection cannot evaluate count as infinite error.
+    """
+    from pyproj import Proj
+
+    to_geo = Transformer.from_crs(CRS.from_epsg(4326), crs.geodetic_crs, always_xy=True)
+    lon, lat = to_geo.transform(lonlat[:, 0], lonlat[:, 1])
+    try:
+        f = Proj(crs).get_factors(np.asarray(lon, dtype=float), np.asarray(lat, dtype=float), errcheck=True)
+    except Exception:  # outside the projection's domain
+        return math.inf
+    err = np.maximum(np.abs(np.asarray(f.meridional_scale) - 1.0), np.abs(np.asarray(f.parallel_scale) - 1.0))
+    return float(np.max(err)) if np.all(np.isfinite(err)) else math.inf
 
 
 @dataclass(frozen=True)
@@ -77,30 +103,43 @@ class LocalFrame:
 def local_frame(crs: str | CRS | None, geoms: Iterable[BaseGeometry]) -> LocalFrame:
     """Choose the metric frame for geometries given in ``crs``.
 
-    ``crs`` is anything pyproj accepts (an authority string, WKT). A projected CRS in
-    metres is kept as it is; anything else (geographic, feet, ...) is planned in the
-    UTM zone of the data's centre.
+    ``crs`` is anything pyproj accepts (an authority string, WKT). A projected CRS in metres
+    whose scale error over the data (its centre and the corners of its bounds) is at most
+    :data:`MAX_SCALE_ERROR` is kept as it is; anything else (geographic, Web Mercator, feet,
+    a grid used far from its centre) is planned in the UTM zone of the data's centre.
+
+    Raises
+    ------
+    InputError : no CRS, no geometry, or degrees that are not longitudes and latitudes.
     """
     if crs is None or (isinstance(crs, str) and not crs.strip()):
         raise InputError("The layer has no CRS: set the layer's CRS (Layer Properties > Source) and run again.")
     in_crs = crs if isinstance(crs, CRS) else CRS.from_user_input(crs)
-    if _is_metric(in_crs):
-        return LocalFrame(in_crs, in_crs)
     geoms = [g for g in geoms if g is not None and not g.is_empty]
     if not geoms:
         raise InputError("No geometry to choose a local projection from.")
     minx, miny, maxx, maxy = shapely.total_bounds(np.array(geoms, dtype=object))
-    cx, cy = (minx + maxx) / 2.0, (miny + maxy) / 2.0
     if in_crs.is_geographic and not (-180.0 <= minx <= maxx <= 360.0 and -90.0 <= miny <= maxy <= 90.0):
         raise InputError(
             f"The layer's CRS is {in_crs.name} (degrees) but its coordinates run from "
             f"({minx:.6g}, {miny:.6g}) to ({maxx:.6g}, {maxy:.6g}), which are not longitudes and "
             "latitudes: set the layer's true CRS (Layer Properties > Source) and run again."
         )
+    probe = np.array([((minx + maxx) / 2.0, (miny + maxy) / 2.0), (minx, miny), (minx, maxy), (maxx, miny),
+                      (maxx, maxy)], dtype=float)
     if not in_crs.is_geographic:
         to_ll = Transformer.from_crs(in_crs, CRS.from_epsg(4326), always_xy=True)
-        cx, cy = to_ll.transform(cx, cy)
-    return LocalFrame(in_crs, utm_crs_for(cx, cy))
+        x, y = to_ll.transform(probe[:, 0], probe[:, 1])
+        probe = np.column_stack([x, y])
+        if not np.all(np.isfinite(probe)):
+            raise InputError(
+                f"The layer's coordinates ({minx:.6g}, {miny:.6g}) to ({maxx:.6g}, {maxy:.6g}) lie outside "
+                f"what its CRS {in_crs.name} can project: set the layer's true CRS (Layer Properties > Source)."
+            )
+    if _is_metric(in_crs) and scale_error(in_crs, probe) <= MAX_SCALE_ERROR:
+        return LocalFrame(in_crs, in_crs)
+    cx, cy = probe[0]
+    return LocalFrame(in_crs, utm_crs_for(float(cx), float(cy)))
 
 
 def polygon_parts(geom: BaseGeometry | None) -> list[Polygon]:

@@ -228,7 +228,7 @@ class UavStageResult:
     plans: dict  # sub-area id -> UavPlan (refined access points)
     subarea_trails: dict  # sub-area id -> tuple[Trail, ...]
     stops: dict  # sub-area id -> (take-off, landing) points
-    stop_source: dict  # sub-area id -> "STOPS" | "road" | "centroid"
+    stop_source: dict  # sub-area id -> "STOPS" | "road" | "circle" (smallest enclosing circle, or centroid)
     radio: dict  # sub-area id -> farthest distance (m) of a sortie point from the car
     frame: LocalFrame
     warnings: list[str] = field(default_factory=list)
@@ -373,7 +373,8 @@ def run_uav_paths(
     stops : (subarea_id, kind, point) triples in ``crs``; kind takeoff, landing or None (both).
     roads : (line, highway) pairs; without a stop in ``stops`` a sub-area takes off from the
         parking node nearest the sub-area as a whole (the smallest farthest distance), on any
-        piece of the road network, and without roads from the sub-area's centroid.
+        piece of the road network, and without roads from the centre of the sub-area's smallest
+        enclosing circle (what partitionfarm proves it feasible from), else its centroid.
     subarea_ids : the sub-area id of each feature (default: the feature ids).
     settings : fleet, seed, ``uav_population``, ``uav_iterations``, ``solve_time_limit_ms``,
         ``miqp_time_limit_s`` (as in :class:`pipeline.MissionSettings`).
@@ -384,8 +385,6 @@ def run_uav_paths(
     InfeasibleError : a sub-area the fleet cannot cover in one cycle, or a sortie point out of
         radio range of the stop (named, with the distance).
     """
-    from . import access, assign
-    from .sorties import check_sorties
 
     settings = _settings(settings)
     fleet = settings.fleet
@@ -437,48 +436,32 @@ def run_uav_paths(
             continue
         next_id = max(int(tr.trail_id) for tr in trails) + 1
         if sid in given:
-            takeoff, landing = given[sid]
-            source_of[sid] = "STOPS"
+            candidates, source_of[sid] = [given[sid]], "STOPS"
         elif graph is not None:
             takeoff, _ = _nearest_road_stop(graph, parking, fa.sprayable)
-            landing = takeoff
-            source_of[sid] = "road"
+            candidates, source_of[sid] = [(takeoff, takeoff)], "road"
         else:
-            takeoff = landing = _point_xy(fa.sprayable.centroid)
-            source_of[sid] = "centroid"
+            # What partitionfarm proves a sub-area feasible from when the car may park anywhere: the
+            # centre of its smallest enclosing circle (nearest to all of it), else its centroid.
+            candidates, source_of[sid] = [(p, p) for p in free_stop_candidates(fa.sprayable)], "circle"
+        for attempt, (takeoff, landing) in enumerate(candidates):
+            try:
+                plans[sid], trails_of[sid], radio_of[sid] = _plan_from_stop(
+                    sid, trails, takeoff, landing, settings, frame, timings,
+                    SubProgress(progress, k / n, (k + 1) / n))
+            except InfeasibleError:
+                if attempt + 1 == len(candidates):
+                    raise
+                continue
+            stop_of[sid] = (takeoff, landing)
+            break
         if source_of[sid] != "STOPS":
             where = ("the parking place on ROADS nearest the whole sub-area" if source_of[sid] == "road"
+                     else "the centre of its smallest enclosing circle (no STOPS and no ROADS: the car is assumed "
+                     "to park there)" if stop_of[sid][0] == candidates[0][0]
                      else "its centroid (no STOPS and no ROADS: the car is assumed to park there)")
-            progress.info(f"sub-area {sid}: take-off and landing at {where}, {_where(frame, takeoff)}.")
-        car_at = [takeoff] if math.dist(takeoff, landing) <= 1e-6 else [takeoff, landing]
-        # Every trail vertex is flown, so this is the sortie figure before any planning.
-        far, at = _farthest(np.vstack([np.asarray(tr.coords) for tr in trails]), car_at)
-        if far > fleet.comm_radius + LENGTH_TOL:
-            raise _radio_error(sid, far, at, fleet, frame, "a trail reaches")
-        lo, hi = k / n, (k + 1) / n
-        t = time.perf_counter()
-        ga = assign.plan_subarea(
-            trails, takeoff, landing, fleet, subarea_id=sid, seed=settings.seed + sid,
-            population=settings.uav_population, iterations=settings.uav_iterations,
-            solve_time_limit_ms=settings.solve_time_limit_ms, progress=SubProgress(progress, lo, lo + 0.8 * (hi - lo)),
-        )
-        timings["ga_s"] += time.perf_counter() - t
-        t = time.perf_counter()
-        plan, rep = access.refine_access_points(ga, trails, fleet, time_limit_s=settings.miqp_time_limit_s,
-                                                progress=SubProgress(progress, lo + 0.8 * (hi - lo), hi))
-        timings["miqp_s"] += time.perf_counter() - t
-        bad = check_sorties(plan.sorties, trails, fleet)  # the plan checker's rule, whatever the solvers did
-        if bad:
-            raise PlanCheckError(f"sub-area {sid}: the UAV plan failed its check, so nothing was written: "
-                                 + "; ".join(bad[:5]))
-        worst = 0.0
-        for s in plan.sorties:
-            d, at = sortie_radio_m(s, car_at)
-            if d > fleet.comm_radius + LENGTH_TOL:
-                raise _radio_error(sid, d, at, fleet, frame, f"UAV {s.uav} flies")
-            worst = max(worst, d)
-        plans[sid], trails_of[sid], stop_of[sid], radio_of[sid] = plan, trails, (takeoff, landing), worst
-        progress.set_fraction(hi)
+            progress.info(f"sub-area {sid}: take-off and landing at {where}, {_where(frame, stop_of[sid][0])}.")
+        progress.set_fraction((k + 1) / n)
     if not plans:
         raise InputError("No sub-area has a trail: every sub-area is narrower than one swath.")
     trail_rows, path_rows = uav_rows(plans, frame)
@@ -486,6 +469,63 @@ def run_uav_paths(
     progress.set_fraction(1.0)
     return UavStageResult(trail_rows, path_rows, plans, trails_of, stop_of, source_of, radio_of, frame,
                           warnings, timings)
+
+
+def free_stop_candidates(area: BaseGeometry) -> list[XY]:
+    """Where the car should park for ``area`` when it may park anywhere, best first: the centre of
+    the smallest circle around the area (the least radio range), then its centroid."""
+    from .partition import min_enclosing_circle
+
+    centre, _ = min_enclosing_circle(np.asarray(area.convex_hull.exterior.coords if area.convex_hull.geom_type
+                                                == "Polygon" else area.convex_hull.coords, dtype=float))
+    centroid = _point_xy(area.centroid)
+    return [centre] if math.dist(centre, centroid) <= 1.0 else [centre, centroid]
+
+
+def _plan_from_stop(sid: int, trails: Sequence[Trail], takeoff: XY, landing: XY, settings: MissionSettings,
+                    frame: LocalFrame, timings: dict[str, float], progress: Progress
+                    ) -> tuple[UavPlan, tuple[Trail, ...], float]:
+    """GA, access points and the sortie check of one sub-area from the given stops.
+
+    Returns the plan, its trails and the farthest distance of a sortie point from the car.
+
+    Raises
+    ------
+    InfeasibleError : a trail or sortie out of radio range, or no plan within both limits.
+    PlanCheckError : the plan fails the sortie checker (a bug).
+    """
+    from . import access, assign
+    from .sorties import check_sorties
+
+    fleet = settings.fleet
+    trails = tuple(trails)
+    car_at = [takeoff] if math.dist(takeoff, landing) <= 1e-6 else [takeoff, landing]
+    # Every trail vertex is flown, so this is the sortie figure before any planning.
+    far, at = _farthest(np.vstack([np.asarray(tr.coords) for tr in trails]), car_at)
+    if far > fleet.comm_radius + LENGTH_TOL:
+        raise _radio_error(sid, far, at, fleet, frame, "a trail reaches")
+    t = time.perf_counter()
+    ga = assign.plan_subarea(
+        trails, takeoff, landing, fleet, subarea_id=sid, seed=settings.seed + sid,
+        population=settings.uav_population, iterations=settings.uav_iterations,
+        solve_time_limit_ms=settings.solve_time_limit_ms, progress=SubProgress(progress, 0.0, 0.8),
+    )
+    timings["ga_s"] += time.perf_counter() - t
+    t = time.perf_counter()
+    plan, _ = access.refine_access_points(ga, trails, fleet, time_limit_s=settings.miqp_time_limit_s,
+                                          progress=SubProgress(progress, 0.8, 1.0))
+    timings["miqp_s"] += time.perf_counter() - t
+    bad = check_sorties(plan.sorties, trails, fleet)  # the plan checker's rule, whatever the solvers did
+    if bad:
+        raise PlanCheckError(f"sub-area {sid}: the UAV plan failed its check, so nothing was written: "
+                             + "; ".join(bad[:5]))
+    worst = 0.0
+    for s in plan.sorties:
+        d, at = sortie_radio_m(s, car_at)
+        if d > fleet.comm_radius + LENGTH_TOL:
+            raise _radio_error(sid, d, at, fleet, frame, f"UAV {s.uav} flies")
+        worst = max(worst, d)
+    return plan, trails, worst
 
 
 def uav_rows(plans: Mapping[int, UavPlan], frame: LocalFrame) -> tuple[list[Row], list[Row]]:

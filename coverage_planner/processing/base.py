@@ -113,6 +113,15 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
             p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
         self.addParameter(p)
 
+    def add_sink(self, name: str, label: str, typ, *, main: bool = False) -> None:
+        """An output layer. Every output is optional, as in QGIS's own algorithms: the main one
+        defaults to a temporary layer, the others are written only when given a destination
+        (the dialog creates them by default; ``qgis_process`` skips those it is not given)."""
+        from qgis.core import QgsProcessingParameterFeatureSink
+
+        default = QgsProcessing.TEMPORARY_OUTPUT if main else None
+        self.addParameter(QgsProcessingParameterFeatureSink(name, self.tr(label), typ, default, True, True))
+
     # The fleet model's parameters: one set of names for every algorithm (defaults: DJI T16).
     FLEET_PARAMS = (
         ("NUM_UAVS", "Number of UAVs (K)", 4, True),
@@ -190,8 +199,9 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         raise NotImplementedError
 
     # -- writing layers ------------------------------------------------------------
-    def write_rows(self, parameters, name: str, context, spec, wkb_type, crs, rows) -> str:
-        """Writes core rows (see core.pipeline.Row) to the sink ``name``; returns its destination.
+    def write_rows(self, parameters, name: str, context, spec, wkb_type, crs, rows) -> str | None:
+        """Writes core rows (see core.pipeline.Row) to the sink ``name``; returns its destination
+        (None when the optional output was skipped).
 
         Call only once everything is computed, so that a failure leaves nothing half-written.
         """
@@ -202,6 +212,8 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         fields = make_fields(spec)
         sink, dest = self.parameterAsSink(parameters, name, context, fields, wkb_type, crs)
         if sink is None:
+            if not sink_requested(parameters, name):
+                return None  # an optional output the user skipped
             raise QgsProcessingException(self.invalidSinkError(parameters, name))
         for row in rows:
             f = QgsFeature(fields)
@@ -260,6 +272,16 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
             attrs = {k: (None if v is None or (hasattr(v, "isNull") and v.isNull()) else v) for k, v in attrs.items()}
             out.append((f.id(), to_shapely(f.geometry()), attrs))
         return out, crs, layer_name
+
+
+def sink_requested(parameters: dict[str, Any], name: str) -> bool:
+    """Whether the user gave the output ``name`` a destination (skipped outputs have none)."""
+    from qgis.core import QgsProcessingOutputLayerDefinition
+
+    v = parameters.get(name)
+    if isinstance(v, QgsProcessingOutputLayerDefinition):
+        v = v.sink.staticValue()
+    return v is not None and str(v).strip() != ""
 
 
 def check_source_type(source, name: str, layer_name: str, want, want_label: str, tr: Callable[[str], str]) -> None:

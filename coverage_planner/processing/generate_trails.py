@@ -3,13 +3,10 @@
 from __future__ import annotations
 
 from qgis.core import (
-    QgsFeature,
-    QgsFeatureSink,
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingParameterDefinition,
     QgsProcessingParameterEnum,
-    QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsWkbTypes,
 )
@@ -48,12 +45,11 @@ class GenerateTrails(CoveragePlannerAlgorithm):
             defaultValue=0)
         p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
         self.addParameter(p)
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            self.TRAILS, self.tr("Trails"), QgsProcessing.SourceType.TypeVectorLine))
+        self.add_sink(self.TRAILS, "Trails", QgsProcessing.SourceType.TypeVectorLine, main=True)
 
     def compute(self, parameters, context, feedback, progress):
         from ..core.pipeline import run_trails
-        from .convert import TRAIL_FIELDS, attribute_values, from_shapely, make_fields
+        from .convert import TRAIL_FIELDS
 
         width = self.parameterAsDouble(parameters, self.SWATH_WIDTH, context)
         if width <= 0:
@@ -75,16 +71,8 @@ class GenerateTrails(CoveragePlannerAlgorithm):
         for w in res.warnings:
             progress.warn(w)
         # Everything is computed: only now open the sink, so a failure leaves nothing half-written.
-        out_fields = make_fields(TRAIL_FIELDS)
-        sink, dest = self.parameterAsSink(parameters, self.TRAILS, context, out_fields,
-                                          QgsWkbTypes.Type.LineString, crs)
-        if sink is None:
-            raise QgsProcessingException(self.invalidSinkError(parameters, self.TRAILS))
-        for row in res.rows:
-            f = QgsFeature(out_fields)
-            f.setGeometry(from_shapely(row.geometry))
-            f.setAttributes(attribute_values(TRAIL_FIELDS, row.attributes))
-            sink.addFeature(f, QgsFeatureSink.Flag.FastInsert)
+        dest = self.write_rows(parameters, self.TRAILS, context, TRAIL_FIELDS, QgsWkbTypes.Type.LineString, crs,
+                               res.rows)
         feedback.pushInfo(self.tr(
             "{} trails, {:.0f} m, {} turns; coverage {:.4f} of the coverable area, overspray {:.4f}, "
             "sprayed share of the sprayable area {:.4f}."

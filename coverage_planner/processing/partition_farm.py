@@ -5,7 +5,6 @@ from __future__ import annotations
 from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
-    QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsWkbTypes,
 )
@@ -31,11 +30,9 @@ class PartitionFarm(CoveragePlannerAlgorithm):
         for k in (1, 2, 3):
             what = ("area balance", "perimeter balance", "compactness (largest perimeter)")[k - 1]
             self.add_number(f"W{k}", f"Fitness weight W{k}: {what} (equation 1)", 1.0, minimum=0.0, advanced=True)
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "SUBAREAS", self.tr("Sub-areas"), QgsProcessing.SourceType.TypeVectorPolygon))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "STOPS", self.tr("Car stops (the stop that proves each sub-area feasible)"),
-            QgsProcessing.SourceType.TypeVectorPoint))
+        self.add_sink("SUBAREAS", "Sub-areas", QgsProcessing.SourceType.TypeVectorPolygon, main=True)
+        self.add_sink("STOPS", "Car stops (the stop that proves each sub-area feasible)",
+                      QgsProcessing.SourceType.TypeVectorPoint)
 
     def compute(self, parameters, context, feedback, progress):
         from ..core.stages import run_partition

@@ -8,7 +8,6 @@ from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingParameterDefinition,
-    QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
     QgsProcessingParameterFileDestination,
@@ -135,7 +134,7 @@ class PlanMission(CoveragePlannerAlgorithm):
             ("CAR_ROUTE", "Car route (M = s since start)", QgsProcessing.SourceType.TypeVectorLine),
             ("STOPS", "Car stops", QgsProcessing.SourceType.TypeVectorPoint),
         ):
-            self.addParameter(QgsProcessingParameterFeatureSink(name, self.tr(label), typ))
+            self.add_sink(name, label, typ, main=name == "UAV_PATHS")
         self.addParameter(QgsProcessingParameterFileDestination(
             "REPORT", self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
 

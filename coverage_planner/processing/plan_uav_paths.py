@@ -5,7 +5,6 @@ from __future__ import annotations
 from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
-    QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsWkbTypes,
 )
@@ -47,10 +46,9 @@ class PlanUavPaths(CoveragePlannerAlgorithm):
         self.add_fleet_parameters()
         self.add_seed_parameter()
         MissionParameters.add_advanced(self, self.ADVANCED)
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "TRAILS", self.tr("Trails (as flown, from the access point)"), QgsProcessing.SourceType.TypeVectorLine))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "UAV_PATHS", self.tr("UAV paths (one per sortie, car to car)"), QgsProcessing.SourceType.TypeVectorLine))
+        self.add_sink("TRAILS", "Trails (as flown, from the access point)", QgsProcessing.SourceType.TypeVectorLine)
+        self.add_sink("UAV_PATHS", "UAV paths (one per sortie, car to car)", QgsProcessing.SourceType.TypeVectorLine,
+                      main=True)
 
     def compute(self, parameters, context, feedback, progress):
         from ..core.stages import run_uav_paths

@@ -5,7 +5,6 @@ from __future__ import annotations
 from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
-    QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsWkbTypes,
 )
@@ -29,13 +28,11 @@ class RouteCar(CoveragePlannerAlgorithm):
             "DEPOT", self.tr("Depot (car start and end; default: the road nearest the sub-areas' centre)"),
             [QgsProcessing.SourceType.TypeVectorPoint], optional=True))
         self.add_fleet_parameters(car=True)
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "CAR_ROUTE", self.tr("Car route (M = s since start)"), QgsProcessing.SourceType.TypeVectorLine))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "STOPS", self.tr("Car stops"), QgsProcessing.SourceType.TypeVectorPoint))
-        self.addParameter(QgsProcessingParameterFeatureSink(
-            "TIMED_UAV_PATHS", self.tr("UAV paths with times (M = s since start)"),
-            QgsProcessing.SourceType.TypeVectorLine))
+        self.add_sink("CAR_ROUTE", "Car route (M = s since start)", QgsProcessing.SourceType.TypeVectorLine,
+                      main=True)
+        self.add_sink("STOPS", "Car stops", QgsProcessing.SourceType.TypeVectorPoint)
+        self.add_sink("TIMED_UAV_PATHS", "UAV paths with times (M = s since start)",
+                      QgsProcessing.SourceType.TypeVectorLine)
 
     def compute(self, parameters, context, feedback, progress):
         from ..core.stages import run_route_car

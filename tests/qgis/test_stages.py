@@ -288,7 +288,7 @@ def test_planuavpaths_flies_every_trail_once_within_limits_and_radio_range(mini)
     assert 0.85 < spray * 6.5 / area < 1.15
 
 
-def test_planuavpaths_takes_off_from_the_road_or_the_centroid(run_alg, tmp_path):
+def test_planuavpaths_takes_off_from_the_road_or_the_circle_centre(run_alg, tmp_path):
     box = ll_box(0, 20, 60, 80)
     sub = memory_layer("Polygon", "EPSG:4326", [box.wkt], name="drawn")
     road = [(ll_line((-50, 0), (150, 0)), "track")]
@@ -305,8 +305,8 @@ def test_planuavpaths_takes_off_from_the_road_or_the_centroid(run_alg, tmp_path)
         # the road point nearest the middle of the box (its farthest corner is nearest)
         assert to_utm(Point(ll(30, 0))).distance(Point(start)) < 13.0
     res, fb = run_alg("planuavpaths", {"SUBAREAS": sub, "NUM_UAVS": 2, **FAST_UAV, **outs(tmp_path, UAV_OUT, "c")})
-    assert any("centroid" in m for m in fb.infos)
-    centre = to_utm(box).centroid
+    assert any("smallest enclosing circle" in m for m in fb.infos)
+    centre = to_utm(box).centroid  # a rectangle's smallest enclosing circle is centred on its centroid
     for f in read(res["UAV_PATHS"]).getFeatures():
         g = to_utm(f.geometry())
         assert Point(g.coords[0]).distance(centre) < 0.01 and Point(g.coords[-1]).distance(centre) < 0.01

@@ -283,3 +283,41 @@ def test_route_car_road_problems_are_named(farm):
         stages.run_route_car(t, p, [(ll_line((-20, 0), (400, 0)), "footway")], crs=CRS, settings=FAST)
     with pytest.raises(RoadError, match=r"sub-area 1: the nearest road the car may park on is 1,5\d\d m"):
         stages.run_route_car(t, p, [(ll_line((-20, -1500), (400, -1500)), "track")], crs=CRS, settings=FAST)
+
+
+def test_uav_stage_without_stops_or_roads_takes_off_where_the_partition_proves_feasible():
+    # Issue 11, defect 2: a sub-area of a big and a small field 820 m apart. Its centroid lies near
+    # the big field, 760 m from the small one (beyond the 500 m radio); the centre of its smallest
+    # enclosing circle is ~425 m from both, which is what partitionfarm proves the sub-area from.
+    from shapely.geometry import MultiPolygon
+
+    sub = [(1, MultiPolygon([ll_box(0, 0, 100, 100), ll_box(820, 40, 840, 60)]))]
+    progress = _Recorder()
+    res = stages.run_uav_paths(sub, crs=CRS, settings=FAST, progress=progress)
+    takeoff, landing = res.stops[1]
+    assert takeoff == landing
+    assert res.radio[1] <= 500.0
+    from coverage_planner.core.partition import min_enclosing_circle
+
+    centre, radius = min_enclosing_circle(np.asarray(res.frame.to_local(sub[0][1]).convex_hull.exterior.coords))
+    assert math.dist(takeoff, centre) < 1e-6 and radius < 430
+    assert any("smallest enclosing circle" in m for m in progress.infos)
+    flown = {v.trail_id for s in res.plans[1].sorties for v in s.visits}
+    assert flown == {t.trail_id for t in res.subarea_trails[1]}
+
+
+class _Recorder:
+    def __init__(self):
+        self.infos: list[str] = []
+
+    def set_fraction(self, fraction: float) -> None:
+        pass
+
+    def info(self, message: str) -> None:
+        self.infos.append(message)
+
+    def warn(self, message: str) -> None:
+        self.infos.append(message)
+
+    def canceled(self) -> bool:
+        return False
