@@ -19,6 +19,8 @@ ROOT = Path(__file__).resolve().parents[1]
 FARM = ROOT / "tests" / "data" / "sample_farm"
 SHARED = Path(os.environ.get("COVERAGE_PLANNER_SHARED", ROOT.parent / "shared")) / "data"
 OUTS = ("SUBAREAS", "TRAILS", "UAV_PATHS", "CAR_ROUTE", "STOPS")
+sys.path.insert(0, str(ROOT / "scripts"))
+from plan_digest import layer_digest  # noqa: E402
 
 
 def run_planmission(inputs: dict[str, str], out_dir: Path, extra: dict[str, object] | None = None):
@@ -68,6 +70,7 @@ def main() -> None:
             "FIELDS": str(farmland), "ROADS": f"{plain}|layername=lines"}, "≤ 180 s, ≤ 2 GB"))
     else:
         print(f"(Bayreuth skipped: {osm} not found)")
+    digests = []
     for name, inputs, target in cases:
         with tempfile.TemporaryDirectory() as d:
             res, wall, peak, err = run_planmission(inputs, Path(d))
@@ -76,6 +79,7 @@ def main() -> None:
                 continue
             mins = sortie_minutes(str(Path(d) / "uav_paths.gpkg"))
             rows.append((name, res, wall, peak, target, min(mins), max(mins)))
+            digests.append((name, {k: layer_digest(str(Path(d) / f"{k.lower()}.gpkg")) for k in OUTS}))
     print("\nplanmission through scripts/qgis_process (seed 0, default settings)")
     head = ("farm", "wall s", "planning s", "peak MB", "target", "sub-areas", "sorties", "sortie min",
             "mission h", "lower bound h", "transit share", "coverage")
@@ -92,6 +96,10 @@ def main() -> None:
             f"{float(res['MISSION_TIME_S']) / 3600:.2f}", f"{float(res['MISSION_LOWER_BOUND_S']) / 3600:.2f}",
             f"{float(res['TRANSIT_SHARE']):.3f}", f"{float(res['COVERAGE']):.4f}"]))
     print("paper: UAV planning alone < 4 min; flight per sub-area 8.4–9.97 min (Table III); mission 1.5 h")
+    print("\nlayer digests (scripts/plan_digest.py: OGR-read features, fid order; a refactor must keep them)")
+    for name, d in digests:
+        for k, v in d.items():
+            print(f"{name} | {k} | {v}")
 
 
 if __name__ == "__main__":
