@@ -29,6 +29,19 @@ def _positive(name: str, value: float) -> None:
         raise FleetError(f"{name} must be a number greater than 0 (got {value!r}).")
 
 
+#: Upper bounds of the fleet figures, far above any spraying UAV's (DJI T16: 10 m/s top speed, 6.5 m
+#: swath, 15 min battery): a larger value is a unit slip (km/h for m/s, s for min), not a UAV.
+FLEET_MAXIMA = {"SPEED": (30.0, "m/s"), "SWATH_WIDTH": (50.0, "m"), "FLIGHT_TIME": (180.0, "min")}
+
+
+def _at_most(name: str, value: float) -> None:
+    top, unit = FLEET_MAXIMA[name]
+    if value > top:
+        shown = f"{value:,.0f}" if value >= 1000 else f"{value:g}"
+        raise FleetError(f"{name} is {shown} {unit}; no spraying UAV comes near that (at most {top:g} {unit} "
+                         f"is accepted): enter {name} in {unit}.")
+
+
 @dataclass(frozen=True)
 class Fleet:
     """The UAV fleet. Defaults are the paper's DJI T16 figures.
@@ -58,6 +71,9 @@ class Fleet:
         _positive("SPRAY_TIME", self.spray_time)
         _positive("FLIGHT_TIME", self.flight_time)
         _positive("COMM_RADIUS", self.comm_radius)
+        for name, value in (("SPEED", self.speed), ("SWATH_WIDTH", self.swath_width),
+                            ("FLIGHT_TIME", self.flight_time)):
+            _at_most(name, value)
         if self.spray_time > self.flight_time:
             raise FleetError(
                 f"SPRAY_TIME ({self.spray_time:g} min) cannot exceed FLIGHT_TIME "

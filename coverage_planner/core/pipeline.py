@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, Sequence
 
-from shapely.geometry import LineString
+from shapely.geometry import LineString, Point
 from shapely.geometry.base import BaseGeometry
 
 from .errors import InputError, RoadError
@@ -181,16 +181,37 @@ def _roads_local(roads: Sequence[tuple[BaseGeometry | None, Any]], frame) -> lis
     return out
 
 
+#: A DEPOT farther than this (m) from every drivable road is a wrong point (or a wrong CRS), not a yard.
+DEPOT_MAX_OFF_ROAD_M = 5000.0
+
+
 def depot_point(graph, depot: tuple[float, float] | None, centre: tuple[float, float], *, warn_m: float,
-                warnings: list[str], progress: Progress, centre_label: str = "the sub-areas' centre"
-                ) -> tuple[float, float]:
+                warnings: list[str], progress: Progress, centre_label: str = "the sub-areas' centre",
+                inside: Sequence[tuple[Any, BaseGeometry]] = ()) -> tuple[float, float]:
     """The road node the car starts from: the given depot snapped to the roads (with a warning
-    when it is more than ``warn_m`` off them), else the node of the largest piece of the road
-    network nearest ``centre``."""
+    when it is more than ``warn_m`` off them or inside one of the ``inside`` (fid, area) fields),
+    else the node of the largest piece of the road network nearest ``centre``.
+
+    Raises
+    ------
+    InputError : the depot is more than :data:`DEPOT_MAX_OFF_ROAD_M` from every drivable road.
+    """
     if depot is not None:
         nodes, dist = graph.snap([depot])
         if not math.isfinite(float(dist[0])):
             raise RoadError("DEPOT cannot be snapped: the road graph has no node.")
+        if float(dist[0]) > DEPOT_MAX_OFF_ROAD_M:
+            raise InputError(
+                f"DEPOT is {float(dist[0]) / 1000:,.1f} km from the nearest drivable road of ROADS, so the car's way "
+                "from it is unknown: put the depot point where the car starts on the farm's roads, add the roads "
+                "that lead to it to ROADS, or leave DEPOT empty (the car then starts on the road nearest the farm)."
+            )
+        for fid, area in inside:
+            if area.contains(Point(depot)):
+                warnings.append(f"DEPOT lies inside FIELDS feature {fid}; the car starts from the nearest drivable "
+                                f"road, {float(dist[0]):,.0f} m away. Move the depot point onto the road if that is "
+                                "wrong.")
+                break
         if float(dist[0]) > warn_m:
             warnings.append(
                 f"DEPOT is {float(dist[0]):,.0f} m from the nearest drivable road; the car starts from that "
@@ -202,6 +223,15 @@ def depot_point(graph, depot: tuple[float, float] | None, centre: tuple[float, f
     progress.info(f"No DEPOT given: the car starts from the road node nearest {centre_label} "
                   f"({xy[0]:.0f}, {xy[1]:.0f} in the local frame).")
     return xy
+
+
+def no_trail_message(farm, fleet) -> str:
+    """Why a farm has no trail at all, naming its fields and what to change."""
+    names = ", ".join(f"FIELDS feature {fa.fid} ({fa.sprayable.area:,.0f} m²)" for fa in farm.fields
+                      if not fa.sprayable.is_empty)
+    return (f"No trail fits in any field: {names} is narrower than one {fleet.swath_width:g} m swath everywhere "
+            "(or smaller than one swath square). Check SWATH_WIDTH (metres, e.g. 6.5 for a DJI T16), or that "
+            "FIELDS holds the fields and not their outlines as thin slivers.")
 
 
 def _check_fields_reachable(farm, graph, comp: int, fleet) -> None:
@@ -268,6 +298,8 @@ def plan_mission(
     warnings = list(farm.notes)
     if farm.area <= 0:
         raise InputError("Nothing is left to spray: the obstacles cover every field.")
+    warnings.extend(f"FIELDS feature {fa.fid}: the obstacles cover it, so it has nothing to spray."
+                    for fa in farm.fields if fa.sprayable.is_empty)
     frame = farm.frame
     kw = {} if settings.drivable is None else {"drivable": settings.drivable}
     graph = roads_mod.build_road_graph(_roads_local(roads, frame), **kw)
@@ -281,7 +313,8 @@ def plan_mission(
         dxy = (float(dp.x), float(dp.y)) if dp.geom_type == "Point" else (float(dp.centroid.x), float(dp.centroid.y))
     c = farm.sprayable.centroid
     depot_xy = depot_point(graph, dxy, (c.x, c.y), warn_m=settings.depot_snap_warn_m, warnings=warnings,
-                           progress=progress, centre_label="the farm's centre")
+                           progress=progress, centre_label="the farm's centre",
+                           inside=[(fa.fid, fa.outline) for fa in farm.fields])
     dnode, _ = graph.snap([depot_xy])
     comp = int(graph.component[int(dnode[0])])
     candidates = graph.xy[graph.parking & (graph.component == comp)]
@@ -298,6 +331,8 @@ def plan_mission(
         progress=SubProgress(progress, 0.0, 0.3),
     )
     warnings.extend(part.warnings)
+    if not any(sa.trails for sa in part.subareas):
+        raise InputError(no_trail_message(farm, fleet))
     timings["partition_s"] = time.perf_counter() - t
     progress.info(f"Partition: {part.n_final} sub-areas (the paper's count {part.n_initial}) in "
                   f"{timings['partition_s']:.1f} s.")

@@ -5,14 +5,17 @@ from __future__ import annotations
 from typing import Any, Sequence
 
 import shapely
-from qgis.core import QgsField, QgsFields, QgsGeometry, QgsLineString, QgsPoint
+from qgis.core import QgsField, QgsFields, QgsGeometry, QgsLineString, QgsPoint, QgsWkbTypes
 from qgis.PyQt.QtCore import QVariant
 
 
 def to_shapely(geom: QgsGeometry | None):
-    """A shapely geometry (Z/M dropped), or None for a null or empty geometry."""
+    """A shapely geometry (Z/M dropped, curves segmentized), or None for a null or empty geometry."""
     if geom is None or geom.isNull() or geom.isEmpty():
         return None
+    if QgsWkbTypes.isCurvedType(geom.wkbType()):
+        # GEOS has no arcs: 1° of arc per segment (a 100 m radius is then off by < 4 mm).
+        geom = QgsGeometry(geom.constGet().segmentize())
     g = shapely.from_wkb(bytes(geom.asWkb()))
     return shapely.force_2d(g)
 
