@@ -178,13 +178,22 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                 "This algorithm needs the Python package(s) {} which are not installed. {}"
             ).format(", ".join(missing), INSTALL_HINT))
         from ..core.errors import PlanningError
+        from .staging import Staging
 
+        self._staging = Staging()
+        self._staged_paths: dict[str, str] = {}
         try:
-            return self.compute(parameters, context, feedback, FeedbackProgress(feedback))
+            try:
+                out = self.compute(parameters, context, feedback, FeedbackProgress(feedback))
+                self._commit_outputs(context)
+                return out
+            except BaseException:
+                self._staging.discard()  # a failed or cancelled run leaves nothing behind
+                raise
         except QgsProcessingException:
             raise
         except PlanningError as e:
-            raise QgsProcessingException(str(e)) from e
+            raise QgsProcessingException(str(e)) from None  # the message says it all; no traceback
         except Exception as e:  # a bug of ours: say so plainly, keep the traceback for the log
             import traceback
 
@@ -195,8 +204,44 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                 "with the log (Processing > History)."
             ).format(self.name(), type(e).__name__, e)) from e
 
+    def _commit_outputs(self, context) -> None:
+        """Moves the staged outputs into place; the layers QGIS loads afterwards are the final files."""
+        self._staging.commit()
+        if not self._staged_paths:
+            return
+        loads = context.layersToLoadOnCompletion()
+        context.setLayersToLoadOnCompletion({self._staged_paths.get(k, k): v for k, v in loads.items()})
+
     def compute(self, parameters, context, feedback, progress: FeedbackProgress) -> dict[str, Any]:
         raise NotImplementedError
+
+    def _staged(self, parameters, name: str, context) -> tuple[dict[str, Any], str | None]:
+        """``parameters`` with the output ``name`` pointed into a hidden staging folder when it is a
+        plain file, and the final destination (None when written directly)."""
+        from qgis.core import QgsProcessingOutputLayerDefinition, QgsProperty
+
+        from .staging import is_plain_file
+
+        dest = self.parameterAsOutputLayer(parameters, name, context)
+        if not sink_requested(parameters, name) or not is_plain_file(dest):
+            return parameters, None
+        tmp = self._staging.stage(dest)
+        given = parameters.get(name)
+        if isinstance(given, QgsProcessingOutputLayerDefinition):
+            definition = QgsProcessingOutputLayerDefinition(given)
+            definition.sink = QgsProperty.fromValue(tmp)
+        else:
+            definition = QgsProcessingOutputLayerDefinition(tmp)
+        self._staged_paths[tmp] = dest
+        return {**parameters, name: definition}, dest
+
+    def write_text(self, path: str, text: str) -> str:
+        """Writes a text output (a report) through the staging folder; returns ``path``."""
+        from .staging import is_plain_file
+
+        target = self._staging.stage(path) if is_plain_file(path) else path
+        Path(target).write_text(text, encoding="utf-8")
+        return path
 
     # -- writing layers ------------------------------------------------------------
     def write_rows(self, parameters, name: str, context, spec, wkb_type, crs, rows) -> str | None:
@@ -210,7 +255,8 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         from .convert import attribute_values, from_shapely, linestring_m, make_fields
 
         fields = make_fields(spec)
-        sink, dest = self.parameterAsSink(parameters, name, context, fields, wkb_type, crs)
+        staged, final = self._staged(parameters, name, context)
+        sink, dest = self.parameterAsSink(staged, name, context, fields, wkb_type, crs)
         if sink is None:
             if not sink_requested(parameters, name):
                 return None  # an optional output the user skipped
@@ -222,8 +268,12 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
             else:
                 f.setGeometry(from_shapely(row.geometry))
             f.setAttributes(attribute_values(spec, row.attributes))
-            sink.addFeature(f, QgsFeatureSink.Flag.FastInsert)
-        return dest
+            if not sink.addFeature(f, QgsFeatureSink.Flag.FastInsert):
+                raise QgsProcessingException(self.tr("{}: a feature could not be written ({}).").format(
+                    name, sink.lastError() if hasattr(sink, "lastError") else "write failed"))
+        sink.flushBuffer()
+        del sink  # closes the file before it is moved into place
+        return final or dest
 
     # -- reading layers ------------------------------------------------------------
     def read_polygons(self, parameters, name: str, context, *, dest_crs=None, optional: bool = False,
@@ -257,6 +307,11 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                 "{} ('{}') has no CRS: set it in Layer Properties > Source (fields drawn in "
                 "EPSG:4326 are fine) and run again."
             ).format(name, layer_name))
+        if feedback is not None and "undefined" in crs.description().lower():
+            feedback.pushWarning(self.tr(
+                "{} ('{}') has the CRS '{}' (a GeoPackage written without one): its coordinates are read as "
+                "that CRS. Set the layer's true CRS (Layer Properties > Source) if the plan lands in the wrong place."
+            ).format(name, layer_name, crs.description()))
         req = QgsFeatureRequest()
         if dest_crs is not None and dest_crs != crs:
             req.setDestinationCrs(dest_crs, context.transformContext())

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
@@ -179,8 +177,7 @@ class PlanMission(CoveragePlannerAlgorithm):
                                      rows["STOPS"]),
         }
         if report_path:
-            Path(report_path).write_text(html, encoding="utf-8")
-            out["REPORT"] = report_path
+            out["REPORT"] = self.write_text(report_path, html)
         for w in res.warnings:
             progress.warn(w)
         feedback.pushInfo(self.tr(

@@ -332,8 +332,9 @@ def test_catalogue(run_alg, tmp_path, case):
         if case.check:
             case.check(res)
     else:
-        with pytest.raises(QgsProcessingException, match=case.expect):
+        with pytest.raises(QgsProcessingException, match=case.expect) as err:
             run_alg("planmission", {**params, **outs})
+        assert "internal error" not in str(err.value)  # a message for the user, not a bug report
         assert not list(tmp_path.iterdir()), "a failed run wrote files"
     assert time.perf_counter() - t < HANG_GUARD_S
 
