@@ -32,7 +32,7 @@ from shapely.geometry.base import BaseGeometry
 
 #: A refusal is documented when its message matches one of these (README, Troubleshooting).
 DOCUMENTED = {
-    "beyond radio range of every road": r"m from the (nearest|car's)|radio range",
+    "beyond radio range of every road": r"is [\d,]+ m from the nearest road|beyond the [\d,]+ m radio range",
     "narrower than one swath": r"No trail fits in any field",
     "roads in pieces": r"cannot reach every field",
 }

@@ -24,7 +24,7 @@ X0, Y0 = 500_000.0, 4_180_000.0  # UTM 54N
 CRSS = ("EPSG:4326", "EPSG:3857", "EPSG:32654")
 #: What a random farm may legitimately be refused for (the README's troubleshooting table).
 DOCUMENTED = (
-    r"field \S+ .*m from the (nearest|car's)",  # out of radio range of every road
+    r"field \S+ is [\d,]+ m from the nearest road",  # out of radio range of every road
     r"cannot reach every field from the depot",  # roads in pieces
     r"No trail fits in any field",
 )
