@@ -1,0 +1,79 @@
+"""Transit around no-fly areas (issue 10): straight when clear, shortest way around otherwise."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from shapely.geometry import LineString, Point, box
+
+from coverage_planner.core.errors import InfeasibleError
+from coverage_planner.core.nofly import NoFlyAreas
+
+
+def test_clear_line_flies_straight():
+    nf = NoFlyAreas([box(100, 100, 110, 110)], clearance=2.0)
+    leg = nf.leg((0, 0), (50, 0))
+    assert leg.path == ((0.0, 0.0), (50.0, 0.0)) and leg.length == 50.0 and not leg.detour
+
+
+def test_a_barn_between_is_flown_around_at_the_clearance():
+    # a 20 x 10 m barn across the line y = 5; clearance 2 m: around its grown corner (x 48..72, y -2..12)
+    barn = box(50, 0, 70, 10)
+    nf = NoFlyAreas([barn], clearance=2.0)
+    leg = nf.leg((0, 5), (120, 5))
+    assert leg.detour
+    route = LineString(leg.path)
+    assert route.distance(barn) >= 2.0 - 1e-6
+    # hand-computed: (0,5) -> (48,12) -> (72,12) -> (120,5), or the same below (y = -2)
+    expect = math.hypot(48, 7) + 24 + math.hypot(48, 7)
+    assert leg.length == pytest.approx(expect, abs=1e-6)
+
+
+def test_a_wall_of_buildings_is_gone_round_not_through():
+    # five sheds in a row with 1 m gaps: the gaps are narrower than twice the clearance, so closed
+    sheds = [box(40 + 12 * i, -30, 51 + 12 * i, 30) for i in range(5)]
+    nf = NoFlyAreas(sheds, clearance=2.0)
+    assert nf.blocks((0, 0), (150, 0))
+    leg = nf.leg((0, 0), (150, 0))
+    route = LineString(leg.path)
+    assert min(route.distance(s) for s in sheds) >= 2.0 - 1e-6
+    assert max(abs(y) for _, y in leg.path) >= 32.0 - 1e-6  # over one end of the wall
+    assert leg.length > 150.0
+
+
+def test_a_ring_of_woods_closes_every_way_in():
+    ring = box(-50, -50, 50, 50).difference(box(-30, -30, 30, 30))
+    nf = NoFlyAreas([ring], clearance=2.0)
+    with pytest.raises(InfeasibleError, match="close every way"):
+        nf.leg((0, 0), (200, 0))
+
+
+def test_an_end_inside_the_clearance_is_refused():
+    nf = NoFlyAreas([box(0, 0, 10, 10)], clearance=2.0)
+    assert nf.contains((11.0, 5.0)) and not nf.contains((12.5, 5.0))
+    with pytest.raises(InfeasibleError, match="within CLEARANCE"):
+        nf.leg((11.0, 5.0), (11.0, 40.0))  # starts 1 m from the box: inside its 2 m clearance
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.tuples(st.floats(10, 190), st.floats(-60, 60), st.floats(2, 25), st.floats(2, 25)),
+                min_size=1, max_size=12),
+       st.floats(0.5, 4.0))
+def test_random_areas_never_entered(rects, clearance):
+    areas = [box(x, y, x + w, y + h) for x, y, w, h in rects]
+    nf = NoFlyAreas(areas, clearance)
+    a, b = (0.0, 0.0), (200.0, 0.0)
+    if nf.contains(a) or nf.contains(b):
+        return
+    try:
+        leg = nf.leg(a, b)
+    except InfeasibleError:
+        return
+    route = LineString(leg.path)
+    assert min(route.distance(r) for r in areas) >= clearance - 0.1
+    assert leg.length >= 200.0 - 1e-9
+    assert leg.path[0] == a and leg.path[-1] == b
+    assert Point(a).distance(Point(b)) <= leg.length
