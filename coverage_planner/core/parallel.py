@@ -1,0 +1,228 @@
+"""Independent planning tasks on several cores, or on a Dask cluster.
+
+A task is a top-level function and its argument (both picklable); results come back in the
+order of the tasks, whatever order the workers finish in, so a plan never depends on how many
+workers ran it or on the load of the machine.
+
+Engines:
+
+* ``workers == 1``: in this process, one task after the other.
+* ``"local"``: a process pool started with the *spawn* method and an explicit Python. The QGIS
+  process holds Qt and must never be forked; on Linux and macOS ``sys.executable`` inside QGIS
+  is the Python found on PATH (the project's venv), on Windows it is the QGIS binary, so the
+  pool's interpreter is looked up next to the standard library instead (:func:`python_executable`).
+* ``"dask"``: ``distributed.Client`` on ``scheduler`` (e.g. ``tcp://host:8786``), or a
+  ``LocalCluster`` of ``workers`` processes on this machine when ``scheduler`` is empty. The
+  workers need this package (the core never imports qgis): ``pip install`` the wheel built from
+  ``pyproject.toml`` on each worker, or ``Client.upload_file`` a zip of ``coverage_planner/``.
+
+Cancel is polled every :data:`POLL_S` seconds: pending tasks are dropped and running local
+workers are terminated. A dead worker breaks its whole pool, so every task that pool lost runs
+again in a worker of its own, and once more if that worker dies too; then the task's outcome is
+:class:`WorkerLost`.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import sys
+import time
+from concurrent.futures import FIRST_COMPLETED, Future, wait
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+from .errors import Canceled, PlanningError
+from .progress import NullProgress, Progress
+
+#: Seconds between two looks at the cancel flag while tasks run.
+POLL_S = 0.2
+ENGINES = ("local", "dask")
+
+
+class WorkerLost(PlanningError):
+    """A worker process died twice on the same task."""
+
+
+class EngineMissing(PlanningError):
+    """ENGINE=dask without the dask and distributed packages."""
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What one task gave: its result, or the planning error it raised (never both)."""
+
+    result: Any = None
+    error: PlanningError | None = None
+
+
+def default_workers(workers: int) -> int:
+    """WORKERS as given (0 = every core this process may use)."""
+    if workers > 0:
+        return workers
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def python_executable() -> str:
+    """A Python interpreter for spawned workers: ``sys.executable`` when it is one, else the
+    interpreter installed with this Python's standard library (Windows QGIS: python3.exe)."""
+    exe = Path(sys.executable)
+    if exe.name.lower().startswith("python"):
+        return str(exe)
+    names = ["python3.exe", "python.exe"] if os.name == "nt" else [f"python{sys.version_info[0]}.{sys.version_info[1]}",
+                                                                  "python3"]
+    for base in (Path(sys.exec_prefix), Path(sys.exec_prefix) / "bin", Path(sys.base_exec_prefix) / "bin"):
+        for n in names:
+            if (base / n).exists():
+                return str(base / n)
+    found = shutil.which("python3")
+    if found:
+        return found
+    raise PlanningError(f"No Python interpreter for the worker processes next to {sys.executable}: set WORKERS to 1.")
+
+
+def _call(fn: Callable[[Any], Any], arg: Any) -> Outcome:
+    """Runs one task; a PlanningError is a result (the farm or sub-area is named in it)."""
+    try:
+        return Outcome(result=fn(arg))
+    except PlanningError as e:
+        return Outcome(error=e)
+
+
+def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1, engine: str = "local",
+              scheduler: str = "", progress: Progress | None = None) -> list[Outcome]:
+    """``fn(arg)`` for every arg, in order of ``args``.
+
+    Parameters
+    ----------
+    fn : a top-level function (workers import it by name).
+    args : one argument per task (picklable).
+    workers : processes to use (0 = every core); 1 runs here, in order.
+    engine : ``"local"`` or ``"dask"``.
+    scheduler : the Dask scheduler's address; empty starts a LocalCluster.
+    progress : the fraction of tasks done; cancel is honoured within :data:`POLL_S`.
+
+    Raises
+    ------
+    Canceled : the user cancelled (nothing of the pending tasks runs on).
+    EngineMissing : ``engine="dask"`` and dask is not installed.
+    """
+    progress = progress or NullProgress()
+    if engine not in ENGINES:
+        raise PlanningError(f"ENGINE must be one of {', '.join(ENGINES)} (got {engine!r}).")
+    n = default_workers(workers)
+    if engine == "dask":
+        return _run_dask(fn, args, n, scheduler, progress)
+    if n == 1 or len(args) <= 1:
+        out = []
+        for k, a in enumerate(args):
+            if progress.canceled():
+                raise Canceled("Canceled.")
+            out.append(_call(fn, a))
+            progress.set_fraction((k + 1) / len(args))
+        return out
+    return _run_local(fn, args, min(n, len(args)), progress)
+
+
+def _run_local(fn: Callable[[Any], Any], args: Sequence[Any], n: int, progress: Progress) -> list[Outcome]:
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("spawn")
+    ctx.set_executable(python_executable())
+    results: dict[int, Outcome] = {}
+    broken = _pool_pass(fn, args, list(range(len(args))), n, ctx, results, progress)
+    # A dead worker breaks the whole pool, so which task killed it is unknown: every task the pool
+    # lost runs again in a worker of its own, and a task whose own worker dies is retried once more.
+    for k in broken:
+        if _pool_pass(fn, args, [k], 1, ctx, results, progress) and _pool_pass(fn, args, [k], 1, ctx, results,
+                                                                                 progress):
+            results[k] = Outcome(error=WorkerLost(f"task {k + 1}: its worker process died on every try."))
+    return [results[k] for k in range(len(args))]
+
+
+def _pool_pass(fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], n: int, ctx,
+               results: dict[int, Outcome], progress: Progress) -> list[int]:
+    """Runs ``todo`` in a spawn pool of ``n``; fills ``results``; returns the tasks a dead worker broke."""
+    from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures.process import BrokenProcessPool
+
+    pool = ProcessPoolExecutor(max_workers=n, mp_context=ctx)
+    futures: dict[Future, int] = {pool.submit(_call, fn, args[k]): k for k in todo}
+    broken: list[int] = []
+    try:
+        pending = set(futures)
+        while pending:
+            done, pending = wait(pending, timeout=POLL_S, return_when=FIRST_COMPLETED)
+            if progress.canceled():
+                _terminate(pool)
+                raise Canceled("Canceled.")
+            for f in done:
+                try:
+                    results[futures[f]] = f.result()
+                except BrokenProcessPool:
+                    broken.append(futures[f])
+            progress.set_fraction(len(results) / len(args))
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+    return sorted(broken)
+
+
+def _terminate(pool) -> None:
+    """Stops a local pool now: pending tasks dropped, running workers killed."""
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in procs:
+        p.terminate()
+    for p in procs:
+        p.join(timeout=2.0)
+
+
+def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: str,
+              progress: Progress) -> list[Outcome]:
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError as e:
+        raise EngineMissing(
+            "ENGINE=dask needs the Python packages dask and distributed: install them into the Python that runs "
+            "QGIS (in this project: .venv/bin/python -m pip install 'dask[distributed]==2026.8.0'), or use "
+            "ENGINE=local."
+        ) from e
+    cluster = None
+    if scheduler:
+        client = Client(scheduler, timeout="10s")
+    else:
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(cluster)
+    try:
+        futures = client.map(_call, [fn] * len(args), list(args), pure=False, retries=1)
+        index = {f.key: k for k, f in enumerate(futures)}
+        results: dict[int, Outcome] = {}
+        it = as_completed(futures, with_results=False)
+        while len(results) < len(args):
+            if progress.canceled():
+                client.cancel(futures)
+                raise Canceled("Canceled.")
+            batch = it.next_batch(block=False)
+            if not batch:
+                time.sleep(POLL_S)
+                continue
+            for f in batch:
+                k = index[f.key]
+                try:
+                    results[k] = f.result()
+                except Exception as e:  # the worker died (after the retry) or the task could not run
+                    results[k] = Outcome(error=WorkerLost(f"task {k + 1} failed on the Dask cluster: {e}"))
+            progress.set_fraction(len(results) / len(args))
+        return [results[k] for k in range(len(args))]
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+__all__ = ["ENGINES", "EngineMissing", "Outcome", "WorkerLost", "default_workers", "python_executable",
+           "run_tasks"]

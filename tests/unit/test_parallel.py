@@ -1,0 +1,69 @@
+"""Tasks on spawned local workers and on a Dask LocalCluster (issue 12)."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+from coverage_planner.core.errors import Canceled, InfeasibleError
+from coverage_planner.core.parallel import WorkerLost, python_executable, run_tasks
+from tests.unit import parallel_tasks as tasks
+
+
+class CancelAfter:
+    """A Progress that asks to cancel once ``after`` seconds have passed."""
+
+    def __init__(self, after: float) -> None:
+        self.t0 = time.perf_counter()
+        self.after = after
+
+    def set_fraction(self, fraction: float) -> None:
+        pass
+
+    def info(self, message: str) -> None:
+        pass
+
+    def warn(self, message: str) -> None:
+        pass
+
+    def canceled(self) -> bool:
+        return time.perf_counter() - self.t0 > self.after
+
+
+def test_results_in_task_order_whatever_the_workers():
+    one = [o.result for o in run_tasks(tasks.square, range(8), workers=1)]
+    two = [o.result for o in run_tasks(tasks.square, range(8), workers=2)]
+    assert one == two == [x * x for x in range(8)]
+
+
+def test_a_planning_error_is_a_result_of_its_task():
+    out = run_tasks(tasks.refuse_odd, range(4), workers=2)
+    assert [o.result for o in out] == [0, None, 2, None]
+    assert isinstance(out[1].error, InfeasibleError) and "farm 1" in str(out[1].error)
+
+
+def test_cancel_stops_the_workers_within_two_seconds():
+    t = time.perf_counter()
+    with pytest.raises(Canceled):
+        run_tasks(tasks.slow, range(4), workers=2, progress=CancelAfter(1.0))
+    assert time.perf_counter() - t < 1.0 + 2.0 + 3.0  # cancel seen within POLL_S, workers killed (+ spawn time)
+
+
+def test_a_dead_worker_is_retried_once_then_reported(tmp_path):
+    out = run_tasks(tasks.die_once, [str(tmp_path / "a"), str(tmp_path / "b")], workers=2)
+    assert [o.result for o in out] == ["second try", "second try"]
+    out = run_tasks(tasks.die_always, [1, 2], workers=2)
+    assert all(isinstance(o.error, WorkerLost) for o in out)
+
+
+def test_worker_python_is_a_python():
+    assert "python" in python_executable().lower()
+
+
+def test_dask_local_cluster_gives_the_same_results():
+    pytest.importorskip("distributed", reason="dask[distributed] is in requirements.txt; run make setup")
+    out = run_tasks(tasks.square, range(6), workers=2, engine="dask")
+    assert [o.result for o in out] == [x * x for x in range(6)]
+    out = run_tasks(tasks.refuse_odd, range(3), workers=2, engine="dask")
+    assert isinstance(out[1].error, InfeasibleError)
