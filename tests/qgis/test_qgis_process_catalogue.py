@@ -12,7 +12,21 @@ import pytest
 from qgis.core import QgsCoordinateTransformContext, QgsVectorFileWriter
 
 from .conftest import ROOT
-from .test_catalogue import FAST, OUTS, _bowtie, _depot_far, _no_crs, changed, layers, mini
+from .test_catalogue import (
+    FAST,
+    OUTS,
+    _bowtie,
+    _depot_far,
+    _narrow_only,
+    _no_crs,
+    _obstacle_over_field,
+    _roads_far,
+    _roads_multi_z,
+    _z,
+    changed,
+    layers,
+    mini,
+)
 
 pytestmark = [pytest.mark.qgis, pytest.mark.slow]
 
@@ -51,6 +65,12 @@ CASES = [
     ("SPEED = NaN", mini, {"SPEED": "nan"}, r"SPEED"),
     ("depot 50 km away", changed(_depot_far), {}, r"DEPOT is (49|50)\.\d km from the nearest drivable road"),
     ("bow-tie field", changed(_bowtie), {}, None),
+    ("Z geometries", changed(_z), {}, None),
+    ("roads as MultiLineString Z", changed(_roads_multi_z), {}, None),
+    ("obstacle larger than its field", changed(_obstacle_over_field), {}, None),
+    ("only a field narrower than one swath", changed(_narrow_only), {}, r"No trail fits in any field"),
+    ("roads 5 km from the farm", changed(_roads_far), {}, r"field 1 is [\d,]+ m from the nearest road"),
+    ("SWATH_WIDTH = 10⁶ m", mini, {"SWATH_WIDTH": 1e6}, r"SWATH_WIDTH is 1,000,000 m"),
 ]
 
 
