@@ -182,6 +182,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
 
         self._staging = Staging()
         self._staged_paths: dict[str, str] = {}
+        self._feedback = feedback
         try:
             try:
                 out = self.compute(parameters, context, feedback, FeedbackProgress(feedback))
@@ -273,7 +274,21 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                     name, sink.lastError() if hasattr(sink, "lastError") else "write failed"))
         sink.flushBuffer()
         del sink  # closes the file before it is moved into place
+        self._style_output(name, dest, final, context)
         return final or dest
+
+    def _style_output(self, name: str, written: str, final: str | None, context) -> None:
+        """The output's look: stored in a GeoPackage as its default style (a user's own default style
+        in the file being replaced is kept), and applied when the desktop loads the layer."""
+        from .styles import StylePostProcessor, store_style, style_file, user_style_of
+
+        if style_file(name) is None:
+            return
+        warn = self._feedback.pushWarning if self._feedback is not None else None
+        if final is not None and final.lower().endswith(".gpkg"):
+            store_style(written, name, user_style_of(final), warn)
+        if context.willLoadLayerOnCompletion(written):
+            context.layerToLoadOnCompletionDetails(written).setPostProcessor(StylePostProcessor.for_output(name))
 
     # -- reading layers ------------------------------------------------------------
     def read_polygons(self, parameters, name: str, context, *, dest_crs=None, optional: bool = False,

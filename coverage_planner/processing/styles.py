@@ -1,0 +1,116 @@
+"""The look of every output layer: resources/styles/<output>.qml (made by scripts/make_styles.py).
+
+Each GeoPackage output carries its style as the layer's default style (so it applies when the
+file is opened later, in any QGIS project), and a layer loaded at the end of a run in the
+desktop gets it through a Processing layer post-processor. A user's own default style in an
+output file that already exists is kept. A style file missing from the plugin leaves the layer
+with QGIS's default look and a warning that names the file.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from qgis.core import QgsProcessingLayerPostProcessorInterface, QgsVectorLayer
+
+from ..__about__ import RESOURCES_DIR
+
+#: Output parameter name -> style file (one look per kind of layer, whatever the algorithm).
+STYLE_OF = {
+    "SUBAREAS": "subareas",
+    "TRAILS": "trails",
+    "UAV_PATHS": "uav_paths",
+    "TIMED_UAV_PATHS": "uav_paths",
+    "CAR_ROUTE": "car_route",
+    "STOPS": "stops",
+}
+STYLE_NAME = "coverage_planner"
+
+
+def style_file(output: str) -> Path | None:
+    """The QML file of an output, or None when the output has no style of its own."""
+    name = STYLE_OF.get(output)
+    return RESOURCES_DIR / "styles" / f"{name}.qml" if name else None
+
+
+def apply_style(layer: QgsVectorLayer, output: str, warn=None) -> bool:
+    """Gives ``layer`` the style of ``output``; ``warn(message)`` is told when its file is missing."""
+    path = style_file(output)
+    if path is None:
+        return False
+    if not path.exists():
+        if warn is not None:
+            warn(f"The style file {path} is missing from the plugin: {output} keeps QGIS's default look.")
+        return False
+    _, ok = layer.loadNamedStyle(str(path))
+    if ok:
+        layer.triggerRepaint()
+    return bool(ok)
+
+
+def user_style_of(gpkg: str) -> str | None:
+    """The QML of a default style someone else stored in an existing GeoPackage output, or None
+    (none stored, or the one this plugin stored last time)."""
+    import sqlite3
+
+    if not Path(gpkg).exists():
+        return None
+    try:
+        with sqlite3.connect(f"file:{gpkg}?mode=ro", uri=True) as db:
+            row = db.execute("SELECT styleName, styleQML FROM layer_styles WHERE useAsDefault = 1 "
+                             "ORDER BY update_time DESC LIMIT 1").fetchone()
+    except sqlite3.Error:  # no layer_styles table: no style stored
+        return None
+    if row is None or row[0] == STYLE_NAME:
+        return None
+    return row[1]
+
+
+def store_style(gpkg: str, output: str, keep_qml: str | None, warn=None) -> None:
+    """Stores the output's style (or the user's ``keep_qml``) as the GeoPackage layer's default style."""
+    layer = QgsVectorLayer(gpkg, output, "ogr")
+    if not layer.isValid():
+        return
+    if keep_qml:
+        from qgis.PyQt.QtXml import QDomDocument
+
+        doc = QDomDocument()
+        doc.setContent(keep_qml)
+        layer.importNamedStyle(doc)
+        name = "kept"
+    elif not apply_style(layer, output, warn):
+        return
+    else:
+        name = STYLE_NAME
+    layer.saveStyleToDatabase(name, "coverage_planner output style", True, "")
+    del layer
+
+
+class StylePostProcessor(QgsProcessingLayerPostProcessorInterface):
+    """Styles a layer the desktop loads at the end of a run, unless its file brings a style."""
+
+    #: QGIS takes the C++ side of a post-processor and deletes it once the layer is loaded, but the
+    #: Python side must outlive that: each run's post-processors are held here (the last few runs').
+    _alive: list[StylePostProcessor] = []
+
+    def __init__(self, output: str) -> None:
+        super().__init__()
+        self.output = output
+
+    @classmethod
+    def for_output(cls, output: str) -> StylePostProcessor:
+        """A new post-processor for one layer (QGIS deletes it after use), kept referenced."""
+        pp = cls(output)
+        cls._alive = cls._alive[-63:] + [pp]
+        return pp
+
+    def postProcessLayer(self, layer, context, feedback):  # noqa: N802
+        if not isinstance(layer, QgsVectorLayer):
+            return
+        if layer.providerType() == "ogr" and layer.listStylesInDatabase()[0]:
+            layer.loadDefaultStyle()  # the file's own style: ours, or the user's kept one
+            return
+        apply_style(layer, self.output, feedback.pushWarning if feedback is not None else None)
+
+
+__all__ = ["STYLE_OF", "StylePostProcessor", "apply_style", "user_style_of", "store_style", "style_file"]

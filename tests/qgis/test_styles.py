@@ -1,0 +1,118 @@
+"""Styled outputs (issue 13): every output carries its look, in the file and when loaded."""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+from qgis.core import (
+    QgsCategorizedSymbolRenderer,
+    QgsProcessingContext,
+    QgsProcessingFeedback,
+    QgsProcessingOutputLayerDefinition,
+    QgsProject,
+    QgsSingleSymbolRenderer,
+    QgsSymbolLayer,
+    QgsVectorLayer,
+)
+
+from tests.farms import mini_farm
+
+from .conftest import ROOT
+from .test_plan_mission import FAST, OUTS, layers_of
+
+pytestmark = pytest.mark.qgis
+
+
+def _plan(tmp_path, context=None, **dest):
+    import processing
+
+    fl, ob, rd, dp = layers_of(*mini_farm(3))
+    outs = {k: dest.get(k, str(tmp_path / f"{k.lower()}.gpkg")) for k in OUTS}
+    fb = QgsProcessingFeedback()
+    warnings: list[str] = []
+    fb.pushWarning = warnings.append  # type: ignore[method-assign]
+    res = processing.run("coverageplanner:planmission", {"FIELDS": fl, "OBSTACLES": ob, "ROADS": rd, "DEPOT": dp,
+                                                         **FAST, **outs}, context=context or QgsProcessingContext(),
+                         feedback=fb)
+    return res, warnings
+
+
+def _renderer_of_file(path: str):
+    lyr = QgsVectorLayer(path, "out", "ogr")  # loads the GeoPackage's default style, as a user's QGIS does
+    assert lyr.isValid()
+    return lyr
+
+
+def test_every_output_file_carries_its_style(provider, tmp_path):
+    res, _ = _plan(tmp_path)
+    sub = _renderer_of_file(res["SUBAREAS"])
+    assert isinstance(sub.renderer(), QgsSingleSymbolRenderer)
+    fill = sub.renderer().symbol().symbolLayer(0)
+    assert "subarea_id" in fill.dataDefinedProperties().property(QgsSymbolLayer.PropertyFillColor).expressionString()
+    assert sub.labelsEnabled() and "subarea_id" in sub.labeling().settings().fieldName
+    lines = {k: _renderer_of_file(res[k]) for k in ("TRAILS", "UAV_PATHS")}  # keep the layers alive
+    for k, lyr in lines.items():
+        sym = lyr.renderer().symbol()
+        color = sym.symbolLayer(0).dataDefinedProperties().property(QgsSymbolLayer.PropertyStrokeColor)
+        assert '"uav"' in color.expressionString(), k
+        assert sym.symbolLayerCount() == 2  # the line and its direction arrows
+    pens = {k: lyr.renderer().symbol().symbolLayer(0).penStyle() for k, lyr in lines.items()}
+    assert pens["UAV_PATHS"] != pens["TRAILS"]  # transit dashed apart from spraying
+    car = _renderer_of_file(res["CAR_ROUTE"])
+    assert car.renderer().symbol().width() >= 1.0  # bold
+    stops = _renderer_of_file(res["STOPS"])
+    assert isinstance(stops.renderer(), QgsCategorizedSymbolRenderer)
+    assert {c.value() for c in stops.renderer().categories()} == {"takeoff", "landing"}
+    assert "arrive_s" in stops.labeling().settings().fieldName  # numbered in visit order
+
+
+def test_loaded_layers_get_the_style_through_a_post_processor(provider, tmp_path):
+    ctx = QgsProcessingContext()
+    project = QgsProject()
+    ctx.setProject(project)
+    dest = QgsProcessingOutputLayerDefinition("TEMPORARY_OUTPUT", project)
+    res, _ = _plan(tmp_path, ctx, SUBAREAS=dest)
+    (details,) = [d for d in ctx.layersToLoadOnCompletion().values() if d.postProcessor() is not None]
+    assert details.outputName == "SUBAREAS"
+    layer = res["SUBAREAS"]  # processing.run hands back the temporary layer the desktop would load
+    assert isinstance(layer, QgsVectorLayer) and layer.featureCount() > 0
+    assert not layer.labelsEnabled()  # a temporary layer has no style until the post-processor runs
+    details.postProcessor().postProcessLayer(layer, ctx, QgsProcessingFeedback())
+    assert layer.labelsEnabled() and "subarea_id" in layer.labeling().settings().fieldName
+
+
+def test_a_users_own_style_in_an_existing_output_is_kept(provider, tmp_path):
+    res, _ = _plan(tmp_path)
+    mine = QgsVectorLayer(res["SUBAREAS"], "mine", "ogr")
+    mine.renderer().symbol().setColor(__import__("qgis.PyQt.QtGui", fromlist=["QColor"]).QColor("#123456"))
+    mine.renderer().symbol().symbolLayer(0).setDataDefinedProperties(type(
+        mine.renderer().symbol().symbolLayer(0).dataDefinedProperties())())
+    mine.saveStyleToDatabase("my look", "", True, "")
+    del mine
+    res2, _ = _plan(tmp_path)  # the same destinations again
+    again = QgsVectorLayer(res2["SUBAREAS"], "again", "ogr")
+    assert again.renderer().symbol().color().name() == "#123456"
+
+
+def test_a_missing_style_file_warns_and_the_layer_still_loads(provider, tmp_path, monkeypatch):
+    from coverage_planner.processing import styles
+
+    fake = tmp_path / "resources"
+    shutil.copytree(ROOT / "resources" / "styles", fake / "styles")
+    (fake / "styles" / "trails.qml").unlink()
+    monkeypatch.setattr(styles, "RESOURCES_DIR", fake)
+    res, warnings = _plan(tmp_path / "out")
+    assert any("trails.qml is missing" in w for w in warnings)
+    assert QgsVectorLayer(res["TRAILS"], "t", "ogr").featureCount() > 0
+
+
+def test_make_styles_rebuilds_the_committed_files(tmp_path):
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, str(ROOT / "scripts" / "make_styles.py"), "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    for path in sorted((ROOT / "resources" / "styles").glob("*.qml")):
+        assert (tmp_path / path.name).read_bytes() == path.read_bytes(), f"run scripts/make_styles.py ({path.name})"
