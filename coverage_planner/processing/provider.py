@@ -25,11 +25,12 @@ class CoveragePlannerProvider(QgsProcessingProvider):
         return __version__
 
     def loadAlgorithms(self) -> None:  # noqa: N802
+        from .export_mission import ExportMission
         from .generate_trails import GenerateTrails
         from .partition_farm import PartitionFarm
         from .plan_mission import PlanMission
         from .plan_uav_paths import PlanUavPaths
         from .route_car import RouteCar
 
-        for alg in (GenerateTrails(), PlanMission(), PartitionFarm(), PlanUavPaths(), RouteCar()):
+        for alg in (GenerateTrails(), PlanMission(), PartitionFarm(), PlanUavPaths(), RouteCar(), ExportMission()):
             self.addAlgorithm(alg)
