@@ -617,6 +617,16 @@ class ExportSummary:
     items: dict[tuple[int, int], int] = field(default_factory=dict)
 
 
+def summary_of(folder: str, missions: Sequence[SortieMission]) -> ExportSummary:
+    """What :func:`write` will write (file names and items per sortie), before writing."""
+    out = ExportSummary(folder, mission_files=list(MISSION_FILES))
+    for m in missions:
+        key = (m.plan.sortie.subarea_id, m.plan.sortie.uav)
+        out.files[key] = sortie_files(*key)
+        out.items[key] = len(m.items)
+    return out
+
+
 def report_html(summary: ExportSummary) -> str:
     """The report's section listing the files per sortie."""
     import html

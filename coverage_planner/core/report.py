@@ -23,11 +23,12 @@ def _table(head: list[str], rows: list[list[Any]], cls: str = "") -> str:
 
 
 def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[str, str] | None = None,
-                   map_png: bytes | None = None) -> str:
+                   map_png: bytes | None = None, exports=None) -> str:
     """HTML of the report for a :class:`~coverage_planner.core.pipeline.MissionResult`.
 
     ``map_png``, a picture of the plan (the QGIS floor draws it with QGIS's map renderer), is
-    embedded so the file stands alone."""
+    embedded so the file stands alone. ``exports`` (an :class:`~coverage_planner.core.export.ExportSummary`)
+    adds the ground-station files per sortie."""
     from .pipeline import car_legs, mission_summary
 
     fleet = res.settings.fleet
@@ -101,6 +102,10 @@ def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[st
     parts.append(_table(["sub-area", "UAV", "length m", "spray m", "spray share", "time min", "take-off min",
                          "landing min", "tank used", "battery used"], rows))
 
+    if exports is not None:
+        from .export import report_html
+
+        parts.append(report_html(exports))
     parts.append("<h2>Car legs</h2>")
     rows = []
     for leg in car_legs(res):

@@ -523,3 +523,52 @@ def settings_from(alg, parameters, context):
     except ExportError as e:
         raise QgsProcessingException(str(e)) from e
     return s
+
+
+# ---------------------------------------------------------------------------- planmission's EXPORT_FOLDER
+
+
+def add_export_folder_parameter(alg) -> None:
+    p = QgsProcessingParameterFolderDestination(
+        "EXPORT_FOLDER", alg.tr("Ground-station files (QGroundControl, Mission Planner, GPX, KML; optional)"),
+        None, True, False)
+    alg.addParameter(p)
+
+
+class PlanExport:
+    """planmission's EXPORT_FOLDER: exportmission with its defaults (spray and transit 3 m, ArduPilot,
+    fence margin 20 m, the next 06:00), from the plan's rows. The folder is checked before planning,
+    the files are built before any layer is written, and moved into place after the layers."""
+
+    def __init__(self, folder: Path):
+        self.folder = folder
+        self._args = None
+
+    @classmethod
+    def from_parameters(cls, alg, parameters, context):
+        v = parameters.get("EXPORT_FOLDER")
+        if v is None or not str(v).strip():
+            return None
+        text = alg.parameterAsString(parameters, "EXPORT_FOLDER", context)
+        return cls(check_folder(text, "EXPORT_FOLDER")) if text else None
+
+    def prepare(self, rows, crs, context, speed: float):
+        from ..core.export import ExportError, ExportSettings, build_missions, match_plan, plan_digest, summary_of
+
+        sorties, trails, stops, legs = inputs_from_rows(rows, crs, context)
+        try:
+            missions = build_missions(match_plan(sorties, trails, stops), ExportSettings(speed=speed))
+        except ExportError as e:
+            raise QgsProcessingException(str(e)) from e
+        check_existing(self.folder, plan_digest(sorties), False, "EXPORT_FOLDER")
+        self._args = (missions, sorties, legs, stops, next_six_local())
+        return summary_of(str(self.folder), missions)
+
+    def __bool__(self) -> bool:
+        return True
+
+    def write(self, feedback) -> str:
+        missions, sorties, legs, stops, start = self._args
+        write_export(self.folder, missions, sorties, legs, stops, start, overwrite=False, name="EXPORT_FOLDER",
+                     feedback=feedback)
+        return str(self.folder)

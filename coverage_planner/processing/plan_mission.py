@@ -137,6 +137,9 @@ class PlanMission(CoveragePlannerAlgorithm):
             self.add_sink(name, label, typ, main=name == "UAV_PATHS")
         self.addParameter(QgsProcessingParameterFileDestination(
             "REPORT", self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
+        from .export_mission import add_export_folder_parameter
+
+        add_export_folder_parameter(self)  # issue 9: ground-station files (exportmission's defaults)
 
     def compute(self, parameters, context, feedback, progress):
         from ..core.pipeline import mission_rows, mission_summary, plan_mission
@@ -157,14 +160,18 @@ class PlanMission(CoveragePlannerAlgorithm):
         roads, drivable, _ = read_roads(self, parameters, context, crs)
         depot = read_depot(self, parameters, context, crs, progress)
         settings = MissionParameters.settings(self, parameters, context, drivable=drivable)
+        from .export_mission import PlanExport
+
+        export = PlanExport.from_parameters(self, parameters, context)  # checks EXPORT_FOLDER before planning
         res = plan_mission(fields, obstacles, roads, depot, crs=crs_string(crs), settings=settings, progress=progress)
         rows = mission_rows(res)
         summary = mission_summary(res)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         from .render import plan_map_png
 
+        exports = export.prepare(rows, crs, context, settings.fleet.speed) if export else None
         html = mission_report(res, inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description()},
-                              map_png=plan_map_png(rows, crs) if report_path else None)
+                              map_png=plan_map_png(rows, crs) if report_path else None, exports=exports)
         # All computed and checked: only now write, so a failure leaves nothing half-written.
         out = {
             "SUBAREAS": self.write_rows(parameters, "SUBAREAS", context, SUBAREA_FIELDS,
@@ -178,6 +185,8 @@ class PlanMission(CoveragePlannerAlgorithm):
             "STOPS": self.write_rows(parameters, "STOPS", context, STOP_FIELDS, QgsWkbTypes.Type.Point, crs,
                                      rows["STOPS"]),
         }
+        if export:
+            out["EXPORT_FOLDER"] = export.write(feedback)
         if report_path:
             Path(report_path).write_text(html, encoding="utf-8")
             out["REPORT"] = report_path
