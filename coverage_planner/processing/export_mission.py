@@ -15,6 +15,7 @@ import math
 import os
 import shutil
 import tempfile
+import time
 from pathlib import Path
 
 from qgis.core import (
@@ -485,6 +486,7 @@ class ExportMission(CoveragePlannerAlgorithm):
     def compute(self, parameters, context, feedback, progress):
         from ..core.export import ExportError
 
+        t0 = time.perf_counter()
         settings = settings_from(self, parameters, context)
         start = start_time(self, parameters, context)
         sorties, trails, stops, legs, speed = read_layers(self, parameters, context)
@@ -499,13 +501,28 @@ class ExportMission(CoveragePlannerAlgorithm):
         except ExportError as e:
             raise QgsProcessingException(str(e)) from e
         items = [len(m.items) for m in missions]
+        warn_items(missions, progress.warn)
         feedback.pushInfo(self.tr("{} sorties exported ({} firmware, spray {:g} m, transit {:g} m, cruise {:g} m/s); "
                                   "mission items per sortie {}–{}; mission start {}.").format(
             len(missions), settings.firmware, settings.spray_altitude, settings.transit, settings.speed,
             min(items), max(items), start.isoformat(timespec="minutes")))
         return {"OUTPUT_FOLDER": str(folder), "SORTIE_COUNT": len(missions),
+                "EXPORT_TIME_S": round(time.perf_counter() - t0, 3),
                 "FILE_COUNT": sum(len(v) for v in summary.files.values()) + len(summary.mission_files),
                 "MAX_ITEMS": max(items)}
+
+
+#: Mission items a flight controller without an SD card holds (ArduPilot on 16 KB of storage: about 700).
+ITEMS_WARN = 700
+
+
+def warn_items(missions, warn) -> None:
+    big = [m for m in missions if len(m.items) > ITEMS_WARN]
+    if big:
+        worst = max(big, key=lambda m: len(m.items))
+        warn(f"{len(big)} sorties have more than {ITEMS_WARN} mission items (most: {worst.name}, "
+                      f"{len(worst.items)}): a flight controller without an SD card may not hold them all; check "
+                      "that the upload completes (ArduPilot keeps missions on the SD card where it has one).")
 
 
 def settings_from(alg, parameters, context):
@@ -562,6 +579,7 @@ class PlanExport:
             raise QgsProcessingException(str(e)) from e
         check_existing(self.folder, plan_digest(sorties), False, "EXPORT_FOLDER")
         self._args = (missions, sorties, legs, stops, next_six_local())
+        self.missions = missions
         return summary_of(str(self.folder), missions)
 
     def __bool__(self) -> bool:
@@ -569,6 +587,8 @@ class PlanExport:
 
     def write(self, feedback) -> str:
         missions, sorties, legs, stops, start = self._args
+        if feedback is not None:
+            warn_items(missions, feedback.pushWarning)
         write_export(self.folder, missions, sorties, legs, stops, start, overwrite=False, name="EXPORT_FOLDER",
                      feedback=feedback)
         return str(self.folder)

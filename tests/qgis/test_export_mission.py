@@ -8,7 +8,7 @@ import json
 from pathlib import Path
 
 import pytest
-from qgis.core import QgsProcessingException, QgsVectorLayer
+from qgis.core import QgsProcessingException
 
 from tests.export_checks import (
     check_same_polyline,
@@ -221,37 +221,33 @@ def export(run_alg, tmp, folder, **kw):
 
 def test_uav_paths_without_m_or_fields_are_named(sample, run_alg, tmp_path):
     _, tmp = sample
-    src = QgsVectorLayer(str(tmp / "uav_paths.gpkg"), "uav_paths", "ogr")
-    feats = list(src.getFeatures())
-    wkt2d = [f.geometry().asWkt(9).replace(" M ", " ").replace("LineStringM", "LineString") for f in feats]
-    flat = QgsVectorLayer("LineString?crs=EPSG:4326", "paths_no_m", "memory")
-    flat = memory_layer("LineString", "EPSG:4326", [_drop_m(f.geometry()) for f in feats],
-                        {k: [f[k] for f in feats] for k in ("subarea_id", "uav", "start_s", "end_s", "length_m")},
-                        name="paths_no_m")
-    assert wkt2d
+    # the layer is read with OGR: a QGIS layer on the plan's file kept alive by pytest.raises'
+    # traceback would be destroyed after QGIS exits
+    fields = ("subarea_id", "uav", "start_s", "end_s", "length_m")
+    rows = ogr_rows(tmp / "uav_paths.gpkg", *fields)
+    flat = memory_layer("LineString", "EPSG:4326",
+                        ["LINESTRING (" + ", ".join(f"{x:.10f} {y:.10f}" for x, y, _ in pts) + ")" for _, pts in rows],
+                        {k: [a[k] for a, _ in rows] for k in fields}, name="paths_no_m")
     with pytest.raises(QgsProcessingException, match=r"UAV_PATHS \('paths_no_m'\) has no M values"):
         export(run_alg, tmp, tmp_path / "a", UAV_PATHS=flat)
-    lacking = memory_layer("LineStringM", "EPSG:4326", [f.geometry().asWkt(9) for f in feats],
-                           {k: [f[k] for f in feats] for k in ("subarea_id", "uav", "length_m")}, name="lacking")
+    lacking = memory_layer("LineStringM", "EPSG:4326",
+                           ["LINESTRING M (" + ", ".join(f"{x:.10f} {y:.10f} {m:.3f}" for x, y, m in pts) + ")"
+                            for _, pts in rows],
+                           {k: [a[k] for a, _ in rows] for k in ("subarea_id", "uav", "length_m")}, name="lacking")
     with pytest.raises(QgsProcessingException, match=r"UAV_PATHS \('lacking'\) lacks the field\(s\) start_s, end_s"):
         export(run_alg, tmp, tmp_path / "b", UAV_PATHS=lacking)
     assert not (tmp_path / "a").exists() or not any((tmp_path / "a").iterdir())
 
 
-def _drop_m(geom):
-    g = geom.constGet()
-    return "LINESTRING (" + ", ".join(f"{g.xAt(i):.10f} {g.yAt(i):.10f}" for i in range(g.numPoints())) + ")"
-
-
 def test_trails_of_another_plan_are_named_and_nothing_is_written(sample, run_alg, tmp_path):
     _, tmp = sample
-    src = QgsVectorLayer(str(tmp / "trails.gpkg"), "trails", "ogr")
-    feats = list(src.getFeatures())
-    uavs = [f["uav"] for f in feats]
-    uavs[0] = 99
-    bad = memory_layer("LineString", "EPSG:4326", [f.geometry().asWkt(10) for f in feats],
-                       {"trail_id": [f["trail_id"] for f in feats], "subarea_id": [f["subarea_id"] for f in feats],
-                        "uav": uavs, "seq": [f["seq"] for f in feats]}, name="other_trails")
+    fields = ("trail_id", "subarea_id", "uav", "seq")
+    rows = ogr_rows(tmp / "trails.gpkg", *fields)
+    attrs = {k: [a[k] for a, _ in rows] for k in fields}
+    attrs["uav"][0] = 99
+    bad = memory_layer("LineString", "EPSG:4326",
+                       ["LINESTRING (" + ", ".join(f"{x:.10f} {y:.10f}" for x, y, _ in pts) + ")" for _, pts in rows],
+                       attrs, name="other_trails")
     folder = tmp_path / "c"
     with pytest.raises(QgsProcessingException, match=r"TRAILS feature \d+ \(trail \d+\) belongs to sub-area \d+, "
                                                       r"UAV 99, but UAV_PATHS has no such sortie"):
@@ -303,3 +299,14 @@ def test_failure_while_writing_leaves_nothing(sample, run_alg, tmp_path, monkeyp
     with pytest.raises(QgsProcessingException, match="disk full"):
         export(run_alg, tmp, folder)
     assert list(folder.iterdir()) == []
+
+
+def test_default_start_is_the_next_six_local(sample, run_alg, tmp_path):
+    _, tmp = sample
+    before = dt.datetime.now().astimezone()
+    export(run_alg, tmp, tmp_path / "g")
+    manifest = json.loads((tmp_path / "g" / "export_manifest.json").read_text())
+    start = dt.datetime.fromisoformat(manifest["mission_start"])
+    local = start.astimezone()
+    assert (local.hour, local.minute, local.second) == (6, 0, 0)
+    assert before < start <= before + dt.timedelta(hours=25)
