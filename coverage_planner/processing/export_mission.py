@@ -442,7 +442,9 @@ def export_all(sorties, trails, stops, legs, settings, start, folder: Path, *, o
     from ..core.export import build_missions, match_plan
 
     plans = match_plan(sorties, trails, stops)
-    missions = build_missions(plans, settings)
+    # NO_FLY hook: once a NO_FLY polygon layer exists, read it here (rings in WGS 84 lon/lat) and pass
+    # it as build_missions(..., no_fly=rings): those near a sortie's fence become exclusion polygons.
+    missions = build_missions(plans, settings, no_fly=())
     summary = write_export(folder, missions, sorties, legs, stops, start, overwrite=overwrite, name=name,
                            feedback=feedback)
     return summary, missions
