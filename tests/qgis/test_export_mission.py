@@ -310,3 +310,28 @@ def test_default_start_is_the_next_six_local(sample, run_alg, tmp_path):
     local = start.astimezone()
     assert (local.hour, local.minute, local.second) == (6, 0, 0)
     assert before < start <= before + dt.timedelta(hours=25)
+
+
+def test_scripts_qgis_process_exports_the_plan(sample, tmp_path):
+    """Headless, as a crew member types it; a misspelt parameter would be ignored by qgis_process, so
+    the PX4 and altitude choices are checked in the files."""
+    import subprocess
+
+    from .conftest import ROOT
+
+    _, tmp = sample
+    folder = tmp_path / "qp"
+    proc = subprocess.run(
+        [str(ROOT / "scripts" / "qgis_process"), "--json", "run", "coverageplanner:exportmission", "--",
+         f"UAV_PATHS={tmp / 'uav_paths.gpkg'}", f"TRAILS={tmp / 'trails.gpkg'}", f"STOPS={tmp / 'stops.gpkg'}",
+         f"CAR_ROUTE={tmp / 'car_route.gpkg'}", "FIRMWARE=1", "SPRAY_ALTITUDE=4", "TRANSIT_ALTITUDE=12",
+         f"START_TIME={START}", f"OUTPUT_FOLDER={folder}"],
+        capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    r = json.loads(proc.stdout[proc.stdout.index("{"):])["results"]
+    assert int(r["SORTIE_COUNT"]) == len(list(folder.glob("*.plan")))
+    check_folder_against_layers(folder, tmp, firmware="PX4")
+    wps = read_waypoints(next(folder.glob("*.waypoints")))
+    assert {w.z for w in wps[1:] if w.command == 16} == {4.0, 12.0}
+    manifest = json.loads((folder / "export_manifest.json").read_text())
+    assert dt.datetime.fromisoformat(manifest["mission_start"]) == dt.datetime.fromisoformat(START).astimezone()
