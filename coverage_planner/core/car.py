@@ -45,7 +45,7 @@ import shapely
 from scipy.sparse.csgraph import dijkstra
 
 from .errors import InfeasibleError, InputError, RoadError
-from .model import LENGTH_TOL, CarSpec, Fleet, Point, Sortie, Stop, UavPlan
+from .model import LENGTH_TOL, CarLeg, CarSpec, CarTour, Fleet, Point, Sortie, Stop, SubAreaStops, UavPlan
 from .progress import Progress, SubProgress, check_canceled
 from .roads import RoadGraph, check_reachable, path_from_predecessors
 from .timeline import car_trajectory, max_separation, sortie_trajectory
@@ -55,55 +55,6 @@ MAX_CHECKS = 3000
 
 #: Departure times tried per stop pair, spread over the window the parked spells allow.
 DEPARTURE_SAMPLES = 7
-
-
-@dataclass(frozen=True)
-class SubAreaStops:
-    """The car's stops in one sub-area and how it moves between them."""
-
-    subarea_id: int
-    takeoff: Stop  # arrive_s/depart_s are left 0 here: mission_timeline() gives timed stops
-    landing: Stop
-    depart_after_s: float  # the car leaves T this long after the take-off
-    drive_m: float  # road distance T -> L
-    drive_coords: tuple[Point, ...]  # road path T .. L (one point when T = L)
-    objective: float  # m², the paper's sum of squares
-    witness_objective: float  # m², the same for the witness stop (nan without one)
-    worst_separation_m: float  # largest UAV-car distance over the sub-area's flights
-    from_witness: bool  # True when the witness stop was kept (nothing better found)
-    candidates: int  # parking nodes considered
-    pairs_checked: int  # pairs given the exact radio check
-    seconds: float
-
-
-@dataclass(frozen=True)
-class CarLeg:
-    """One drive between stops; ``None`` is the depot."""
-
-    from_subarea: int | None
-    to_subarea: int | None
-    length: float
-    coords: tuple[Point, ...]
-
-
-@dataclass(frozen=True)
-class CarTour:
-    """The car's tour: visit order, the legs between sub-areas, and the solver's figures."""
-
-    order: tuple[int, ...]  # sub-area ids in visit order
-    legs: tuple[CarLeg, ...]  # depot -> first, ..., last -> depot (n + 1 legs)
-    depot_node: int
-    depot_point: Point  # the node the car starts from
-    depot_snap_m: float  # distance from the given depot to that node
-    between_m: float  # sum of the legs
-    within_m: float  # sum of the drives inside sub-areas (T -> L)
-    cost: np.ndarray  # (n+1, n+1) integer metres, index 0 = depot, i = order of ``stops`` input
-    solver_s: float
-    status: str
-
-    @property
-    def total_m(self) -> float:
-        return self.between_m + self.within_m
 
 
 # ---------------------------------------------------------------------- the flights

@@ -6,6 +6,7 @@ the one fleet rule, and the pipeline refuses to return a plan that fails any che
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
@@ -14,7 +15,7 @@ import shapely
 from shapely.geometry import LineString
 from shapely.geometry.base import BaseGeometry
 
-from .model import LENGTH_TOL, Fleet, Trail, UavPlan
+from .model import LENGTH_TOL, TIME_TOL, Fleet, Trail, UavPlan
 
 #: Coverage of the coverable area below this fails the plan. Offset loops leave a dry wedge of
 #: about 2.3 m² behind every right-angled loop corner (core/trails.py), about 1 % on 40 m paddies.
@@ -52,7 +53,7 @@ class PlanCheck:
                 for i in self.items if not i.ok]
 
 
-def _car_off_road(route_xy: np.ndarray, graph) -> tuple[float, int]:
+def car_off_road(route_xy: np.ndarray, graph) -> tuple[float, int]:
     """Largest distance (m) of the car route (vertices and segment midpoints) from the roads."""
     u, v, _ = graph.edges()
     if len(route_xy) == 0 or len(u) == 0:
@@ -131,12 +132,9 @@ def check_plan(
                            f"{len(timeline.battery)} violation(s)", "0", "; ".join(timeline.battery[:5])))
 
     route = np.asarray(timeline.car_route, dtype=float).reshape(-1, 3)
-    off, _ = _car_off_road(route[:, :2], graph)
+    off, _ = car_off_road(route[:, :2], graph)
     items.append(CheckItem("car on the roads", off <= ROAD_TOL, f"{off:.3f} m off", f"≤ {ROAD_TOL} m"))
-    times_ok = bool(np.all(np.diff(route[:, 2]) >= -1e-9)) if len(route) > 1 else True
-    for ts in timeline.sorties:
-        if np.any(np.diff(np.asarray(ts.times)) < -1e-9):
-            times_ok = False
+    times_ok = not _backwards(route, timeline)
     items.append(CheckItem("times never run backwards", times_ok, "yes" if times_ok else "no", "monotone"))
 
     outside = 0.0
@@ -149,3 +147,49 @@ def check_plan(
     items.append(CheckItem("trails inside the sprayable area", outside == 0.0, f"{outside:.2f} m outside",
                            f"0 m (tolerance {TRAIL_TOL} m)"))
     return PlanCheck(tuple(items), cs.coverage, cs.overspray, cs.raw_share)
+
+
+def _backwards(route: np.ndarray, timeline) -> list[str]:
+    """Who runs backwards in time: the car (``route`` rows x, y, t) and the timed sorties."""
+    out = []
+    if len(route) > 1 and np.any(np.diff(route[:, 2]) < -TIME_TOL):
+        out.append("the car's times run backwards")
+    for ts in timeline.sorties:
+        if np.any(np.diff(np.asarray(ts.times)) < -TIME_TOL):
+            out.append(f"sub-area {ts.subarea_id}, UAV {ts.uav}: times run backwards")
+    return out
+
+
+def trails_of_plan(plan: UavPlan) -> list[Trail]:
+    """The trails a plan flies, rebuilt from its visits (a loop's flown path is the loop from its
+    access point), for checks where the trails themselves are not known."""
+    out = []
+    for s in plan.sorties:
+        for v in s.visits:
+            closed = len(v.path) >= 4 and math.dist(v.path[0], v.path[-1]) <= LENGTH_TOL
+            out.append(Trail(v.trail_id, v.path, closed))
+    return out
+
+
+def check_car_plan(plans: Mapping[int, UavPlan], timeline, graph, fleet: Fleet) -> list[str]:
+    """What :func:`check_plan` checks of a car plan when the fields are not known.
+
+    Every trail once by one UAV within both limits, radio range at every moment, the car on
+    the roads, times never backwards. Returns the failures as messages (empty when all hold).
+    """
+    from .sorties import check_sorties
+
+    out: list[str] = []
+    for sid, plan in plans.items():
+        out.extend(f"sub-area {sid}: {m}" for m in check_sorties(plan.sorties, trails_of_plan(plan), fleet))
+    out.extend(timeline.battery)
+    for r in timeline.radio:  # against this fleet's radio range, whatever the timeline was made with
+        if r.worst_m > fleet.comm_radius + LENGTH_TOL:
+            out.append(f"sub-area {r.subarea_id}: UAV {r.uav} is {r.worst_m:,.0f} m from the car at "
+                       f"{r.at_s / 60:.1f} min, beyond the {fleet.comm_radius:,.0f} m radio range")
+    route = np.asarray(timeline.car_route, dtype=float).reshape(-1, 3)
+    off, _ = car_off_road(route[:, :2], graph)
+    if off > ROAD_TOL:
+        out.append(f"the car route leaves the roads by {off:.2f} m")
+    out.extend(_backwards(route, timeline))
+    return out

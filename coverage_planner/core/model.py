@@ -13,7 +13,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
+
+if TYPE_CHECKING:
+    import numpy as np
 
 from .errors import FleetError
 
@@ -22,6 +25,13 @@ Point = tuple[float, float]
 #: Lengths are compared with this absolute tolerance (m): a plan within a micrometre
 #: of a limit is within it. Stages that round (OR-Tools works in integers) round up.
 LENGTH_TOL = 1e-6
+#: Times (s) are compared with this absolute tolerance: "never backwards", "within a leg".
+TIME_TOL = 1e-9
+
+#: Trail patterns of generatetrails: the paper's mitred offset loops, and the zigzag baseline.
+PATTERNS = ("offset", "zigzag")
+#: What the trails do with parts narrower than one swath: leave them dry, or a centre-line pass.
+NARROW_MODES = ("skip", "centreline")
 
 
 def _positive(name: str, value: float) -> None:
@@ -107,6 +117,33 @@ class CarSpec:
         _positive("CAR_SPEED", self.car_speed)
         if not (math.isfinite(self.service_time) and self.service_time >= 0):
             raise FleetError(f"SERVICE_TIME must be 0 or more minutes (got {self.service_time!r}).")
+
+
+@dataclass(frozen=True)
+class MissionSettings:
+    """Everything the mission needs besides the layers: the fleet, the car, the seed and the
+    solver knobs. These defaults are the ones the dialogs and help pages show.
+
+    ``fleet`` and ``car`` given as None take their defaults (``Fleet()``, ``CarSpec()``).
+    """
+
+    fleet: Fleet = field(default_factory=Fleet)
+    car: CarSpec = field(default_factory=CarSpec)
+    seed: int = 0
+    partition_population: int = 200
+    partition_iterations: int = 15
+    uav_population: int = 20  # the GA's generations rarely improve on its polish (bench_uav)
+    uav_iterations: int = 2
+    solve_time_limit_ms: int = 2000  # a safety cap: solves stop on deterministic counts
+    miqp_time_limit_s: float = 10.0  # a safety cap: SCIP stops on a node budget
+    drivable: tuple[str, ...] | None = None  # default roads.DRIVABLE_HIGHWAYS
+    depot_snap_warn_m: float = 500.0
+
+    def __post_init__(self) -> None:
+        if self.fleet is None:
+            object.__setattr__(self, "fleet", Fleet())
+        if self.car is None:
+            object.__setattr__(self, "car", CarSpec())
 
 
 def polyline_length(coords: Sequence[Point]) -> float:
@@ -236,3 +273,55 @@ class Stop:
     node: int = -1
     arrive_s: float = 0.0
     depart_s: float = 0.0
+
+
+# ---------------------------------------------------------------------- the car's plan
+
+
+@dataclass(frozen=True)
+class SubAreaStops:
+    """The car's stops in one sub-area and how it moves between them."""
+
+    subarea_id: int
+    takeoff: Stop  # arrive_s/depart_s are left 0 here: mission_timeline() gives timed stops
+    landing: Stop
+    depart_after_s: float  # the car leaves T this long after the take-off
+    drive_m: float  # road distance T -> L
+    drive_coords: tuple[Point, ...]  # road path T .. L (one point when T = L)
+    objective: float  # m², the paper's sum of squares
+    witness_objective: float  # m², the same for the witness stop (nan without one)
+    worst_separation_m: float  # largest UAV-car distance over the sub-area's flights
+    from_witness: bool  # True when the witness stop was kept (nothing better found)
+    candidates: int  # parking nodes considered
+    pairs_checked: int  # pairs given the exact radio check
+    seconds: float
+
+
+@dataclass(frozen=True)
+class CarLeg:
+    """One drive between stops; ``None`` is the depot."""
+
+    from_subarea: int | None
+    to_subarea: int | None
+    length: float
+    coords: tuple[Point, ...]
+
+
+@dataclass(frozen=True)
+class CarTour:
+    """The car's tour: visit order, the legs between sub-areas, and the solver's figures."""
+
+    order: tuple[int, ...]  # sub-area ids in visit order
+    legs: tuple[CarLeg, ...]  # depot -> first, ..., last -> depot (n + 1 legs)
+    depot_node: int
+    depot_point: Point  # the node the car starts from
+    depot_snap_m: float  # distance from the given depot to that node
+    between_m: float  # sum of the legs
+    within_m: float  # sum of the drives inside sub-areas (T -> L)
+    cost: np.ndarray  # (n+1, n+1) integer metres, index 0 = depot, i = order of ``stops`` input
+    solver_s: float
+    status: str
+
+    @property
+    def total_m(self) -> float:
+        return self.between_m + self.within_m

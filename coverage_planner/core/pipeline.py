@@ -1,43 +1,66 @@
-"""The stages in order: the one entry point the QGIS floor calls.
+"""The mission in one page: the planning core's steps in the paper's order.
 
-Each ``run_*`` function takes plain geometry in the input CRS, plans in the local metric
-frame, and returns plain rows (geometry back in the input CRS plus attributes), so the
-QGIS floor only converts features and writes sinks.
+:func:`plan_mission` is the one entry point the QGIS floor calls for the whole plan:
+prepare -> partition -> per sub-area UAV plan (trails, GA, access points) -> car stops and
+tour -> timeline -> check. Each step is a function of the core taking and returning frozen
+results in the local metric frame (:mod:`steps` holds those the stage algorithms share);
+:func:`mission_rows` turns the result into the output layers of :mod:`outputs`.
+:func:`run_trails` is the ``generatetrails`` algorithm without QGIS.
 """
 
 from __future__ import annotations
 
-import math
+import time
 from dataclasses import dataclass, field
-from typing import Any, Sequence
+from typing import Any, Mapping, Sequence
 
-from shapely.geometry import LineString
+import numpy as np
 from shapely.geometry.base import BaseGeometry
 
-from .errors import InputError, RoadError
-from .geometry import prepare_farm
+from . import outputs
+from .access import RefineReport
+from .checker import PlanCheck, check_plan
+from .errors import InputError, PlanCheckError, RoadError
+from .geometry import Farm, prepare_farm
+from .model import NARROW_MODES, PATTERNS, CarTour, Fleet, MissionSettings, Point, SubAreaStops, Trail, UavPlan
+from .outputs import CarRouteLeg, Row
+from .partition import PartitionResult
 from .progress import NullProgress, Progress, SubProgress, check_canceled
+from .roads import RoadGraph
+from .steps import (
+    RoadIn,
+    SubAreaPlan,
+    depot_point,
+    plan_car,
+    plan_uavs,
+    point_xy,
+    road_graph,
+)
+from .timeline import MissionTimeline
 
-PATTERNS = ("offset", "zigzag")
-NARROW_MODES = ("skip", "centreline")
-
-FeatureIn = tuple[Any, BaseGeometry | None]
+FeatureIn = tuple[Any, BaseGeometry | None]  # (feature id, geometry) in the input CRS
 
 
 @dataclass(frozen=True)
-class Row:
-    """One output feature: geometry in the input CRS and its attributes.
+class FieldTrails:
+    """What :func:`run_trails` made of one field."""
 
-    ``m`` carries one measure per vertex of a LineString (seconds since mission start)."""
+    field_fid: Any
+    trails: int
+    length_m: float
+    turns: int
+    sprayable_m2: float
+    skipped: bool
+    coverage: float | None = None
+    overspray: float | None = None
+    raw_share: float | None = None
 
-    geometry: BaseGeometry
-    attributes: dict[str, Any]
-    m: tuple[float, ...] | None = None
 
-
-@dataclass
+@dataclass(frozen=True)
 class TrailStageResult:
-    rows: list[Row]
+    """The ``generatetrails`` rows and the whole farm's figures (area-weighted over fields)."""
+
+    rows: tuple[Row, ...]
     coverage: float
     overspray: float
     raw_share: float
@@ -45,8 +68,8 @@ class TrailStageResult:
     coverable_area: float
     total_length: float
     total_turns: int
-    warnings: list[str] = field(default_factory=list)
-    per_field: list[dict[str, Any]] = field(default_factory=list)
+    warnings: tuple[str, ...] = ()
+    per_field: tuple[FieldTrails, ...] = ()
 
 
 def run_trails(
@@ -60,7 +83,12 @@ def run_trails(
     with_coverage: bool = True,
     progress: Progress | None = None,
 ) -> TrailStageResult:
-    """Trails for every field: the ``generatetrails`` algorithm without QGIS."""
+    """Trails for every field: the ``generatetrails`` algorithm without QGIS.
+
+    Raises
+    ------
+    InputError : a bad swath width, pattern or narrow mode; unusable fields (named).
+    """
     from .trails import coverage_stats, offset_trails, trail_metrics, zigzag_trails
 
     progress = progress or NullProgress()
@@ -94,16 +122,11 @@ def run_trails(
             m = trail_metrics(t.coords, t.closed)
             flen += m.length
             fturns += m.turns
-            geom = farm.frame.to_input(LineString(t.coords))
-            rows.append(Row(geom, {
-                "trail_id": t.trail_id, "field_fid": fa.fid, "pattern": pattern, "kind": t.kind,
-                "length_m": round(m.length, 3), "turns": m.turns, "turning_rad": round(m.turning_rad, 6),
-            }))
+            rows.append(outputs.generated_trail_row(farm.frame, t, fa.fid, pattern, m))
         next_id += len(res.trails)
         total_len += flen
         total_turns += fturns
-        info = {"field_fid": fa.fid, "trails": len(res.trails), "length_m": flen, "turns": fturns,
-                "sprayable_m2": fa.sprayable.area, "skipped": res.skipped}
+        info = FieldTrails(fa.fid, len(res.trails), flen, fturns, fa.sprayable.area, res.skipped)
         if with_coverage and res.trails:
             cs = coverage_stats(fa.sprayable, res.trails, swath_width)
             cov_num += cs.coverage * cs.coverable_area
@@ -111,13 +134,14 @@ def run_trails(
             over_num += cs.overspray * cs.sprayable_area
             raw_num += cs.raw_share * cs.sprayable_area
             spray_den += cs.sprayable_area
-            info.update(coverage=cs.coverage, overspray=cs.overspray, raw_share=cs.raw_share)
+            info = FieldTrails(fa.fid, len(res.trails), flen, fturns, fa.sprayable.area, res.skipped,
+                               cs.coverage, cs.overspray, cs.raw_share)
         elif with_coverage:
             spray_den += fa.sprayable.area
         per_field.append(info)
     progress.set_fraction(1.0)
     return TrailStageResult(
-        rows=rows,
+        rows=tuple(rows),
         coverage=cov_num / cov_den if cov_den else 0.0,
         overspray=over_num / spray_den if spray_den else 0.0,
         raw_share=raw_num / spray_den if spray_den else 0.0,
@@ -125,8 +149,8 @@ def run_trails(
         coverable_area=cov_den,
         total_length=total_len,
         total_turns=total_turns,
-        warnings=warnings,
-        per_field=per_field,
+        warnings=tuple(warnings),
+        per_field=tuple(per_field),
     )
 
 
@@ -134,81 +158,73 @@ def run_trails(
 
 
 @dataclass(frozen=True)
-class MissionSettings:
-    """Everything ``plan_mission`` needs besides the layers (solver knobs have defaults)."""
+class Prepared:
+    """The farm in the local frame, the road graph, the depot and where the car may park."""
 
-    fleet: Any = None  # model.Fleet; default Fleet()
-    car: Any = None  # model.CarSpec; default CarSpec()
-    seed: int = 0
-    partition_population: int = 200
-    partition_iterations: int = 15
-    uav_population: int = 20  # the GA's generations rarely improve on its polish (bench_uav)
-    uav_iterations: int = 2
-    solve_time_limit_ms: int = 2000  # a safety cap: solves stop on deterministic counts
-    miqp_time_limit_s: float = 10.0  # a safety cap: SCIP stops on a node budget
-    drivable: tuple[str, ...] | None = None  # default roads.DRIVABLE_HIGHWAYS
-    depot_snap_warn_m: float = 500.0
+    farm: Farm
+    graph: RoadGraph
+    depot: Point  # the road node the car starts from
+    candidates: np.ndarray  # (n, 2) parking nodes on the depot's piece of the road network
+    warnings: tuple[str, ...]
 
 
-@dataclass
+@dataclass(frozen=True)
 class MissionResult:
     """A checked plan and everything the outputs and the report are made from."""
 
-    farm: Any
-    graph: Any
-    partition: Any
-    plans: dict  # sub-area id -> UavPlan (final: chosen stops, refined access points)
-    ga_plans: dict  # sub-area id -> UavPlan before the MIQP (with the witness stop)
-    refine: dict  # sub-area id -> access.RefineReport
-    stops: dict  # sub-area id -> car.SubAreaStops
-    tour: Any
-    timeline: Any
-    check: Any
+    farm: Farm
+    graph: RoadGraph
+    partition: PartitionResult
+    plans: Mapping[int, UavPlan]  # final: chosen stops, refined access points
+    ga_plans: Mapping[int, UavPlan]  # before the MIQP (with the witness stop)
+    refine: Mapping[int, RefineReport]
+    stops: Mapping[int, SubAreaStops]
+    tour: CarTour
+    timeline: MissionTimeline
+    check: PlanCheck
     settings: MissionSettings
-    depot: tuple[float, float]
-    warnings: list[str] = field(default_factory=list)
-    timings: dict = field(default_factory=dict)
+    depot: Point
+    warnings: tuple[str, ...] = ()
+    timings: dict = field(default_factory=dict, compare=False)
 
     @property
-    def trails(self) -> list:
+    def trails(self) -> list[Trail]:
         return [t for sa in self.partition.subareas for t in sa.trails]
 
 
-def _roads_local(roads: Sequence[tuple[BaseGeometry | None, Any]], frame) -> list[tuple[BaseGeometry | None, Any]]:
-    out = []
-    for g, hw in roads:
-        out.append((frame.to_local(g) if g is not None and not g.is_empty else None, hw))
-    return out
+def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn], roads: Sequence[RoadIn],
+                    depot: BaseGeometry | None, *, crs: str, settings: MissionSettings,
+                    progress: Progress) -> Prepared:
+    """Fields and roads in the local frame, the depot on the roads, and the parking candidates.
+
+    Raises
+    ------
+    InputError : nothing left to spray.
+    RoadError : no parking place on the depot's piece of the road network, or fields only
+        roads on another piece reach (named).
+    """
+    farm = prepare_farm(fields, obstacles, crs=crs)
+    warnings = list(farm.notes)
+    if farm.area <= 0:
+        raise InputError("Nothing is left to spray: the obstacles cover every field.")
+    graph = road_graph(roads, farm.frame, settings)
+    check_canceled(progress)
+    # The depot: given, or the road node nearest the farm's centre on the main road network.
+    dxy = point_xy(farm.frame.to_local(depot)) if depot is not None and not depot.is_empty else None
+    c = farm.sprayable.centroid
+    depot_xy = depot_point(graph, dxy, (c.x, c.y), warn_m=settings.depot_snap_warn_m, warnings=warnings,
+                           progress=progress, centre_label="the farm's centre")
+    dnode, _ = graph.snap([depot_xy])
+    comp = int(graph.component[int(dnode[0])])
+    candidates = graph.xy[graph.parking & (graph.component == comp)]
+    if len(candidates) == 0:
+        raise RoadError("The depot's piece of the road network has no place where the car may park.")
+    _check_fields_reachable(farm, graph, comp, settings.fleet)
+    return Prepared(farm, graph, depot_xy, candidates, tuple(warnings))
 
 
-def depot_point(graph, depot: tuple[float, float] | None, centre: tuple[float, float], *, warn_m: float,
-                warnings: list[str], progress: Progress, centre_label: str = "the sub-areas' centre"
-                ) -> tuple[float, float]:
-    """The road node the car starts from: the given depot snapped to the roads (with a warning
-    when it is more than ``warn_m`` off them), else the node of the largest piece of the road
-    network nearest ``centre``."""
-    if depot is not None:
-        nodes, dist = graph.snap([depot])
-        if not math.isfinite(float(dist[0])):
-            raise RoadError("DEPOT cannot be snapped: the road graph has no node.")
-        if float(dist[0]) > warn_m:
-            warnings.append(
-                f"DEPOT is {float(dist[0]):,.0f} m from the nearest drivable road; the car starts from that "
-                "road instead. Move the depot point onto the road network if that is wrong."
-            )
-        return graph.point(int(nodes[0]))
-    nodes, _ = graph.snap([centre], component=graph.largest_component)
-    xy = graph.point(int(nodes[0]))
-    progress.info(f"No DEPOT given: the car starts from the road node nearest {centre_label} "
-                  f"({xy[0]:.0f}, {xy[1]:.0f} in the local frame).")
-    return xy
-
-
-def _check_fields_reachable(farm, graph, comp: int, fleet) -> None:
+def _check_fields_reachable(farm: Farm, graph: RoadGraph, comp: int, fleet: Fleet) -> None:
     """Fields near roads the car cannot reach from the depot: say so, rather than "too far"."""
-    import numpy as np
-
-    from .errors import RoadError
     from .partition import default_radio_margin
 
     radius = fleet.comm_radius - default_radio_margin(fleet.comm_radius)
@@ -234,112 +250,69 @@ def _check_fields_reachable(farm, graph, comp: int, fleet) -> None:
 def plan_mission(
     fields: Sequence[FeatureIn],
     obstacles: Sequence[FeatureIn],
-    roads: Sequence[tuple[BaseGeometry | None, Any]],
+    roads: Sequence[RoadIn],
     depot: BaseGeometry | None,
     *,
     crs: str,
     settings: MissionSettings | None = None,
     progress: Progress | None = None,
 ) -> MissionResult:
-    """The whole plan: partition, trails, UAV sorties, car stops and tour, timeline, check.
+    """The whole plan: prepare, partition, per sub-area UAV plan, car stops and tour, timeline, check.
 
     All geometry is in ``crs`` (the QGIS floor reprojects every layer into the FIELDS CRS).
-    Raises a :class:`PlanningError` subclass with an actionable message, or
-    :class:`PlanCheckError` when the finished plan fails a check (it is never returned).
-    """
-    import dataclasses
-    import time
 
-    from . import access, assign, car, checker, partition, timeline
-    from . import roads as roads_mod
-    from .errors import PlanCheckError, RoadError
-    from .model import CarSpec, Fleet
+    Raises
+    ------
+    PlanningError : a subclass with an actionable message (bad input, infeasible fleet, roads).
+    PlanCheckError : the finished plan fails a check (it is never returned).
+    """
+    from .partition import partition_farm
 
     settings = settings or MissionSettings()
-    fleet = settings.fleet or Fleet()
-    carspec = settings.car or CarSpec()
-    settings = dataclasses.replace(settings, fleet=fleet, car=carspec)
+    fleet = settings.fleet
     progress = progress or NullProgress()
     timings: dict[str, float] = {}
-    t_all = time.perf_counter()
+    t_all = t = time.perf_counter()
 
-    t = time.perf_counter()
-    farm = prepare_farm(fields, obstacles, crs=crs)
-    warnings = list(farm.notes)
-    if farm.area <= 0:
-        raise InputError("Nothing is left to spray: the obstacles cover every field.")
-    frame = farm.frame
-    kw = {} if settings.drivable is None else {"drivable": settings.drivable}
-    graph = roads_mod.build_road_graph(_roads_local(roads, frame), **kw)
+    # 0. the farm and the roads in the local frame; the depot
+    prep = prepare_mission(fields, obstacles, roads, depot, crs=crs, settings=settings, progress=progress)
+    farm, graph = prep.farm, prep.graph
     timings["prepare_s"] = time.perf_counter() - t
-    check_canceled(progress)
 
-    # The depot: given, or the road node nearest the farm's centre on the main road network.
-    dxy = None
-    if depot is not None and not depot.is_empty:
-        dp = frame.to_local(depot)
-        dxy = (float(dp.x), float(dp.y)) if dp.geom_type == "Point" else (float(dp.centroid.x), float(dp.centroid.y))
-    c = farm.sprayable.centroid
-    depot_xy = depot_point(graph, dxy, (c.x, c.y), warn_m=settings.depot_snap_warn_m, warnings=warnings,
-                           progress=progress, centre_label="the farm's centre")
-    dnode, _ = graph.snap([depot_xy])
-    comp = int(graph.component[int(dnode[0])])
-    candidates = graph.xy[graph.parking & (graph.component == comp)]
-    if len(candidates) == 0:
-        raise RoadError("The depot's piece of the road network has no place where the car may park.")
-    _check_fields_reachable(farm, graph, comp, fleet)
-
-    # 1. partition (with trails and a feasibility witness per sub-area)
+    # 1. partition into sub-areas, each with its trails and a stop that proves it feasible
     t = time.perf_counter()
-    part = partition.partition_farm(
+    part = partition_farm(
         [(fa.fid, fa.sprayable) for fa in farm.fields if not fa.sprayable.is_empty],
-        fleet, stop_candidates=candidates, seed=settings.seed,
+        fleet, stop_candidates=prep.candidates, seed=settings.seed,
         population=settings.partition_population, iterations=settings.partition_iterations,
         progress=SubProgress(progress, 0.0, 0.3),
     )
-    warnings.extend(part.warnings)
     timings["partition_s"] = time.perf_counter() - t
     progress.info(f"Partition: {part.n_final} sub-areas (the paper's count {part.n_initial}) in "
                   f"{timings['partition_s']:.1f} s.")
 
-    # 2. UAV plans per sub-area: RKGA + OR-Tools, then the MIQP
+    # 2. per sub-area: UAV plan from the witness stop (RKGA + OR-Tools), then the access-point MIQP
     t = time.perf_counter()
-    ga_plans: dict[int, Any] = {}
-    plans: dict[int, Any] = {}
-    refine: dict[int, Any] = {}
+    uav: dict[int, SubAreaPlan] = {}
     n = len(part.subareas)
     for i, (sa, stop) in enumerate(zip(part.subareas, part.stops)):
         check_canceled(progress)
-        sub = SubProgress(progress, 0.3 + 0.5 * i / n, 0.3 + 0.5 * (i + 0.8) / n)
-        ga = assign.plan_subarea(
-            sa.trails, stop, stop, fleet, subarea_id=sa.subarea_id, seed=settings.seed + sa.subarea_id,
-            population=settings.uav_population, iterations=settings.uav_iterations,
-            solve_time_limit_ms=settings.solve_time_limit_ms, progress=sub,
-        )
-        ga_plans[sa.subarea_id] = ga
-        refined, rep = access.refine_access_points(ga, sa.trails, fleet, time_limit_s=settings.miqp_time_limit_s)
-        if not rep.accepted:
-            progress.info(f"sub-area {sa.subarea_id}: kept the GA's access points ({rep.message})")
-        plans[sa.subarea_id] = refined
-        refine[sa.subarea_id] = rep
+        uav[sa.subarea_id] = plan_uavs(sa.trails, stop, stop, settings, subarea_id=sa.subarea_id,
+                                       progress=SubProgress(progress, 0.3 + 0.5 * i / n, 0.3 + 0.5 * (i + 1) / n))
     timings["uav_s"] = time.perf_counter() - t
 
-    # 3. the car: stops under radio range and battery, then the tour over sub-areas
+    # 3. the car: stops under radio range and battery, the tour over sub-areas, the timeline
     t = time.perf_counter()
     witnesses = {sa.subarea_id: stop for sa, stop in zip(part.subareas, part.stops)}
-    stops = car.choose_all_stops(graph, list(plans.values()), fleet, carspec, depot=depot_xy,
-                                 witnesses=witnesses, progress=SubProgress(progress, 0.8, 0.9))
-    plans = {sid: car.apply_stops(p, stops[sid]) for sid, p in plans.items()}
-    tour = car.plan_car_tour(graph, [stops[sa.subarea_id] for sa in part.subareas], depot_xy)
-    tl = timeline.mission_timeline(tour, stops, plans, fleet, carspec, area_m2=farm.area)
+    car = plan_car(graph, {sid: u.plan for sid, u in uav.items()}, prep.depot, settings, witnesses=witnesses,
+                   area_m2=farm.area, progress=SubProgress(progress, 0.8, 0.95))
     timings["car_s"] = time.perf_counter() - t
-    progress.set_fraction(0.95)
 
     # 4. the checker: the plan is returned only if every promise holds
     t = time.perf_counter()
     trails = [tr for sa in part.subareas for tr in sa.trails]
-    chk = checker.check_plan(sprayable=farm.sprayable, trails=trails, plans=plans, timeline=tl,
-                             graph=graph, fleet=fleet)
+    chk = check_plan(sprayable=farm.sprayable, trails=trails, plans=car.plans, timeline=car.timeline,
+                     graph=graph, fleet=fleet)
     timings["check_s"] = time.perf_counter() - t
     timings["total_s"] = time.perf_counter() - t_all
     if not chk.ok:
@@ -347,89 +320,25 @@ def plan_mission(
             "The plan checker rejected the plan, so nothing was written: " + "; ".join(chk.failures())
         )
     progress.set_fraction(1.0)
-    return MissionResult(farm, graph, part, plans, ga_plans, refine, stops, tour, tl, chk, settings,
-                         depot_xy, warnings, timings)
+    return MissionResult(
+        farm=farm, graph=graph, partition=part, plans=car.plans, ga_plans={s: u.ga for s, u in uav.items()},
+        refine={s: u.refine for s, u in uav.items()}, stops=car.stops, tour=car.tour, timeline=car.timeline,
+        check=chk, settings=settings, depot=prep.depot, warnings=prep.warnings + tuple(part.warnings),
+        timings=timings)
 
 
-def _line_rows_coords(frame, xy) -> list[tuple[float, float]]:
-    return frame.points_to_input(xy)
-
-
-def _polyline_length(xy) -> float:
-    import math
-
-    return float(sum(math.dist(a, b) for a, b in zip(xy[:-1], xy[1:])))
-
-
-def car_legs(res: MissionResult) -> list[dict[str, Any]]:
-    """The car's route cut into legs that cover the whole mission, in time order.
-
-    Legs alternate: the drive to a sub-area (``from_subarea`` the previous one, None for
-    the depot), then the spell at it (take-off stop, drive to the landing stop, service),
-    and finally the drive back to the depot. Parked spells are repeated points with
-    increasing time.
-    """
-    route = list(res.timeline.car_route)
-    bounds: list[tuple[float, float, Any, Any]] = []
-    prev = None
-    t_prev = route[0][2] if route else 0.0
-    for st in res.timeline.subareas:
-        sid = st.subarea_id
-        bounds.append((t_prev, st.car_arrive_s, prev, sid))
-        bounds.append((st.car_arrive_s, st.service_end_s, sid, sid))
-        prev, t_prev = sid, st.service_end_s
-    bounds.append((t_prev, route[-1][2] if route else t_prev, prev, None))
-    legs = []
-    for k, (a, b, frm, to) in enumerate(bounds, start=1):
-        pts = [p for p in route if a - 1e-9 <= p[2] <= b + 1e-9]
-        if not pts:
-            # a zero-length drive: the car is already where the leg ends
-            here = min(route, key=lambda p: abs(p[2] - a))
-            pts = [(here[0], here[1], a)]
-        if len(pts) == 1:
-            pts = [pts[0], (pts[0][0], pts[0][1], b)]
-        xy = [(p[0], p[1]) for p in pts]
-        legs.append({"leg": k, "from_subarea": frm, "to_subarea": to, "xy": xy,
-                     "t": [p[2] for p in pts], "length_m": _polyline_length(xy)})
-    return legs
+def car_legs(res: MissionResult) -> list[CarRouteLeg]:
+    """The car's route of a mission cut into legs (see :func:`outputs.car_legs`)."""
+    return outputs.car_legs(res.timeline)
 
 
 def mission_rows(res: MissionResult) -> dict[str, list[Row]]:
-    """The output layers of ``planmission`` (see the README's output contract), input CRS."""
-    from shapely.geometry import LineString, Point, shape
-    from shapely.geometry import mapping as _mapping
-
+    """The output layers of ``planmission`` (:data:`outputs.MISSION_LAYERS`), input CRS."""
     frame = res.farm.frame
-    order = {sid: i + 1 for i, sid in enumerate(res.tour.order)}
-    out: dict[str, list[Row]] = {k: [] for k in ("SUBAREAS", "TRAILS", "UAV_PATHS", "CAR_ROUTE", "STOPS")}
-    for sa in res.partition.subareas:
-        geom = frame.to_input(shape(_mapping(sa.geometry)))
-        out["SUBAREAS"].append(Row(geom, {"subarea_id": sa.subarea_id, "visit_order": order[sa.subarea_id],
-                                          "area_m2": round(sa.area, 2), "n_trails": len(sa.trails)}))
-    for sid in res.tour.order:
-        for s in res.plans[sid].sorties:
-            for seq, v in enumerate(s.visits, start=1):
-                xy = _line_rows_coords(frame, v.path)
-                out["TRAILS"].append(Row(LineString(xy), {
-                    "trail_id": v.trail_id, "subarea_id": sid, "uav": s.uav, "seq": seq,
-                    "length_m": round(v.spray_length, 3)}))
-    for ts in res.timeline.sorties:
-        xy = _line_rows_coords(frame, ts.coords)
-        out["UAV_PATHS"].append(Row(LineString(xy), {
-            "subarea_id": ts.subarea_id, "uav": ts.uav, "start_s": round(ts.times[0], 3),
-            "end_s": round(ts.times[-1], 3), "length_m": round(ts.length, 3),
-            "spray_m": round(ts.spray_length, 3)}, m=tuple(ts.times)))
-    for leg in car_legs(res):
-        xy = _line_rows_coords(frame, leg["xy"])
-        out["CAR_ROUTE"].append(Row(LineString(xy), {
-            "leg": leg["leg"], "from_subarea": leg["from_subarea"], "to_subarea": leg["to_subarea"],
-            "length_m": round(leg["length_m"], 3)}, m=tuple(leg["t"])))
-    for stop in res.timeline.stops:
-        (x, y), = frame.points_to_input([stop.point])
-        out["STOPS"].append(Row(Point(x, y), {"subarea_id": stop.subarea_id, "kind": stop.kind,
-                                              "arrive_s": round(stop.arrive_s, 3),
-                                              "depart_s": round(stop.depart_s, 3)}))
-    return out
+    rows = {"SUBAREAS": outputs.subarea_rows(res.partition, res.tour.order, frame),
+            "TRAILS": outputs.flown_trail_rows(res.plans, res.tour.order, frame)}
+    rows.update(outputs.car_rows(res.timeline, frame))
+    return {name: rows[name] for name in outputs.MISSION_LAYERS}
 
 
 def mission_summary(res: MissionResult) -> dict[str, Any]:

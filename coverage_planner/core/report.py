@@ -28,7 +28,8 @@ def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[st
 
     ``map_png``, a picture of the plan (the QGIS floor draws it with QGIS's map renderer), is
     embedded so the file stands alone."""
-    from .pipeline import car_legs, mission_summary
+    from .outputs import car_legs
+    from .pipeline import mission_summary
 
     fleet = res.settings.fleet
     carspec = res.settings.car
@@ -103,11 +104,10 @@ def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[st
 
     parts.append("<h2>Car legs</h2>")
     rows = []
-    for leg in car_legs(res):
-        frm = "depot" if leg["from_subarea"] is None else leg["from_subarea"]
-        to = "depot" if leg["to_subarea"] is None else leg["to_subarea"]
-        rows.append([leg["leg"], frm, to, _fmt(leg["length_m"]), f"{leg['t'][0] / 60:.1f}",
-                     f"{leg['t'][-1] / 60:.1f}"])
+    for leg in car_legs(res.timeline):
+        frm = "depot" if leg.from_subarea is None else leg.from_subarea
+        to = "depot" if leg.to_subarea is None else leg.to_subarea
+        rows.append([leg.leg, frm, to, _fmt(leg.length_m), f"{leg.t[0] / 60:.1f}", f"{leg.t[-1] / 60:.1f}"])
     parts.append(_table(["leg", "from", "to", "length m", "start min", "end min"], rows))
 
     parts.append("<h2>Plan checker</h2>")

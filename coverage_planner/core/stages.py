@@ -24,36 +24,43 @@ What a stage promises is what the plan checker would check of its part:
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
 from typing import Any, Mapping, Sequence
 
 import numpy as np
-from shapely.geometry import LineString, MultiPoint, Point
+from shapely.geometry import LineString, MultiPoint
 from shapely.geometry.base import BaseGeometry
 
+from . import outputs
+from .checker import check_car_plan
 from .errors import GeometryError, InfeasibleError, InputError, PlanCheckError, RoadError
-from .geometry import LocalFrame, local_frame, polygon_parts, prepare_farm
-from .model import LENGTH_TOL, CarSpec, Fleet, Sortie, Trail, UavPlan, Visit
-from .pipeline import FeatureIn, MissionResult, MissionSettings, Row, _roads_local, depot_point, mission_rows
+from .geometry import Farm, LocalFrame, local_frame, polygon_parts, prepare_farm
+from .model import LENGTH_TOL, CarTour, Fleet, MissionSettings, Sortie, SubAreaStops, Trail, UavPlan, Visit
+from .outputs import STOP_KINDS, Row
+from .partition import PartitionResult
+from .pipeline import FeatureIn
 from .progress import NullProgress, Progress, SubProgress, check_canceled
+from .roads import RoadGraph
+from .sorties import dedupe_path
+from .steps import (
+    RoadIn,
+    depot_point,
+    main_parking,
+    plan_car,
+    plan_uavs,
+    point_xy,
+    road_graph,
+)
+from .timeline import MissionTimeline
 
-RoadIn = tuple[BaseGeometry | None, Any]  # (line, highway class)
 StopIn = tuple[Any, Any, BaseGeometry | None]  # (subarea_id, kind, point)
 XY = tuple[float, float]  # a point (model.Point)
 AttrFeatureIn = tuple[Any, BaseGeometry | None, Mapping[str, Any]]  # (fid, geometry, attributes)
 
-STOP_KINDS = ("takeoff", "landing")
-
 
 # ---------------------------------------------------------------------------- shared helpers
-
-
-def _settings(settings: MissionSettings | None) -> MissionSettings:
-    settings = settings or MissionSettings()
-    return dataclasses.replace(settings, fleet=settings.fleet or Fleet(), car=settings.car or CarSpec())
 
 
 def _whole(name: str, value: Any, lo: int, why: str = "") -> None:
@@ -64,27 +71,6 @@ def _whole(name: str, value: Any, lo: int, why: str = "") -> None:
 def _positive(name: str, value: Any) -> None:
     if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
         raise InputError(f"{name} must be greater than 0 (got {value!r}).")
-
-
-def _road_graph(roads: Sequence[RoadIn], frame: LocalFrame, settings: MissionSettings):
-    from .roads import build_road_graph
-
-    kw = {} if settings.drivable is None else {"drivable": settings.drivable}
-    return build_road_graph(_roads_local(roads, frame), **kw)
-
-
-def _main_parking(graph) -> np.ndarray:
-    """Node ids where the car may park on the largest piece of the road network."""
-    idx = np.flatnonzero(graph.parking & (graph.component == graph.largest_component))
-    if not len(idx):
-        raise RoadError("The main piece of the road network has no place where the car may park "
-                        "(only motorways or trunk roads): add the farm tracks to ROADS.")
-    return idx
-
-
-def _point_xy(geom: BaseGeometry) -> XY:
-    p = geom if geom.geom_type == "Point" else geom.centroid
-    return (float(p.x), float(p.y))
 
 
 def _farthest(points: np.ndarray, stops: Sequence[XY]) -> tuple[float, XY]:
@@ -107,28 +93,21 @@ def _whole_number(v: Any) -> int | None:
         return None
 
 
-def _dedupe(xy: Sequence[XY], tol: float = 1e-9) -> list[XY]:
-    out: list[XY] = []
-    for p in xy:
-        if not out or math.dist(out[-1], p) > tol:
-            out.append((float(p[0]), float(p[1])))
-    return out
-
-
 # ---------------------------------------------------------------------------- partition
 
 
-@dataclass
+@dataclass(frozen=True)
 class PartitionStageResult:
-    """The ``partitionfarm`` outputs and what they were made from."""
+    """The ``partitionfarm`` outputs (:data:`outputs.PARTITION_SUBAREAS`, :data:`outputs.PARTITION_STOPS`)
+    and what they were made from."""
 
-    subareas: list[Row]  # polygons: subarea_id, area_m2, perimeter_m, n_trails, spray_m, max_radius_m
-    stops: list[Row]  # points: subarea_id, kind (takeoff and landing at the witness stop)
-    partition: Any  # partition.PartitionResult (local frame)
-    farm: Any  # geometry.Farm
-    graph: Any  # roads.RoadGraph or None
-    warnings: list[str] = field(default_factory=list)
-    timings: dict = field(default_factory=dict)
+    subareas: list[Row]
+    stops: list[Row]
+    partition: PartitionResult  # local frame
+    farm: Farm
+    graph: RoadGraph | None
+    warnings: tuple[str, ...] = ()
+    timings: dict = field(default_factory=dict, compare=False)
 
 
 def run_partition(
@@ -161,7 +140,7 @@ def run_partition(
     """
     from . import partition as partition_mod
 
-    settings = _settings(settings)
+    settings = settings or MissionSettings()
     progress = progress or NullProgress()
     _whole("PARTITION_POPULATION", settings.partition_population, 2)
     _whole("PARTITION_ITERATIONS", settings.partition_iterations, 1)
@@ -185,8 +164,8 @@ def run_partition(
     graph = None
     candidates = None
     if roads is not None:
-        graph = _road_graph(roads, farm.frame, settings)
-        candidates = graph.xy[_main_parking(graph)]
+        graph = road_graph(roads, farm.frame, settings)
+        candidates = graph.xy[main_parking(graph)]
         if graph.stats.components > 1:
             progress.info(f"ROADS has {graph.stats.components} pieces; the car parks on the largest "
                           f"({graph.component_length[graph.largest_component] / 1000:.1f} km).")
@@ -201,38 +180,29 @@ def run_partition(
     )
     timings["partition_s"] = time.perf_counter() - t
     warnings.extend(part.warnings)
-    frame = farm.frame
-    sub_rows: list[Row] = []
-    stop_rows: list[Row] = []
-    for sa, stop in zip(part.subareas, part.stops):
-        sub_rows.append(Row(frame.to_input(sa.geometry), {
-            "subarea_id": sa.subarea_id, "area_m2": round(sa.area, 2), "perimeter_m": round(sa.perimeter, 2),
-            "n_trails": len(sa.trails), "spray_m": round(sa.spray_length, 3),
-            "max_radius_m": round(sa.max_radius, 3)}))
-        (x, y), = frame.points_to_input([stop])
-        for kind in STOP_KINDS:
-            stop_rows.append(Row(Point(x, y), {"subarea_id": sa.subarea_id, "kind": kind}))
+    sub_rows, stop_rows = outputs.partition_rows(part, farm.frame)
     progress.set_fraction(1.0)
-    return PartitionStageResult(sub_rows, stop_rows, part, farm, graph, warnings, timings)
+    return PartitionStageResult(sub_rows, stop_rows, part, farm, graph, tuple(warnings), timings)
 
 
 # ---------------------------------------------------------------------------- UAV paths
 
 
-@dataclass
+@dataclass(frozen=True)
 class UavStageResult:
-    """The ``planuavpaths`` outputs and what they were made from (local frame)."""
+    """The ``planuavpaths`` outputs (:data:`outputs.FLOWN_TRAILS`, :data:`outputs.UAV_PATHS`) and
+    what they were made from (local frame)."""
 
-    trails: list[Row]  # lines: trail_id, subarea_id, uav, seq, length_m (the flown spray path)
-    uav_paths: list[Row]  # lines: subarea_id, uav, length_m, spray_m, transit_m (car to car)
-    plans: dict  # sub-area id -> UavPlan (refined access points)
-    subarea_trails: dict  # sub-area id -> tuple[Trail, ...]
-    stops: dict  # sub-area id -> (take-off, landing) points
-    stop_source: dict  # sub-area id -> "STOPS" | "road" | "circle" (smallest enclosing circle, or centroid)
-    radio: dict  # sub-area id -> farthest distance (m) of a sortie point from the car
+    trails: list[Row]
+    uav_paths: list[Row]
+    plans: Mapping[int, UavPlan]  # refined access points
+    subarea_trails: Mapping[int, tuple[Trail, ...]]
+    stops: Mapping[int, tuple[XY, XY]]  # (take-off, landing)
+    stop_source: Mapping[int, str]  # "STOPS" | "road" | "circle" (smallest enclosing circle, or centroid)
+    radio: Mapping[int, float]  # farthest distance (m) of a sortie point from the car
     frame: LocalFrame
-    warnings: list[str] = field(default_factory=list)
-    timings: dict = field(default_factory=dict)
+    warnings: tuple[str, ...] = ()
+    timings: dict = field(default_factory=dict, compare=False)
 
 
 def _subarea_ids(subareas: Sequence[FeatureIn], subarea_ids: Sequence[Any] | None) -> list[int]:
@@ -274,10 +244,10 @@ def _stops_by_subarea(stops: Sequence[StopIn], frame: LocalFrame, ids: set[int],
         if sid not in ids:
             unknown.add(sid)
             continue
-        xy = _point_xy(frame.to_local(geom))
+        xy = point_xy(frame.to_local(geom))
         for kd in ((kind,) if kind else STOP_KINDS):
             prev = got.setdefault(sid, {}).get(kd)
-            if prev is not None and math.dist(prev, xy) > 1e-6:
+            if prev is not None and math.dist(prev, xy) > LENGTH_TOL:
                 raise InputError(f"STOPS has two {kd} points for sub-area {sid}: keep one.")
             got[sid][kd] = xy
     if unknown:
@@ -386,7 +356,7 @@ def run_uav_paths(
         radio range of the stop (named, with the distance).
     """
 
-    settings = _settings(settings)
+    settings = settings or MissionSettings()
     fleet = settings.fleet
     progress = progress or NullProgress()
     _whole("UAV_POPULATION", settings.uav_population, 2, " (the GA keeps its best fifth each generation)")
@@ -404,7 +374,7 @@ def run_uav_paths(
     given = _stops_by_subarea(stops, frame, set(ids), warnings) if stops is not None else {}
     graph = parking = None
     if roads is not None:
-        graph = _road_graph(roads, frame, settings)
+        graph = road_graph(roads, frame, settings)
         # Any piece of the road network: whether the car can get there is routecar's question.
         parking = np.flatnonzero(graph.parking)
         if not len(parking):
@@ -468,7 +438,7 @@ def run_uav_paths(
     timings["total_s"] = time.perf_counter() - t_all
     progress.set_fraction(1.0)
     return UavStageResult(trail_rows, path_rows, plans, trails_of, stop_of, source_of, radio_of, frame,
-                          warnings, timings)
+                          tuple(warnings), timings)
 
 
 def free_stop_candidates(area: BaseGeometry) -> list[XY]:
@@ -478,7 +448,7 @@ def free_stop_candidates(area: BaseGeometry) -> list[XY]:
 
     centre, _ = min_enclosing_circle(np.asarray(area.convex_hull.exterior.coords if area.convex_hull.geom_type
                                                 == "Polygon" else area.convex_hull.coords, dtype=float))
-    centroid = _point_xy(area.centroid)
+    centroid = point_xy(area.centroid)
     return [centre] if math.dist(centre, centroid) <= 1.0 else [centre, centroid]
 
 
@@ -494,27 +464,19 @@ def _plan_from_stop(sid: int, trails: Sequence[Trail], takeoff: XY, landing: XY,
     InfeasibleError : a trail or sortie out of radio range, or no plan within both limits.
     PlanCheckError : the plan fails the sortie checker (a bug).
     """
-    from . import access, assign
     from .sorties import check_sorties
 
     fleet = settings.fleet
     trails = tuple(trails)
-    car_at = [takeoff] if math.dist(takeoff, landing) <= 1e-6 else [takeoff, landing]
+    car_at = [takeoff] if math.dist(takeoff, landing) <= LENGTH_TOL else [takeoff, landing]
     # Every trail vertex is flown, so this is the sortie figure before any planning.
     far, at = _farthest(np.vstack([np.asarray(tr.coords) for tr in trails]), car_at)
     if far > fleet.comm_radius + LENGTH_TOL:
         raise _radio_error(sid, far, at, fleet, frame, "a trail reaches")
-    t = time.perf_counter()
-    ga = assign.plan_subarea(
-        trails, takeoff, landing, fleet, subarea_id=sid, seed=settings.seed + sid,
-        population=settings.uav_population, iterations=settings.uav_iterations,
-        solve_time_limit_ms=settings.solve_time_limit_ms, progress=SubProgress(progress, 0.0, 0.8),
-    )
-    timings["ga_s"] += time.perf_counter() - t
-    t = time.perf_counter()
-    plan, _ = access.refine_access_points(ga, trails, fleet, time_limit_s=settings.miqp_time_limit_s,
-                                          progress=SubProgress(progress, 0.8, 1.0))
-    timings["miqp_s"] += time.perf_counter() - t
+    sub = plan_uavs(trails, takeoff, landing, settings, subarea_id=sid, progress=progress)
+    timings["ga_s"] += sub.ga_s
+    timings["miqp_s"] += sub.miqp_s
+    plan = sub.plan
     bad = check_sorties(plan.sorties, trails, fleet)  # the plan checker's rule, whatever the solvers did
     if bad:
         raise PlanCheckError(f"sub-area {sid}: the UAV plan failed its check, so nothing was written: "
@@ -530,19 +492,8 @@ def _plan_from_stop(sid: int, trails: Sequence[Trail], takeoff: XY, landing: XY,
 
 def uav_rows(plans: Mapping[int, UavPlan], frame: LocalFrame) -> tuple[list[Row], list[Row]]:
     """TRAILS (the flown spray path of each visit) and UAV_PATHS (car to car) rows, input CRS."""
-    trails: list[Row] = []
-    paths: list[Row] = []
-    for sid in sorted(plans):
-        for s in plans[sid].sorties:
-            for seq, v in enumerate(s.visits, start=1):
-                trails.append(Row(LineString(frame.points_to_input(v.path)), {
-                    "trail_id": v.trail_id, "subarea_id": sid, "uav": s.uav, "seq": seq,
-                    "length_m": round(v.spray_length, 3)}))
-            xy = [p for p, _ in s.waypoints()]
-            paths.append(Row(LineString(frame.points_to_input(xy)), {
-                "subarea_id": sid, "uav": s.uav, "length_m": round(s.length, 3),
-                "spray_m": round(s.spray_length, 3), "transit_m": round(s.transit_length, 3)}))
-    return trails, paths
+    order = sorted(plans)
+    return outputs.flown_trail_rows(plans, order, frame), outputs.uav_path_rows(plans, order, frame)
 
 
 # ---------------------------------------------------------------------------- the car
@@ -593,7 +544,7 @@ def rebuild_plans(
         if tid in seen_trail:
             raise InputError(f"TRAILS features {seen_trail[tid]} and {fid} have the same trail_id {tid}.")
         seen_trail[tid] = fid
-        by_sortie.setdefault((sid, uav), []).append((seq, tid, fid, _dedupe(_line_xy("TRAILS", fid, geom, frame))))
+        by_sortie.setdefault((sid, uav), []).append((seq, tid, fid, dedupe_path(_line_xy("TRAILS", fid, geom, frame))))
     plans: dict[int, list[Sortie]] = {}
     seen_path: dict[tuple[int, int], Any] = {}
     for fid, geom, attrs in uav_paths:
@@ -604,7 +555,7 @@ def rebuild_plans(
             raise InputError(f"UAV_PATHS features {seen_path[key]} and {fid} are both sub-area {sid}, UAV {uav}: "
                              "a UAV flies one sortie per sub-area.")
         seen_path[key] = fid
-        path = _dedupe(_line_xy("UAV_PATHS", fid, geom, frame))
+        path = dedupe_path(_line_xy("UAV_PATHS", fid, geom, frame))
         items = sorted(by_sortie.pop(key, []))
         if not items:
             raise InputError(f"UAV_PATHS feature {fid} (sub-area {sid}, UAV {uav}) has no trails in TRAILS: use "
@@ -618,7 +569,7 @@ def rebuild_plans(
                 raise GeometryError(f"TRAILS feature {tfid} (trail {tid}) has fewer than two distinct points.")
             visits.append(Visit(tid, xy[0], xy[-1], tuple(xy)))
         s = Sortie(sid, uav, path[0], path[-1], tuple(visits))
-        flown = _dedupe([p for p, _ in s.waypoints()])
+        flown = dedupe_path([p for p, _ in s.waypoints()])
         dev = math.inf if len(flown) != len(path) else max(math.dist(a, b) for a, b in zip(flown, path))
         if dev > tol:
             raise InputError(
@@ -634,69 +585,22 @@ def rebuild_plans(
     return {sid: UavPlan(sid, tuple(sorted(ss, key=lambda s: s.uav))) for sid, ss in sorted(plans.items())}
 
 
-def _trails_of_plan(plan: UavPlan) -> list[Trail]:
-    """The trails a rebuilt plan flies (a loop's flown path is the loop from its access point)."""
-    out = []
-    for s in plan.sorties:
-        for v in s.visits:
-            closed = len(v.path) >= 4 and math.dist(v.path[0], v.path[-1]) <= 1e-6
-            out.append(Trail(v.trail_id, v.path, closed))
-    return out
-
-
 @dataclass(frozen=True)
-class _FrameOnly:
-    frame: LocalFrame
-
-
-@dataclass(frozen=True)
-class _NoSubareas:
-    subareas: tuple = ()
-
-
-@dataclass
 class CarStageResult:
-    """The ``routecar`` outputs and what they were made from."""
+    """The ``routecar`` outputs (:data:`outputs.CAR_ROUTE`, :data:`outputs.STOPS`,
+    :data:`outputs.TIMED_UAV_PATHS`) and what they were made from."""
 
-    car_route: list[Row]  # LineStringM legs: leg, from_subarea, to_subarea, length_m
-    stops: list[Row]  # points: subarea_id, kind, arrive_s, depart_s
-    uav_paths: list[Row]  # LineStringM: subarea_id, uav, start_s, end_s, length_m, spray_m
-    plans: dict  # sub-area id -> UavPlan with the chosen stops
-    car_stops: dict  # sub-area id -> car.SubAreaStops
-    tour: Any  # car.CarTour
-    timeline: Any  # timeline.MissionTimeline
-    graph: Any
+    car_route: list[Row]
+    stops: list[Row]
+    uav_paths: list[Row]
+    plans: Mapping[int, UavPlan]  # with the chosen stops
+    car_stops: Mapping[int, SubAreaStops]
+    tour: CarTour
+    timeline: MissionTimeline
+    graph: RoadGraph
     depot: XY
-    warnings: list[str] = field(default_factory=list)
-    timings: dict = field(default_factory=dict)
-
-
-
-def check_car_plan(plans: Mapping[int, UavPlan], timeline, graph, fleet: Fleet) -> list[str]:
-    """What the plan checker checks of a car plan when the fields are not known: every trail
-    once by one UAV within both limits, radio range at every moment, the car on the roads,
-    times never backwards. Failures as messages; empty when all hold."""
-    from .checker import ROAD_TOL, _car_off_road
-    from .sorties import check_sorties
-
-    out: list[str] = []
-    for sid, plan in plans.items():
-        out.extend(f"sub-area {sid}: {m}" for m in check_sorties(plan.sorties, _trails_of_plan(plan), fleet))
-    out.extend(timeline.battery)
-    for r in timeline.radio:  # against this fleet's radio range, whatever the timeline was made with
-        if r.worst_m > fleet.comm_radius + LENGTH_TOL:
-            out.append(f"sub-area {r.subarea_id}: UAV {r.uav} is {r.worst_m:,.0f} m from the car at "
-                       f"{r.at_s / 60:.1f} min, beyond the {fleet.comm_radius:,.0f} m radio range")
-    route = np.asarray(timeline.car_route, dtype=float).reshape(-1, 3)
-    off, _ = _car_off_road(route[:, :2], graph)
-    if off > ROAD_TOL:
-        out.append(f"the car route leaves the roads by {off:.2f} m")
-    if len(route) > 1 and np.any(np.diff(route[:, 2]) < -1e-9):
-        out.append("the car's times run backwards")
-    for ts in timeline.sorties:
-        if np.any(np.diff(np.asarray(ts.times)) < -1e-9):
-            out.append(f"sub-area {ts.subarea_id}, UAV {ts.uav}: times run backwards")
-    return out
+    warnings: tuple[str, ...] = ()
+    timings: dict = field(default_factory=dict, compare=False)
 
 
 def run_route_car(
@@ -732,11 +636,8 @@ def run_route_car(
         distance to the nearest road); sub-areas the car cannot reach from the depot (named).
     PlanCheckError : the finished plan fails a check (nothing is returned).
     """
-    from . import car as car_mod
-    from . import timeline as timeline_mod
-
-    settings = _settings(settings)
-    fleet, carspec = settings.fleet, settings.car
+    settings = settings or MissionSettings()
+    fleet = settings.fleet
     progress = progress or NullProgress()
     if not uav_paths:
         raise InputError("UAV_PATHS has no features: run planuavpaths first.")
@@ -747,38 +648,26 @@ def run_route_car(
     frame = local_frame(crs, [g for _, g, _ in uav_paths])
     plans = rebuild_plans(trails, uav_paths, frame)
     warnings: list[str] = []
-    graph = _road_graph(roads, frame, settings)
+    graph = road_graph(roads, frame, settings)
     check_canceled(progress)
     pts = np.array([p for plan in plans.values() for s in plan.sorties for p, _ in s.waypoints()], dtype=float)
     c = MultiPoint(pts).convex_hull.centroid
-    depot_xy = depot_point(graph, _point_xy(frame.to_local(depot)) if depot is not None and not depot.is_empty
+    depot_xy = depot_point(graph, point_xy(frame.to_local(depot)) if depot is not None and not depot.is_empty
                            else None, (float(c.x), float(c.y)), warn_m=settings.depot_snap_warn_m,
                            warnings=warnings, progress=progress)
     timings["prepare_s"] = time.perf_counter() - t_all
-    t = time.perf_counter()
     witnesses = {sid: p.sorties[0].takeoff for sid, p in plans.items()}
-    stops = car_mod.choose_all_stops(graph, list(plans.values()), fleet, carspec, depot=depot_xy,
-                                     witnesses=witnesses, progress=SubProgress(progress, 0.0, 0.7))
-    plans = {sid: car_mod.apply_stops(p, stops[sid]) for sid, p in plans.items()}
-    timings["stops_s"] = time.perf_counter() - t
-    t = time.perf_counter()
-    tour = car_mod.plan_car_tour(graph, [stops[sid] for sid in plans], depot_xy,
-                                 progress=SubProgress(progress, 0.7, 0.9))
-    spray = sum(s.spray_length for p in plans.values() for s in p.sorties)
-    tl = timeline_mod.mission_timeline(tour, stops, plans, fleet, carspec, area_m2=spray * fleet.swath_width)
-    timings["tour_s"] = time.perf_counter() - t
-    problems = check_car_plan(plans, tl, graph, fleet)
+    car = plan_car(graph, plans, depot_xy, settings, witnesses=witnesses, progress=progress)
+    timings["stops_s"], timings["tour_s"] = car.stops_s, car.tour_s
+    problems = check_car_plan(car.plans, car.timeline, graph, fleet)
     if problems:
         raise PlanCheckError("The plan checker rejected the car plan, so nothing was written: "
                              + "; ".join(problems[:5]))
-    res = MissionResult(farm=_FrameOnly(frame), graph=graph, partition=_NoSubareas(), plans=plans, ga_plans={},
-                        refine={}, stops=stops, tour=tour, timeline=tl, check=None, settings=settings,
-                        depot=depot_xy, warnings=warnings)
-    rows = mission_rows(res)
+    rows = outputs.car_rows(car.timeline, frame)
     timings["total_s"] = time.perf_counter() - t_all
     progress.set_fraction(1.0)
-    return CarStageResult(rows["CAR_ROUTE"], rows["STOPS"], rows["UAV_PATHS"], plans, stops, tour, tl, graph,
-                          depot_xy, warnings, timings)
+    return CarStageResult(rows["CAR_ROUTE"], rows["STOPS"], rows["UAV_PATHS"], car.plans, car.stops, car.tour,
+                          car.timeline, graph, depot_xy, tuple(warnings), timings)
 
 
 __all__ = [

@@ -23,16 +23,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Mapping, Sequence
+from typing import Mapping, Sequence
 
 import numpy as np
 
 from .errors import PlanCheckError
-from .model import LENGTH_TOL, CarSpec, Fleet, Point, Sortie, Stop, UavPlan
-
-if TYPE_CHECKING:  # car.py imports this module; the types are only for hints here
-    from .car import CarTour, SubAreaStops
-
+from .model import LENGTH_TOL, CarSpec, CarTour, Fleet, Point, Sortie, Stop, SubAreaStops, UavPlan
 
 # ---------------------------------------------------------------------- trajectories
 

@@ -133,7 +133,7 @@ from shapely.geometry.base import BaseGeometry
 
 from .errors import InputError
 from .geometry import coverable, polygon_parts
-from .model import Point, Trail
+from .model import NARROW_MODES, Point, Trail
 from .progress import Progress, check_canceled
 
 #: Clipper works in integers: coordinates are scaled to millimetres around a local origin.
@@ -169,7 +169,6 @@ PULL_CAP_TURN_DEG = 150.0
 KNEE_TURN_DEG = 14.0
 #: Knees keep at least this far (m) from the next vertex (no millimetre edges, no turn noise).
 KNEE_GAP = 0.05
-NARROW_MODES = ("skip", "centreline")
 
 
 # --------------------------------------------------------------------------------------------

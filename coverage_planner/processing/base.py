@@ -122,23 +122,27 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         default = QgsProcessing.TEMPORARY_OUTPUT if main else None
         self.addParameter(QgsProcessingParameterFeatureSink(name, self.tr(label), typ, default, True, True))
 
-    # The fleet model's parameters: one set of names for every algorithm (defaults: DJI T16).
+    # The fleet model's parameters: one set of names for every algorithm. Each is the Fleet or
+    # CarSpec field in upper case, and its default is that field's (the DJI T16 figures).
     FLEET_PARAMS = (
-        ("NUM_UAVS", "Number of UAVs (K)", 4, True),
-        ("SPEED", "UAV speed (m/s)", 6.0, False),
-        ("SWATH_WIDTH", "Swath width (m)", 6.5, False),
-        ("SPRAY_TIME", "Spraying time per tank (min)", 10.0, False),
-        ("FLIGHT_TIME", "Flight time per battery, to and from the car included (min)", 15.0, False),
-        ("COMM_RADIUS", "Radio range UAV-car (m)", 500.0, False),
+        ("NUM_UAVS", "Number of UAVs (K)", True),
+        ("SPEED", "UAV speed (m/s)", False),
+        ("SWATH_WIDTH", "Swath width (m)", False),
+        ("SPRAY_TIME", "Spraying time per tank (min)", False),
+        ("FLIGHT_TIME", "Flight time per battery, to and from the car included (min)", False),
+        ("COMM_RADIUS", "Radio range UAV-car (m)", False),
     )
     CAR_PARAMS = (
-        ("CAR_SPEED", "Car speed (m/s)", 8.0, False),
-        ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", 5.0, False),
+        ("CAR_SPEED", "Car speed (m/s)", False),
+        ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", False),
     )
 
     def add_fleet_parameters(self, *, car: bool = False) -> None:
-        for name, label, default, integer in self.FLEET_PARAMS + (self.CAR_PARAMS if car else ()):
-            self.add_number(name, label, default, integer=integer)
+        from ..core.model import CarSpec, Fleet
+
+        for spec, params in ((Fleet(), self.FLEET_PARAMS), (CarSpec(), self.CAR_PARAMS if car else ())):
+            for name, label, integer in params:
+                self.add_number(name, label, getattr(spec, name.lower()), integer=integer)
 
     def add_seed_parameter(self) -> None:
         self.add_number("SEED", "Random seed (same inputs and seed give the same plan)", 0, integer=True)

@@ -1,12 +1,14 @@
-"""QgsGeometry <-> shapely, and the output field definitions."""
+"""QgsGeometry <-> shapely, and the core's output contract (core/outputs.py) as QGIS types."""
 
 from __future__ import annotations
 
 from typing import Any, Sequence
 
 import shapely
-from qgis.core import QgsField, QgsFields, QgsGeometry, QgsLineString, QgsPoint
+from qgis.core import QgsField, QgsFields, QgsGeometry, QgsLineString, QgsPoint, QgsWkbTypes
 from qgis.PyQt.QtCore import QVariant
+
+from ..core import outputs
 
 
 def to_shapely(geom: QgsGeometry | None):
@@ -55,22 +57,23 @@ def attribute_values(spec: Sequence[tuple[str, type]], attrs: dict[str, Any]) ->
     return out
 
 
-TRAIL_FIELDS: tuple[tuple[str, type], ...] = (
-    ("trail_id", int), ("field_fid", int), ("pattern", str), ("kind", str),
-    ("length_m", float), ("turns", int), ("turning_rad", float),
-)
+def wkb_type(layer: outputs.Layer):
+    """The QGIS geometry type of an output layer of the core's contract."""
+    return {
+        outputs.GeometryKind.MULTIPOLYGON: QgsWkbTypes.Type.MultiPolygon,
+        outputs.GeometryKind.LINESTRING: QgsWkbTypes.Type.LineString,
+        outputs.GeometryKind.LINESTRING_M: QgsWkbTypes.Type.LineStringM,
+        outputs.GeometryKind.POINT: QgsWkbTypes.Type.Point,
+    }[layer.geometry]
 
-# The output contract of planmission (other tools read these layers: do not change).
-SUBAREA_FIELDS = (("subarea_id", int), ("visit_order", int), ("area_m2", float), ("n_trails", int))
-MISSION_TRAIL_FIELDS = (("trail_id", int), ("subarea_id", int), ("uav", int), ("seq", int), ("length_m", float))
-UAV_PATH_FIELDS = (("subarea_id", int), ("uav", int), ("start_s", float), ("end_s", float), ("length_m", float),
-                   ("spray_m", float))
-CAR_ROUTE_FIELDS = (("leg", int), ("from_subarea", int), ("to_subarea", int), ("length_m", float))
-STOP_FIELDS = (("subarea_id", int), ("kind", str), ("arrive_s", float), ("depart_s", float))
 
-# The stage algorithms (partitionfarm, planuavpaths; routecar writes the planmission layers above).
-PARTITION_SUBAREA_FIELDS = (("subarea_id", int), ("area_m2", float), ("perimeter_m", float), ("n_trails", int),
-                            ("spray_m", float), ("max_radius_m", float))
-PARTITION_STOP_FIELDS = (("subarea_id", int), ("kind", str))
-STAGE_UAV_PATH_FIELDS = (("subarea_id", int), ("uav", int), ("length_m", float), ("spray_m", float),
-                         ("transit_m", float))
+# The output contract lives in core/outputs.py; these names are kept for older imports.
+TRAIL_FIELDS = outputs.GENERATED_TRAILS.fields
+SUBAREA_FIELDS = outputs.SUBAREAS.fields
+MISSION_TRAIL_FIELDS = outputs.FLOWN_TRAILS.fields
+UAV_PATH_FIELDS = outputs.TIMED_UAV_PATHS.fields
+CAR_ROUTE_FIELDS = outputs.CAR_ROUTE.fields
+STOP_FIELDS = outputs.STOPS.fields
+PARTITION_SUBAREA_FIELDS = outputs.PARTITION_SUBAREAS.fields
+PARTITION_STOP_FIELDS = outputs.PARTITION_STOPS.fields
+STAGE_UAV_PATH_FIELDS = outputs.UAV_PATHS.fields

@@ -8,13 +8,14 @@ from qgis.core import (
     QgsProcessingParameterDefinition,
     QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
-    QgsWkbTypes,
 )
 
+from ..core.model import NARROW_MODES, PATTERNS, Fleet
 from .base import CoveragePlannerAlgorithm, crs_string
 
-PATTERNS = ["offset", "zigzag"]
-NARROW = ["skip", "centreline"]
+#: The dialog's labels, in the order of the core's mode names.
+PATTERN_LABELS = {"offset": "offset (concentric loops)", "zigzag": "zigzag (boustrophedon baseline)"}
+NARROW_LABELS = {"skip": "leave unsprayed (warn)", "centreline": "spray a centre line (drift accepted)"}
 
 
 class GenerateTrails(CoveragePlannerAlgorithm):
@@ -34,22 +35,21 @@ class GenerateTrails(CoveragePlannerAlgorithm):
         self.addParameter(QgsProcessingParameterFeatureSource(
             self.OBSTACLES, self.tr("No-spray obstacles"), [QgsProcessing.SourceType.TypeVectorPolygon],
             optional=True))
-        self.add_number(self.SWATH_WIDTH, "Swath width (m)", 6.5)
+        self.add_number(self.SWATH_WIDTH, "Swath width (m)", Fleet().swath_width)
         self.addParameter(QgsProcessingParameterEnum(
-            self.PATTERN, self.tr("Pattern"), options=[self.tr("offset (concentric loops)"),
-                                                       self.tr("zigzag (boustrophedon baseline)")],
+            self.PATTERN, self.tr("Pattern"), options=[self.tr(PATTERN_LABELS[m]) for m in PATTERNS],
             defaultValue=0))
         p = QgsProcessingParameterEnum(
             self.NARROW_PARTS, self.tr("Parts narrower than one swath"),
-            options=[self.tr("leave unsprayed (warn)"), self.tr("spray a centre line (drift accepted)")],
-            defaultValue=0)
+            options=[self.tr(NARROW_LABELS[m]) for m in NARROW_MODES], defaultValue=0)
         p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
         self.addParameter(p)
         self.add_sink(self.TRAILS, "Trails", QgsProcessing.SourceType.TypeVectorLine, main=True)
 
     def compute(self, parameters, context, feedback, progress):
+        from ..core.outputs import GENERATED_TRAILS
         from ..core.pipeline import run_trails
-        from .convert import TRAIL_FIELDS
+        from .convert import wkb_type
 
         width = self.parameterAsDouble(parameters, self.SWATH_WIDTH, context)
         if width <= 0:
@@ -65,14 +65,14 @@ class GenerateTrails(CoveragePlannerAlgorithm):
         obstacles, _, _ = self.read_polygons(parameters, self.OBSTACLES, context, dest_crs=crs, optional=True,
                                              feedback=feedback)
         pattern = PATTERNS[self.parameterAsEnum(parameters, self.PATTERN, context)]
-        narrow = NARROW[self.parameterAsEnum(parameters, self.NARROW_PARTS, context)]
+        narrow = NARROW_MODES[self.parameterAsEnum(parameters, self.NARROW_PARTS, context)]
         res = run_trails(fields, obstacles, crs=crs_string(crs), swath_width=width, pattern=pattern,
                          narrow=narrow, progress=progress)
         for w in res.warnings:
             progress.warn(w)
         # Everything is computed: only now open the sink, so a failure leaves nothing half-written.
-        dest = self.write_rows(parameters, self.TRAILS, context, TRAIL_FIELDS, QgsWkbTypes.Type.LineString, crs,
-                               res.rows)
+        dest = self.write_rows(parameters, self.TRAILS, context, GENERATED_TRAILS.fields,
+                               wkb_type(GENERATED_TRAILS), crs, res.rows)
         feedback.pushInfo(self.tr(
             "{} trails, {:.0f} m, {} turns; coverage {:.4f} of the coverable area, overspray {:.4f}, "
             "sprayed share of the sprayable area {:.4f}."

@@ -6,7 +6,6 @@ from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingParameterFeatureSource,
-    QgsWkbTypes,
 )
 
 from .base import CoveragePlannerAlgorithm, crs_string
@@ -35,8 +34,9 @@ class PartitionFarm(CoveragePlannerAlgorithm):
                       QgsProcessing.SourceType.TypeVectorPoint)
 
     def compute(self, parameters, context, feedback, progress):
+        from ..core.outputs import PARTITION_STOPS, PARTITION_SUBAREAS
         from ..core.stages import run_partition
-        from .convert import PARTITION_STOP_FIELDS, PARTITION_SUBAREA_FIELDS
+        from .convert import wkb_type
 
         fields, crs, fields_name = self.read_polygons(parameters, "FIELDS", context, feedback=feedback)
         if not fields:
@@ -55,9 +55,9 @@ class PartitionFarm(CoveragePlannerAlgorithm):
                             progress=progress)
         # Everything is computed: only now write, so a failure leaves nothing half-written.
         out = {
-            "SUBAREAS": self.write_rows(parameters, "SUBAREAS", context, PARTITION_SUBAREA_FIELDS,
-                                        QgsWkbTypes.Type.MultiPolygon, crs, res.subareas),
-            "STOPS": self.write_rows(parameters, "STOPS", context, PARTITION_STOP_FIELDS, QgsWkbTypes.Type.Point,
+            "SUBAREAS": self.write_rows(parameters, "SUBAREAS", context, PARTITION_SUBAREAS.fields,
+                                        wkb_type(PARTITION_SUBAREAS), crs, res.subareas),
+            "STOPS": self.write_rows(parameters, "STOPS", context, PARTITION_STOPS.fields, wkb_type(PARTITION_STOPS),
                                      crs, res.stops),
         }
         for w in res.warnings:

@@ -23,20 +23,25 @@ REQUIRED_ALL = ("numpy", "shapely", "pyclipper", "scipy", "pyproj", "ortools", "
 class MissionParameters:
     """Parameters and settings shared by planmission and the stage algorithms."""
 
+    # (parameter, label, integer); the parameter is the MissionSettings field in upper case,
+    # and its default is that field's default.
     ADVANCED = (
-        ("PARTITION_POPULATION", "Partition GA: population", 200, True),
-        ("PARTITION_ITERATIONS", "Partition GA: iterations", 15, True),
-        ("UAV_POPULATION", "UAV plan GA (RKGA): population", 20, True),
-        ("UAV_ITERATIONS", "UAV plan GA (RKGA): iterations", 2, True),
-        ("SOLVE_TIME_LIMIT_MS", "OR-Tools routing: safety time limit per solve (ms)", 2000, True),
-        ("MIQP_TIME_LIMIT_S", "Access-point MIQP (SCIP): safety time limit per sub-area (s)", 10.0, False),
+        ("PARTITION_POPULATION", "Partition GA: population", True),
+        ("PARTITION_ITERATIONS", "Partition GA: iterations", True),
+        ("UAV_POPULATION", "UAV plan GA (RKGA): population", True),
+        ("UAV_ITERATIONS", "UAV plan GA (RKGA): iterations", True),
+        ("SOLVE_TIME_LIMIT_MS", "OR-Tools routing: safety time limit per solve (ms)", True),
+        ("MIQP_TIME_LIMIT_S", "Access-point MIQP (SCIP): safety time limit per sub-area (s)", False),
     )
 
     @staticmethod
     def add_advanced(alg: CoveragePlannerAlgorithm, names: tuple[str, ...] | None = None) -> None:
-        for name, label, default, integer in MissionParameters.ADVANCED:
+        from ..core.model import MissionSettings
+
+        defaults = MissionSettings()
+        for name, label, integer in MissionParameters.ADVANCED:
             if names is None or name in names:
-                alg.add_number(name, label, default, integer=integer, advanced=True)
+                alg.add_number(name, label, getattr(defaults, name.lower()), integer=integer, advanced=True)
 
     @staticmethod
     def settings(alg: CoveragePlannerAlgorithm, parameters, context, names: tuple[str, ...] | None = None, *,
@@ -44,10 +49,10 @@ class MissionParameters:
         """MissionSettings from the fleet parameters, SEED and the advanced ``names`` an algorithm has
         (None: all of them). Settings an algorithm does not expose keep their defaults; values that
         must be positive are checked here, naming the parameter."""
-        from ..core.pipeline import MissionSettings
+        from ..core.model import MissionSettings
 
         kw = {}
-        for name, _, _, integer in MissionParameters.ADVANCED:
+        for name, _, integer in MissionParameters.ADVANCED:
             if names is not None and name not in names:
                 continue
             v = (alg.parameterAsInt if integer else alg.parameterAsDouble)(parameters, name, context)
@@ -139,15 +144,10 @@ class PlanMission(CoveragePlannerAlgorithm):
             "REPORT", self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
 
     def compute(self, parameters, context, feedback, progress):
+        from ..core.outputs import MISSION_LAYERS
         from ..core.pipeline import mission_rows, mission_summary, plan_mission
         from ..core.report import mission_report
-        from .convert import (
-            CAR_ROUTE_FIELDS,
-            MISSION_TRAIL_FIELDS,
-            STOP_FIELDS,
-            SUBAREA_FIELDS,
-            UAV_PATH_FIELDS,
-        )
+        from .convert import wkb_type
 
         fields, crs, fields_name = self.read_polygons(parameters, "FIELDS", context, feedback=feedback)
         if not fields:
@@ -166,18 +166,8 @@ class PlanMission(CoveragePlannerAlgorithm):
         html = mission_report(res, inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description()},
                               map_png=plan_map_png(rows, crs) if report_path else None)
         # All computed and checked: only now write, so a failure leaves nothing half-written.
-        out = {
-            "SUBAREAS": self.write_rows(parameters, "SUBAREAS", context, SUBAREA_FIELDS,
-                                        QgsWkbTypes.Type.MultiPolygon, crs, rows["SUBAREAS"]),
-            "TRAILS": self.write_rows(parameters, "TRAILS", context, MISSION_TRAIL_FIELDS,
-                                      QgsWkbTypes.Type.LineString, crs, rows["TRAILS"]),
-            "UAV_PATHS": self.write_rows(parameters, "UAV_PATHS", context, UAV_PATH_FIELDS,
-                                         QgsWkbTypes.Type.LineStringM, crs, rows["UAV_PATHS"]),
-            "CAR_ROUTE": self.write_rows(parameters, "CAR_ROUTE", context, CAR_ROUTE_FIELDS,
-                                         QgsWkbTypes.Type.LineStringM, crs, rows["CAR_ROUTE"]),
-            "STOPS": self.write_rows(parameters, "STOPS", context, STOP_FIELDS, QgsWkbTypes.Type.Point, crs,
-                                     rows["STOPS"]),
-        }
+        out = {name: self.write_rows(parameters, name, context, layer.fields, wkb_type(layer), crs, rows[name])
+               for name, layer in MISSION_LAYERS.items()}
         if report_path:
             Path(report_path).write_text(html, encoding="utf-8")
             out["REPORT"] = report_path

@@ -51,8 +51,9 @@ class PlanUavPaths(CoveragePlannerAlgorithm):
                       main=True)
 
     def compute(self, parameters, context, feedback, progress):
+        from ..core.outputs import FLOWN_TRAILS, UAV_PATHS
         from ..core.stages import run_uav_paths
-        from .convert import MISSION_TRAIL_FIELDS, STAGE_UAV_PATH_FIELDS
+        from .convert import wkb_type
 
         subareas, ids, crs, name = read_polygons_with_ids(self, parameters, "SUBAREAS", context,
                                                           id_field="subarea_id")
@@ -76,10 +77,10 @@ class PlanUavPaths(CoveragePlannerAlgorithm):
                             settings=settings, progress=progress)
         # Everything is computed and checked: only now write, so a failure leaves nothing half-written.
         out = {
-            "TRAILS": self.write_rows(parameters, "TRAILS", context, MISSION_TRAIL_FIELDS,
-                                      QgsWkbTypes.Type.LineString, crs, res.trails),
-            "UAV_PATHS": self.write_rows(parameters, "UAV_PATHS", context, STAGE_UAV_PATH_FIELDS,
-                                         QgsWkbTypes.Type.LineString, crs, res.uav_paths),
+            "TRAILS": self.write_rows(parameters, "TRAILS", context, FLOWN_TRAILS.fields, wkb_type(FLOWN_TRAILS),
+                                      crs, res.trails),
+            "UAV_PATHS": self.write_rows(parameters, "UAV_PATHS", context, UAV_PATHS.fields, wkb_type(UAV_PATHS),
+                                         crs, res.uav_paths),
         }
         for w in res.warnings:
             progress.warn(w)

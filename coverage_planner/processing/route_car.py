@@ -35,8 +35,9 @@ class RouteCar(CoveragePlannerAlgorithm):
                       QgsProcessing.SourceType.TypeVectorLine)
 
     def compute(self, parameters, context, feedback, progress):
+        from ..core.outputs import CAR_ROUTE, STOPS, TIMED_UAV_PATHS
         from ..core.stages import run_route_car
-        from .convert import CAR_ROUTE_FIELDS, STOP_FIELDS, UAV_PATH_FIELDS
+        from .convert import wkb_type
 
         line = QgsWkbTypes.GeometryType.LineGeometry
         paths, crs, paths_name = self.read_features(
@@ -56,12 +57,11 @@ class RouteCar(CoveragePlannerAlgorithm):
         res = run_route_car(trails, paths, roads, depot, crs=crs_string(crs), settings=settings, progress=progress)
         # All computed and checked: only now write, so a failure leaves nothing half-written.
         out = {
-            "CAR_ROUTE": self.write_rows(parameters, "CAR_ROUTE", context, CAR_ROUTE_FIELDS,
-                                         QgsWkbTypes.Type.LineStringM, crs, res.car_route),
-            "STOPS": self.write_rows(parameters, "STOPS", context, STOP_FIELDS, QgsWkbTypes.Type.Point, crs,
-                                     res.stops),
-            "TIMED_UAV_PATHS": self.write_rows(parameters, "TIMED_UAV_PATHS", context, UAV_PATH_FIELDS,
-                                               QgsWkbTypes.Type.LineStringM, crs, res.uav_paths),
+            "CAR_ROUTE": self.write_rows(parameters, "CAR_ROUTE", context, CAR_ROUTE.fields, wkb_type(CAR_ROUTE),
+                                         crs, res.car_route),
+            "STOPS": self.write_rows(parameters, "STOPS", context, STOPS.fields, wkb_type(STOPS), crs, res.stops),
+            "TIMED_UAV_PATHS": self.write_rows(parameters, "TIMED_UAV_PATHS", context, TIMED_UAV_PATHS.fields,
+                                               wkb_type(TIMED_UAV_PATHS), crs, res.uav_paths),
         }
         for w in res.warnings:
             progress.warn(w)

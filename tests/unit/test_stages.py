@@ -15,6 +15,7 @@ from coverage_planner.core.model import Fleet, Sortie, Visit
 from coverage_planner.core.pipeline import MissionSettings
 from coverage_planner.core.progress import NullProgress
 from coverage_planner.core.roads import build_road_graph
+from coverage_planner.core.steps import point_xy
 from tests.farms import ll, ll_box, ll_line, mini_farm
 
 CRS = "EPSG:4326"
@@ -56,7 +57,7 @@ def test_partition_rows_match_the_partition(farm):
         mine = [s for s in part.stops if s.attributes["subarea_id"] == sa.subarea_id]
         assert sorted(s.attributes["kind"] for s in mine) == ["landing", "takeoff"]
         for s in mine:
-            assert math.dist(stages._point_xy(part.farm.frame.to_local(s.geometry)), stop) < 1e-6
+            assert math.dist(point_xy(part.farm.frame.to_local(s.geometry)), stop) < 1e-6
         # with roads, the stop is a parking node of the road graph's largest piece
         g = part.graph
         idx = np.flatnonzero(g.parking & (g.component == g.largest_component))

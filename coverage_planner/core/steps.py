@@ -1,0 +1,168 @@
+"""The steps the mission is made of, shared by ``plan_mission`` and the stage algorithms.
+
+Each step takes and returns frozen results in the local metric frame; ``pipeline`` chains
+them for the whole mission, ``stages`` runs them one at a time (partitionfarm,
+planuavpaths, routecar). Nothing here converts layers.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+from shapely.geometry.base import BaseGeometry
+
+from .access import RefineReport
+from .errors import RoadError
+from .geometry import LocalFrame
+from .model import CarTour, MissionSettings, Point, SubAreaStops, Trail, UavPlan
+from .progress import Progress, SubProgress
+from .roads import RoadGraph
+from .timeline import MissionTimeline
+
+RoadIn = tuple[BaseGeometry | None, Any]  # (line, highway class)
+
+
+# ---------------------------------------------------------------------------- roads and depot
+
+
+def road_graph(roads: Sequence[RoadIn], frame: LocalFrame, settings: MissionSettings) -> RoadGraph:
+    """The road graph of ``roads`` (input CRS) in the local frame, with the settings' drivable classes."""
+    from .roads import build_road_graph
+
+    local = [(frame.to_local(g) if g is not None and not g.is_empty else None, hw) for g, hw in roads]
+    kw = {} if settings.drivable is None else {"drivable": settings.drivable}
+    return build_road_graph(local, **kw)
+
+
+def main_parking(graph: RoadGraph) -> np.ndarray:
+    """Node ids where the car may park on the largest piece of the road network.
+
+    Raises
+    ------
+    RoadError : that piece has no parking node.
+    """
+    idx = np.flatnonzero(graph.parking & (graph.component == graph.largest_component))
+    if not len(idx):
+        raise RoadError("The main piece of the road network has no place where the car may park "
+                        "(only motorways or trunk roads): add the farm tracks to ROADS.")
+    return idx
+
+
+def point_xy(geom: BaseGeometry) -> Point:
+    """A point geometry as (x, y); the centroid of any other geometry."""
+    p = geom if geom.geom_type == "Point" else geom.centroid
+    return (float(p.x), float(p.y))
+
+
+def depot_point(graph: RoadGraph, depot: Point | None, centre: Point, *, warn_m: float, warnings: list[str],
+                progress: Progress, centre_label: str = "the sub-areas' centre") -> Point:
+    """The road node the car starts from.
+
+    The given ``depot`` snapped to the roads (a warning when it is more than ``warn_m`` off
+    them), else the node of the largest piece of the road network nearest ``centre``.
+
+    Raises
+    ------
+    RoadError : the graph has no node.
+    """
+    if depot is not None:
+        nodes, dist = graph.snap([depot])
+        if not math.isfinite(float(dist[0])):
+            raise RoadError("DEPOT cannot be snapped: the road graph has no node.")
+        if float(dist[0]) > warn_m:
+            warnings.append(
+                f"DEPOT is {float(dist[0]):,.0f} m from the nearest drivable road; the car starts from that "
+                "road instead. Move the depot point onto the road network if that is wrong."
+            )
+        return graph.point(int(nodes[0]))
+    nodes, _ = graph.snap([centre], component=graph.largest_component)
+    xy = graph.point(int(nodes[0]))
+    progress.info(f"No DEPOT given: the car starts from the road node nearest {centre_label} "
+                  f"({xy[0]:.0f}, {xy[1]:.0f} in the local frame).")
+    return xy
+
+
+# ---------------------------------------------------------------------------- UAVs of a sub-area
+
+
+@dataclass(frozen=True)
+class SubAreaPlan:
+    """The UAV plan of one sub-area: the GA's, the MIQP's refinement of it, and how long each took."""
+
+    ga: UavPlan  # RKGA + OR-Tools, access points at the GA's keys
+    plan: UavPlan  # access points refined by the MIQP (or the GA's, when it was not accepted)
+    refine: RefineReport
+    ga_s: float
+    miqp_s: float
+
+
+def plan_uavs(trails: Sequence[Trail], takeoff: Point, landing: Point, settings: MissionSettings, *,
+              subarea_id: int, progress: Progress) -> SubAreaPlan:
+    """The UAV plan of one sub-area from the car's stops: RKGA + OR-Tools, then the access-point MIQP.
+
+    Raises
+    ------
+    InfeasibleError : no plan within both limits (named by sub-area).
+    """
+    from .access import refine_access_points
+    from .assign import plan_subarea
+
+    t = time.perf_counter()
+    ga = plan_subarea(
+        trails, takeoff, landing, settings.fleet, subarea_id=subarea_id, seed=settings.seed + subarea_id,
+        population=settings.uav_population, iterations=settings.uav_iterations,
+        solve_time_limit_ms=settings.solve_time_limit_ms, progress=SubProgress(progress, 0.0, 0.8),
+    )
+    ga_s = time.perf_counter() - t
+    t = time.perf_counter()
+    plan, rep = refine_access_points(ga, trails, settings.fleet, time_limit_s=settings.miqp_time_limit_s,
+                                     progress=SubProgress(progress, 0.8, 1.0))
+    return SubAreaPlan(ga, plan, rep, ga_s, time.perf_counter() - t)
+
+
+# ---------------------------------------------------------------------------- the car
+
+
+@dataclass(frozen=True)
+class CarPlan:
+    """The car's part of the mission and the UAV plans re-timed for its stops."""
+
+    stops: Mapping[int, SubAreaStops]
+    plans: Mapping[int, UavPlan]  # sub-area id -> plan with the chosen stops' car legs
+    tour: CarTour
+    timeline: MissionTimeline
+    stops_s: float
+    tour_s: float  # the tour and the timeline
+
+
+def plan_car(graph: RoadGraph, plans: Mapping[int, UavPlan], depot: Point, settings: MissionSettings, *,
+             witnesses: Mapping[int, Point], area_m2: float | None = None, progress: Progress) -> CarPlan:
+    """Stops under radio range and battery for every sub-area, the tour over them, and the timeline.
+
+    ``witnesses`` are stops known to be feasible (the partition's, or the sorties' own
+    take-off); ``area_m2`` is the sprayed area for the timeline's lower bound (default: the
+    sorties' spray length times the swath width). Sub-areas are toured from ``plans``' order.
+
+    Raises
+    ------
+    RoadError : a sub-area with no stop in radio range, or not reachable from the depot.
+    """
+    from .car import apply_stops, choose_all_stops, plan_car_tour
+    from .timeline import mission_timeline
+
+    fleet, carspec = settings.fleet, settings.car
+    t = time.perf_counter()
+    stops = choose_all_stops(graph, list(plans.values()), fleet, carspec, depot=depot, witnesses=witnesses,
+                             progress=SubProgress(progress, 0.0, 0.7))
+    stopped = {sid: apply_stops(p, stops[sid]) for sid, p in plans.items()}
+    stops_s = time.perf_counter() - t
+    t = time.perf_counter()
+    tour = plan_car_tour(graph, [stops[sid] for sid in stopped], depot, progress=SubProgress(progress, 0.7, 0.9))
+    if area_m2 is None:
+        area_m2 = sum(s.spray_length for p in stopped.values() for s in p.sorties) * fleet.swath_width
+    tl = mission_timeline(tour, stops, stopped, fleet, carspec, area_m2=area_m2)
+    return CarPlan(stops, stopped, tour, tl, stops_s, time.perf_counter() - t)
