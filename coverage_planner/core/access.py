@@ -1,80 +1,6 @@
 """Access-point refinement: the reduced MIQP of the paper (Section VI-D) and its exact check.
 
-With the assignment and order of the trails fixed (by :mod:`coverage_planner.core.assign`),
-only the access points remain: where each UAV enters (and, for a loop, leaves) each trail.
-The objective is the sum over every UAV of the squared distances between consecutive access
-points, car legs (take-off -> first entry, last exit -> landing) included. It has no variable
-shared between UAVs, so it splits exactly into one independent problem per sortie: a chain.
-
-The MIQP (:func:`refine_access_points`)
-    One binary ``H_i`` per piece of every closed trail (a piece is an edge, or a stretch of an
-    edge, of the loop) and the convex-hull formulation of "the access point lies on one of the
-    loop's pieces" (paper eq. 9-11)::
-
-        x = sum_i x_i,   A_i x_i <= H_i b_i,   sum_i H_i = 1
-
-    where ``A_i x <= b_i`` is piece ``i`` as a polytope (on the edge's line, between the piece's
-    two ends). Because each piece is bounded, ``H_i = 0`` forces ``x_i = 0`` and the paper's box
-    constraints ``H_i x_lb <= x_i <= H_i x_ub`` are implied (they are left out). An open trail's
-    access points are its ends; its direction is one binary ``D`` (entry = first + D (last -
-    first), exit = the other end), so the MIQP may turn an open trail round;
-    ``open_direction=False`` keeps the GA's direction. SCIP solves it through cvxpy.
-
-Each sortie goes through four steps, all of them deterministic work (no step depends on the
-clock, so the same plan always gives the same access points):
-
-1. **Start.** A dynamic programme over candidate access points every ``start_spacing`` metres
-   along every edge (vertices and the input's own access points included), then the exact
-   optimum of the continuous positions on the edges it chose (a bounded least-squares problem),
-   and points within :data:`VERTEX_SNAP_M` of a vertex put on the vertex. The start is never
-   worse than the input's access points.
-2. **Exact pruning.** A lower bound by dynamic programming over *cells* (stretches of the loops'
-   edges; each leg costs at least the squared distance between the two cells it joins) removes
-   every cell whose bound exceeds SCIP's cutoff (step 3): no chain that SCIP is asked to find
-   passes there. Surviving cells are split and the bound recomputed (``prune_rounds`` times),
-   and contiguous survivors on one edge are merged into one piece. The MIQP is then solved over
-   the pieces only; its optimum is the optimum of the whole problem, and its relaxation (the
-   hull of a few short pieces instead of the whole loop) is much tighter.
-3. **SCIP.** The MIQP, searching only for chains better than the start by more than its gap
-   limits (the lowered start objective is SCIP's cutoff, and step 2 prunes against it too), and
-   stopped by that relative gap (``mip_gap``), the absolute gap (``abs_gap``) or a node budget
-   (``node_limit``, SCIP's ``limits/nodes``): deterministic limits. When SCIP proves nothing
-   beats the cutoff, the start is within the gap of the optimum (status ``optimal``). The
-   wall-clock limit (``time_limit_s``) is only a safety cap; when it is hit the report says so
-   (``time_capped``), because only then can the result depend on the machine's load.
-4. **Exact polish.** SCIP's decisions (the piece of each loop, the direction of each open trail)
-   are kept and the continuous positions re-solved exactly on the chosen edges, so that the
-   result carries no solver tolerance (an access point on a vertex is the vertex, not a point
-   a micrometre from it).
-
-The report keeps the two contributions apart: ``objective_before`` (the input), ``objective_start``
-(after step 1) and ``objective_after`` (SCIP's decision, polished); SCIP's own gain is
-``objective_start - objective_after``, its proven gap ``gap``. Measured on the sample farm
-(``bench/bench_uav.py``): the start is within 0.002 % of the optimum of the 0.5 m DP, SCIP proves
-every sortie within 0.5 % in 3-56 nodes and finds nothing better, so all of the cut comes from
-the start; started from the GA's own points instead (``start="input"``), SCIP stops on its node
-budget with access points 11-65 % (squared objective) above that optimum. SCIP sees the chain in
-coordinates divided by its extent: with metres, its LP solver asked for tolerances below its floor
-and the search was several times slower.
-
-A sortie may also be refined in overlapping windows of ``window`` trails (a rolling horizon;
-each window is the same chain with the access points around it fixed). It is off by default:
-with the start and the pruning a whole sortie is cheap, and windows are only locally optimal.
-
-Acceptance
-    The objective is a proxy (squared distance), so a sortie's new access points are kept only
-    if its real flight (Euclidean, spray + transit + car legs) gets strictly shorter, it still
-    meets :meth:`Fleet.sortie_violations`, and the sorties still pass
-    :func:`~coverage_planner.core.sorties.check_sorties`; otherwise that sortie keeps the GA's
-    access points and the report says why. No sortie of the result is longer than its input.
-
-The exact check (:func:`exact_access_points`)
-    For a fixed order, the access points of one UAV form a chain, so dynamic programming over
-    finely discretised candidate points (every vertex plus points every ``spacing`` metres
-    along each edge; both directions of open trails) finds the optimum of the discretised
-    problem, for the squared or the Euclidean objective. It is the reference for the MIQP's
-    gap: with a spacing ``h`` the continuous optimum is at least the DP value minus
-    ``sum over legs (2 d h + h^2)``, and at most the DP value.
+How it works, the paper's deviations and the measured figures: ``docs/access-points.md``.
 """
 
 from __future__ import annotations
@@ -134,7 +60,7 @@ class SortieRefine:
     objective_scip: float = math.nan  # SCIP's own incumbent before the exact polish (nan: none beat its cutoff)
     lower_bound: float = math.nan  # proven: no access points give less (m²)
     nodes: int = 0  # SCIP's branch-and-bound nodes
-    n_pieces: int = 0  # pieces of loops left after the pruning (the MIQP's candidate sets)
+    n_stretches: int = 0  # stretches of loops left after the pruning (the MIQP's candidate sets)
     time_capped: bool = False  # SCIP stopped on the wall-clock safety cap (result may vary)
 
     @property
@@ -615,8 +541,8 @@ def _prune(
     return cells, lower
 
 
-def _pieces(c: _Cells) -> list[tuple[int, float, float]]:
-    """Contiguous cells of one edge merged: (edge, t0, t1) pieces in edge order."""
+def _stretches(c: _Cells) -> list[tuple[int, float, float]]:
+    """Contiguous cells of one edge merged: (edge, t0, t1) stretches in edge order."""
     out: list[list[float]] = []
     for ei, t0, t1 in sorted(map(tuple, c.lab)):
         if out and out[-1][0] == ei and abs(t0 - out[-1][2]) <= 1e-12:
@@ -633,7 +559,7 @@ def _pieces(c: _Cells) -> list[tuple[int, float, float]]:
 class _MiqpResult:
     status: str
     gap: float
-    sol: _Sol | None  # SCIP's decision (its incumbent's pieces and directions), None if none
+    sol: _Sol | None  # SCIP's decision (its incumbent's stretches and directions), None if none
     objective: float  # SCIP's incumbent objective (m²), nan if none
     dual_bound: float
     nodes: int
@@ -642,14 +568,14 @@ class _MiqpResult:
 
 def _miqp(
     ch: _Chain,
-    pieces: list[list[tuple[int, float, float]] | None],
+    stretches: list[list[tuple[int, float, float]] | None],
     dirs: list[tuple[int, ...] | None],
     start: _Sol,
     start_objective: float,
     target: float,
     scip_params: dict,
 ) -> _MiqpResult:
-    """The reduced MIQP of one chain over the given pieces (loops) and directions (open trails).
+    """The reduced MIQP of one chain over the given stretches (loops) and directions (open trails).
 
     Coordinates are divided by the chain's extent so that SCIP sees numbers near 1 (its LP solver
     then needs no tolerance below its floor, and the search is several times faster). SCIP's
@@ -663,7 +589,7 @@ def _miqp(
     except ImportError as exc:  # pragma: no cover - cvxpy is a hard requirement
         raise MissingDependency("cvxpy") from exc
     m = len(ch.visits)
-    seg_a, seg_b, piece_lab = [], [], []
+    seg_a, seg_b, stretch_lab = [], [], []
     of_loop: dict[int, list[int]] = {}
     free_open: list[int] = []
     for k, vis in enumerate(ch.visits):
@@ -672,11 +598,11 @@ def _miqp(
                 free_open.append(k)
             continue
         of_loop[k] = []
-        for e, t0, t1 in pieces[k]:
+        for e, t0, t1 in stretches[k]:
             of_loop[k].append(len(seg_a))
             seg_a.append(_loop_point(vis, e, t0))
             seg_b.append(_loop_point(vis, e, t1))
-            piece_lab.append((e, t0, t1))
+            stretch_lab.append((e, t0, t1))
     n_p, n_r = len(seg_a), len(free_open)
     n_bin = sum(len(ix) for ix in of_loop.values() if len(ix) > 1) + n_r
     if n_p == 0 and n_r == 0:
@@ -716,9 +642,9 @@ def _miqp(
         a, b = np.asarray(seg_a) / scale, np.asarray(seg_b) / scale
         d = b - a
         lens = np.hypot(d[:, 0], d[:, 1])
-        u = d / np.where(lens > 0, lens, 1.0)[:, None]  # along the piece
+        u = d / np.where(lens > 0, lens, 1.0)[:, None]  # along the stretch
         nrm = np.column_stack([-u[:, 1], u[:, 0]])  # normal to it
-        # Piece i as A_i x <= b_i (eq. 9-11), scaled by H_i: on its line, between its ends.
+        # Stretch i as A_i x <= b_i (eq. 9-11), scaled by H_i: on its line, between its ends.
         along = cp.sum(cp.multiply(x_var, u), axis=1)
         cons += [
             cp.sum(cp.multiply(x_var, nrm), axis=1) == cp.multiply(np.einsum("ij,ij->i", nrm, a), h_var),
@@ -760,8 +686,8 @@ def _miqp(
             xv = values[x_var.id].reshape((n_p, 2), order="F") * scale
             for k, ix in of_loop.items():
                 i = ix[int(np.argmax(hv[ix]))]
-                e, t0, t1 = piece_lab[i]
-                # The point on the piece, as a position along its edge (the polish re-solves it exactly).
+                e, t0, t1 = stretch_lab[i]
+                # The point on the stretch, as a position along its edge (the polish re-solves it exactly).
                 p, q = ch.visits[k].ring[e], ch.visits[k].ring[e + 1]
                 dd = q - p
                 sol[k] = (e, float(np.clip(np.dot(xv[i] - p, dd) / float(np.dot(dd, dd)), t0, t1)))
@@ -841,8 +767,8 @@ class _ChainResult:
     gap: float
     nodes: int
     n_binaries: int
-    n_pieces: int
-    n_pruned: int  # loop edges with no piece left
+    n_stretches: int
+    n_pruned: int  # loop edges with no stretch left
 
 
 def _solve_chain(
@@ -873,11 +799,11 @@ def _solve_chain(
         cells, lower = _prune(ch, target, start_sol, prune_rounds)
     else:
         cells, lower = _initial_cells(ch), -math.inf
-    pieces = [None if vis.ring is None else _pieces(c) for vis, c in zip(ch.visits, cells)]
+    stretches = [None if vis.ring is None else _stretches(c) for vis, c in zip(ch.visits, cells)]
     dirs = [tuple(int(d) for d in c.lab[:, 0]) if vis.ring is None else None for vis, c in zip(ch.visits, cells)]
-    n_pieces = sum(len(p) for p in pieces if p is not None)
-    n_pruned = sum(len(vis.ring) - 1 - len({e for e, _, _ in p}) for vis, p in zip(ch.visits, pieces) if p)
-    res = _miqp(ch, pieces, dirs, start_sol, ub, target, scip_params)
+    n_stretches = sum(len(p) for p in stretches if p is not None)
+    n_pruned = sum(len(vis.ring) - 1 - len({e for e, _, _ in p}) for vis, p in zip(ch.visits, stretches) if p)
+    res = _miqp(ch, stretches, dirs, start_sol, ub, target, scip_params)
     sol, obj = start_sol, ub
     if res.sol is not None:
         polished = _polish(ch, res.sol)
@@ -886,7 +812,7 @@ def _solve_chain(
             sol, obj = polished, p_obj
     lower = max(lower, res.dual_bound) if math.isfinite(res.dual_bound) else lower
     return _ChainResult(sol, obj, ub, res.objective if res.sol is not None else math.nan, min(lower, obj),
-                        res.status, res.gap, res.nodes, res.n_binaries, n_pieces, n_pruned)
+                        res.status, res.gap, res.nodes, res.n_binaries, n_stretches, n_pruned)
 
 
 def _choices(ch: _Chain, sol: _Sol) -> list:
@@ -933,7 +859,7 @@ def _refine_sortie(
     m = len(sortie.visits)
     spans = _spans(m, window)
     cur = sortie
-    figs = {"status": set(), "gap": 0.0, "nodes": 0, "n_bin": 0, "n_pieces": 0, "n_pruned": 0,
+    figs = {"status": set(), "gap": 0.0, "nodes": 0, "n_bin": 0, "n_stretches": 0, "n_pruned": 0,
             "obj_start": 0.0, "obj_scip": math.nan, "lower": math.nan, "windows": len(spans)}
     start_gain = 0.0
     improved = False
@@ -947,7 +873,7 @@ def _refine_sortie(
                          prune_rounds=prune_rounds, scip_params=scip_params)
         figs["status"].add(r.status)
         figs["gap"] = max(figs["gap"], r.gap)
-        for key, val in (("nodes", r.nodes), ("n_bin", r.n_binaries), ("n_pieces", r.n_pieces),
+        for key, val in (("nodes", r.nodes), ("n_bin", r.n_binaries), ("n_stretches", r.n_stretches),
                          ("n_pruned", r.n_pruned)):
             figs[key] += val
         if len(spans) == 1:
@@ -966,6 +892,78 @@ def _refine_sortie(
         # locally), and the gap is that of the worst window.
         figs["obj_start"] = squared_objective(sortie) - start_gain
     return (cur if improved else None), figs
+
+
+def _refine_one(s: Sortie, tmap: dict[int, Trail], fleet: Fleet, *, scip_params: dict, window: int,
+                open_direction: bool, start: str, start_spacing: float, prune: bool, prune_rounds: int
+                ) -> tuple[Sortie, SortieRefine, int]:
+    """One sortie's access points by the MIQP, kept only when the real flight gets shorter and every
+    check holds. Returns the sortie flown (the new one or ``s``), what happened, and the loop edges pruned."""
+    t_s = time.perf_counter()
+    obj_before = squared_objective(s)
+    new, f = _refine_sortie(s, tmap, window=window, open_direction=open_direction, start=start,
+                            start_spacing=start_spacing, prune=prune, prune_rounds=prune_rounds,
+                            scip_params=scip_params)
+    status = ",".join(sorted(f["status"]))
+    capped = "timelimit" in f["status"]
+    common = dict(solve_s=time.perf_counter() - t_s, windows=f["windows"], objective_start=f["obj_start"],
+                  objective_scip=f["obj_scip"], lower_bound=f["lower"], nodes=f["nodes"],
+                  n_stretches=f["n_stretches"], time_capped=capped)
+    if new is None:
+        why = f"no better access points than the input's (SCIP: {status})"
+        common["objective_start"] = min(obj_before, f["obj_start"])
+        return s, SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_before, s.length,
+                               s.length, False, why, **common), f["n_pruned"]
+    obj_after = squared_objective(new)
+    why = ""
+    viol = fleet.sortie_violations(new.spray_length, new.length)
+    if viol:
+        why = "the new access points break a limit: " + "; ".join(viol)
+    elif new.length >= s.length - LENGTH_TOL:
+        why = (f"the real flight would not get shorter ({new.length:,.1f} m vs {s.length:,.1f} m): "
+               f"the squared-distance objective is only a proxy")
+    else:
+        bad = check_sorties([new], [tmap[v.trail_id] for v in s.visits], fleet)
+        if bad:
+            why = "the new sortie fails its check: " + "; ".join(bad)
+    kept = not why
+    flown = new if kept else s
+    return flown, SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_after, s.length,
+                               flown.length, kept, why, **common), f["n_pruned"]
+
+
+def _verdict(plan: UavPlan, out_sorties: list[Sortie], rep: Sequence[SortieRefine], trails: Sequence[Trail],
+             fleet: Fleet, time_limit_s: float) -> tuple[list[Sortie], bool, str, bool]:
+    """Whether the refined plan replaces the GA's (it must pass the sortie check and fly less), and
+    the message that says why. Returns the sorties, accepted, the message, time-capped."""
+    total_before = sum(s.length for s in plan.sorties)
+    total_after = sum(s.length for s in out_sorties)
+    problems = check_sorties(out_sorties, trails, fleet)
+    n_kept = sum(r.kept for r in rep)
+    time_capped = any(r.time_capped for r in rep)
+    if problems:
+        out_sorties = list(plan.sorties)
+        accepted = False
+        message = "kept the GA plan: the refined plan failed its check (" + "; ".join(problems) + ")"
+    elif n_kept == 0 or total_after >= total_before - LENGTH_TOL:
+        out_sorties = list(plan.sorties)
+        accepted = False
+        reasons = "; ".join(f"UAV {r.uav}: {r.reason}" for r in rep if r.reason)
+        message = "kept the GA plan: no sortie got shorter" + (f" ({reasons})" if reasons else "")
+    else:
+        accepted = True
+        message = (f"new access points on {n_kept} of {len(rep)} sorties: total flight "
+                   f"{total_before:,.0f} m -> {total_after:,.0f} m")
+        not_kept = [r for r in rep if not r.kept]
+        if not_kept:
+            message += "; " + "; ".join(
+                f"UAV {r.uav} kept its GA access points: {r.reason}" for r in not_kept
+            )
+    if time_capped:
+        capped_uavs = ", ".join(str(r.uav) for r in rep if r.time_capped)
+        message += (f"; SCIP stopped on its {time_limit_s:g} s safety cap for UAV {capped_uavs} (the machine "
+                    f"is slow or busy): these access points may differ from run to run")
+    return out_sorties, accepted, message, time_capped
 
 
 def refine_access_points(
@@ -1056,74 +1054,18 @@ def refine_access_points(
     n_pruned = 0
     for k, s in enumerate(plan.sorties):
         check_canceled(progress)
-        t_s = time.perf_counter()
-        obj_before = squared_objective(s)
-        new, f = _refine_sortie(s, tmap, window=window, open_direction=open_direction, start=start,
-                                start_spacing=start_spacing, prune=prune, prune_rounds=prune_rounds,
-                                scip_params=scip_params)
-        n_pruned += f["n_pruned"]
-        status = ",".join(sorted(f["status"]))
-        capped = "timelimit" in f["status"]
-        common = dict(solve_s=time.perf_counter() - t_s, windows=f["windows"], objective_start=f["obj_start"],
-                      objective_scip=f["obj_scip"], lower_bound=f["lower"], nodes=f["nodes"],
-                      n_pieces=f["n_pieces"], time_capped=capped)
-        if new is None:
-            out_sorties.append(s)
-            why = f"no better access points than the input's (SCIP: {status})"
-            common["objective_start"] = min(obj_before, f["obj_start"])
-            rep.append(SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_before, s.length,
-                                    s.length, False, why, **common))
-            if progress is not None:
-                progress.set_fraction((k + 1) / len(plan.sorties))
-            continue
-        obj_after = squared_objective(new)
-        why = ""
-        viol = fleet.sortie_violations(new.spray_length, new.length)
-        if viol:
-            why = "the new access points break a limit: " + "; ".join(viol)
-        elif new.length >= s.length - LENGTH_TOL:
-            why = (f"the real flight would not get shorter ({new.length:,.1f} m vs {s.length:,.1f} m): "
-                   f"the squared-distance objective is only a proxy")
-        else:
-            bad = check_sorties([new], [tmap[v.trail_id] for v in s.visits], fleet)
-            if bad:
-                why = "the new sortie fails its check: " + "; ".join(bad)
-        kept = not why
-        out_sorties.append(new if kept else s)
-        rep.append(SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_after, s.length,
-                                (new if kept else s).length, kept, why, **common))
+        new, r, pruned = _refine_one(s, tmap, fleet, scip_params=scip_params, window=window,
+                                     open_direction=open_direction, start=start, start_spacing=start_spacing,
+                                     prune=prune, prune_rounds=prune_rounds)
+        n_pruned += pruned
+        out_sorties.append(new)
+        rep.append(r)
         if progress is not None:
             progress.set_fraction((k + 1) / len(plan.sorties))
     miqp_s = time.perf_counter() - t0
-    total_before = sum(s.length for s in plan.sorties)
-    total_after = sum(s.length for s in out_sorties)
-    problems = check_sorties(out_sorties, trails, fleet)
-    n_kept = sum(r.kept for r in rep)
-    time_capped = any(r.time_capped for r in rep)
-    if problems:
-        out_sorties = list(plan.sorties)
-        accepted = False
-        message = "kept the GA plan: the refined plan failed its check (" + "; ".join(problems) + ")"
-    elif n_kept == 0 or total_after >= total_before - LENGTH_TOL:
-        out_sorties = list(plan.sorties)
-        accepted = False
-        reasons = "; ".join(f"UAV {r.uav}: {r.reason}" for r in rep if r.reason)
-        message = "kept the GA plan: no sortie got shorter" + (f" ({reasons})" if reasons else "")
-    else:
-        accepted = True
-        message = (f"new access points on {n_kept} of {len(rep)} sorties: total flight "
-                   f"{total_before:,.0f} m -> {total_after:,.0f} m")
-        not_kept = [r for r in rep if not r.kept]
-        if not_kept:
-            message += "; " + "; ".join(
-                f"UAV {r.uav} kept its GA access points: {r.reason}" for r in not_kept
-            )
-    if time_capped:
-        capped_uavs = ", ".join(str(r.uav) for r in rep if r.time_capped)
-        message += (f"; SCIP stopped on its {time_limit_s:g} s safety cap for UAV {capped_uavs} (the machine "
-                    f"is slow or busy): these access points may differ from run to run")
-        if progress is not None:
-            progress.warn(f"sub-area {plan.subarea_id}: {message}")
+    out_sorties, accepted, message, time_capped = _verdict(plan, out_sorties, rep, trails, fleet, time_limit_s)
+    if time_capped and progress is not None:
+        progress.warn(f"sub-area {plan.subarea_id}: {message}")
     if progress is not None and not accepted:
         progress.info(f"sub-area {plan.subarea_id}: {message}")
     inter_b = float(sum(s.inter_trail_length for s in plan.sorties))

@@ -1,50 +1,6 @@
-"""Trail assignment and order for one sub-area: MVRP-RKGA (paper Section VI-C, Algorithms 1-2).
+"""Trail assignment and order for one sub-area: the Random-Key GA over OR-Tools routing (paper Section VI).
 
-A chromosome holds one random key in [0, 1) per trail: the access point's normalised arc
-position on a loop (paper eq. 17-18; see :mod:`coverage_planner.core.sorties`), or the
-direction of an open trail (``< 0.5`` forward). Its fitness is an OR-Tools routing solve
-over the decoded access points (the paper's "MVRP"):
-
-* n_uavs vehicles, all starting at the car's take-off point and ending at its landing point
-  (the car legs are part of every sortie here; the paper leaves them out);
-* one node per trail whose service is the whole trail: a vehicle arrives at the trail's
-  entry and leaves from its exit, so the arc cost into a node ends at its entry and the cost
-  out of it starts at its exit and includes the trail's length;
-* a "flight" dimension (capacity = one battery) and a "spray" dimension (capacity = one
-  tank), in decimetres, every arc rounded UP and every capacity rounded DOWN, so a routing
-  solution is feasible for :meth:`Fleet.sortie_violations` exactly;
-* objective: the longest sortie (global span cost on "flight", weighted so that it dominates)
-  with the total flight as tie-break.
-
-Making the search cheap and repeatable (the paper took 14-51 s per sub-area; the target here
-is <= 2 s, measured in ``bench/bench_uav.py``):
-
-* every limit that decides the result is a count, never a time: each fitness solve stops on an
-  OR-Tools solution limit (the warm start plus a fixed number of improving moves), the polish on
-  a larger one or at its local optimum, the GA after a fixed number of generations; the time
-  limits are safety caps only, and a solve they stop is counted (``stats["n_time_capped"]``) and
-  reported as a warning, because only then can the plan depend on the machine's load;
-* the distance matrix is built with numpy once per chromosome (one ``np.interp`` decodes every
-  access point) and handed to OR-Tools as a transit matrix (no Python callbacks during search);
-* every solve is warm-started (``ReadAssignmentFromRoutes``) from the routes of the better
-  parent; a cold cheapest-insertion solve is the fallback when the parent's routes no longer
-  fit the limits under the new access points (the first population is solved cold, apart from
-  the greedy seed, for diversity);
-* every trail may be dropped at a prohibitive penalty, so a solution always exists and no
-  solve falls into OR-Tools' exhaustive search on a tight sub-area; a chromosome whose best
-  routes leave trails out ranks below every complete plan;
-* local-search operators that cannot help here (node pairs, making nodes inactive, the LNS
-  operators) are switched off;
-* identical decoded chromosomes (open trails only differ by direction, elites survive) are
-  looked up in a cache instead of solved again;
-* a small population (20, 2 generations) and a long polish of the best chromosome: on the sample
-  farm the polish to a local optimum shortens the longest sortie far more than the generations
-  do (the best chromosome rarely changes after the first population), and GA100 with 3
-  generations gave sorties about as long (within 1 % on average, either way) in five times the
-  work.
-
-The greedy baseline (:func:`greedy_sorties`) seeds the initial population and stays the
-incumbent, so the GA never returns a plan whose longest sortie is longer than the witness's.
+How it works, the paper's deviations and the measured figures: ``docs/uav-plan.md``.
 """
 
 from __future__ import annotations
@@ -444,6 +400,140 @@ def _access_rounds(
     return keys, best
 
 
+def _fit(e: _Eval | None) -> tuple[float, float, float]:
+    return e.fitness if e is not None else _INFEASIBLE
+
+
+def _longest(e: _Eval | None) -> float:
+    return e.longest if e is not None and e.missing == 0 else math.inf
+
+
+class _Rkga:
+    """The Random-Key GA of one sub-area (paper Algorithms 1-2): its population, the fitness cache,
+    and one generation at a time. Chromosomes are decoded (and their fitness found) by ``router``."""
+
+    def __init__(self, pb: _Problem, router: _Router, rng: np.random.Generator, *, population: int,
+                 iterations: int, elites: int, crossover_rate: float, mutation_rate: float,
+                 init_from_greedy: bool, progress: Progress | None) -> None:
+        self.pb, self.router, self.rng = pb, router, rng
+        self.population, self.iterations, self.elites = population, iterations, elites
+        self.crossover_rate, self.mutation_rate = crossover_rate, mutation_rate
+        self.init_from_greedy = init_from_greedy
+        self.progress = progress
+        self.cache: dict[bytes, _Eval | None] = {}
+        self.hits = 0
+        self.hint0: list[list[int]] | None = None
+
+    def evaluate(self, keys: np.ndarray, hint: list[list[int]] | None) -> _Eval | None:
+        ck = _cache_key(self.pb, keys)
+        if ck in self.cache:
+            self.hits += 1
+            return self.cache[ck]
+        check_canceled(self.progress)
+        ev = self.router.solve(keys, hint)
+        self.cache[ck] = ev
+        return ev
+
+    @staticmethod
+    def ranked(p: np.ndarray, ev: list[_Eval | None]) -> tuple[np.ndarray, list[_Eval | None]]:
+        order = sorted(range(len(ev)), key=lambda j: _fit(ev[j]))
+        return p[order], [ev[j] for j in order]
+
+    def initial_population(self, greedy, greedy_eval: _Eval | None, trails: Sequence[Trail]
+                           ) -> tuple[np.ndarray, list[_Eval | None]]:
+        """The greedy witness's keys first, the rest uniform (Alg. 2, line 1); ranked."""
+        population, progress = self.population, self.progress
+        pop = self.rng.random((population, len(trails)))
+        if greedy is not None:
+            gkeys, self.hint0 = _keys_of(greedy, trails)
+            pop[0] = gkeys
+        evals: list[_Eval | None] = []
+        for j in range(population):
+            evals.append(self.evaluate(pop[j], self.hint0 if (j == 0 or self.init_from_greedy) else None))
+            if progress is not None and j % 10 == 0:
+                progress.set_fraction(0.9 * j / population / (self.iterations + 1))
+        if greedy_eval is not None and (evals[0] is None or evals[0].fitness > greedy_eval.fitness):
+            evals[0] = greedy_eval  # the witness itself is a valid decoding of its keys
+        return self.ranked(pop, evals)
+
+    def next_generation(self, it: int, pop: np.ndarray, evals: list[_Eval | None], elite_improvements: int
+                        ) -> tuple[np.ndarray, list[_Eval | None]]:
+        """Elites and offspring of generation ``it``, ranked (Alg. 1, line 10)."""
+        rng, population, elites, progress = self.rng, self.population, self.elites, self.progress
+        n = pop.shape[1]
+        n_off = population - elites
+        # Parents (Alg. 2, line 4): binary tournaments; the fitter parent gives each gene with
+        # probability crossover_rate (line 5); genes are redrawn with mutation_rate (line 6).
+        a = rng.integers(0, population, size=(n_off, 2))
+        b = rng.integers(0, population, size=(n_off, 2))
+        pa = np.minimum(a[:, 0], a[:, 1])  # population is sorted: lower index is fitter
+        pbi = np.minimum(b[:, 0], b[:, 1])
+        better = np.minimum(pa, pbi)
+        worse = np.maximum(pa, pbi)
+        take = rng.random((n_off, n)) < self.crossover_rate
+        off = np.where(take, pop[better], pop[worse])
+        mut = rng.random((n_off, n)) < self.mutation_rate
+        off = np.where(mut, rng.random((n_off, n)), off)
+        off_evals = []
+        for j in range(n_off):
+            parent = evals[better[j]]
+            off_evals.append(self.evaluate(off[j], parent.routes if parent is not None else self.hint0))
+            if progress is not None and j % 10 == 0:
+                progress.set_fraction(0.9 * (it + 1 + j / n_off) / (self.iterations + 1))
+        # Next generation (line 7): elites and offspring, sorted (Alg. 1, line 10).
+        pop, evals = self.ranked(np.vstack([pop[:elites], off]), evals[:elites] + off_evals)
+        if elite_improvements > 0 and evals[0] is not None:
+            # Memetic step: a longer solve of the best chromosome, so its better routes become
+            # the warm start of its offspring.
+            check_canceled(progress)
+            better_ev = self.router.solve(pop[0], evals[0].routes, improvements=elite_improvements)
+            if better_ev is not None and better_ev.fitness < evals[0].fitness:
+                evals[0] = better_ev
+                self.cache[_cache_key(self.pb, pop[0])] = better_ev
+        return pop, evals
+
+
+def _final_sorties(pb: _Problem, best_keys: np.ndarray, best: _Eval, greedy, greedy_eval: _Eval | None,
+                   trails: Sequence[Trail], fleet: Fleet, notes: list[str], subarea_id: int, takeoff: Point,
+                   landing: Point) -> tuple[tuple[Sortie, ...], np.ndarray, list[str]]:
+    """The best chromosome's sorties (the greedy baseline's if that is better), checked.
+
+    Raises
+    ------
+    PlanCheckError : the sorties fail the sortie checker (a bug).
+    """
+    sorties = _sorties_from(pb, best_keys, best.routes, subarea_id, takeoff, landing)
+    if greedy is not None and greedy_eval is not None and greedy_eval.fitness < _fit(best):
+        sorties = greedy  # cannot happen when the seed decodes to the witness, kept as a guard
+        best_keys, _ = _keys_of(greedy, trails)
+        notes.append("the GA found nothing better than the greedy baseline")
+    problems = check_sorties(sorties, trails, fleet)
+    if problems:
+        raise PlanCheckError(
+            f"sub-area {subarea_id}: the assignment failed its check: " + "; ".join(problems)
+        )
+    return sorties, best_keys, notes
+
+
+def _warn_after(router: _Router, sorties: Sequence[Sortie], n_uavs: int, subarea_id: int, notes: list[str],
+                progress: Progress | None) -> int:
+    """Notes (and warnings) on time-capped solves and idle UAVs; returns the idle UAVs."""
+    if router.n_time_capped:
+        msg = (f"sub-area {subarea_id}: {router.n_time_capped} of {router.n_solves} routing solves stopped on "
+               f"their time limit (the machine is slow or busy), so this plan may differ from run to run; "
+               f"raise the solve time limit to make it repeatable")
+        notes.append(msg)
+        if progress is not None:
+            progress.warn(msg)
+    idle = n_uavs - len(sorties)
+    if idle > 0:
+        msg = f"sub-area {subarea_id}: {idle} of {n_uavs} UAVs have nothing to fly and stay on the car"
+        notes.append(msg)
+        if progress is not None:
+            progress.warn(msg)
+    return idle
+
+
 def plan_subarea(
     trails: Sequence[Trail],
     takeoff: Point,
@@ -545,80 +635,19 @@ def plan_subarea(
     n = len(trails)
     n_uavs = fleet.num_uavs
     notes: list[str] = []
+    # Long for its docstring and the stats it returns; the GA's steps are _Rkga's methods.
 
     greedy = greedy_sorties(trails, takeoff, landing, fleet, subarea_id=subarea_id)
     greedy_eval = _eval_of(greedy, trails) if greedy else None
-    cache: dict[bytes, _Eval | None] = {}
-    hits = 0
-
-    def evaluate(keys: np.ndarray, hint: list[list[int]] | None) -> _Eval | None:
-        nonlocal hits
-        ck = _cache_key(pb, keys)
-        if ck in cache:
-            hits += 1
-            return cache[ck]
-        check_canceled(progress)
-        ev = router.solve(keys, hint)
-        cache[ck] = ev
-        return ev
-
-    # Initial population: the greedy witness's keys first, the rest uniform (Alg. 2, line 1).
-    pop = rng.random((population, n))
-    hint0 = None
-    if greedy is not None:
-        gkeys, hint0 = _keys_of(greedy, trails)
-        pop[0] = gkeys
-    evals: list[_Eval | None] = []
-    for j in range(population):
-        evals.append(evaluate(pop[j], hint0 if (j == 0 or init_from_greedy) else None))
-        if progress is not None and j % 10 == 0:
-            progress.set_fraction(0.9 * j / population / (iterations + 1))
-    if greedy_eval is not None and (evals[0] is None or evals[0].fitness > greedy_eval.fitness):
-        evals[0] = greedy_eval  # the witness itself is a valid decoding of its keys
-
-    def fit(e: _Eval | None) -> tuple[float, float, float]:
-        return e.fitness if e is not None else _INFEASIBLE
-
-    def ranked(p: np.ndarray, ev: list[_Eval | None]) -> tuple[np.ndarray, list[_Eval | None]]:
-        order = sorted(range(len(ev)), key=lambda j: fit(ev[j]))
-        return p[order], [ev[j] for j in order]
-
-    pop, evals = ranked(pop, evals)
-    def longest(e: _Eval | None) -> float:
-        return e.longest if e is not None and e.missing == 0 else math.inf
-
-    history = [longest(evals[0])]
-    n_off = population - elites
+    ga = _Rkga(pb, router, rng, population=population, iterations=iterations, elites=elites,
+               crossover_rate=crossover_rate, mutation_rate=mutation_rate, init_from_greedy=init_from_greedy,
+               progress=progress)
+    pop, evals = ga.initial_population(greedy, greedy_eval, trails)
+    history = [_longest(evals[0])]
     for it in range(iterations):
-        # Parents (Alg. 2, line 4): binary tournaments; the fitter parent gives each gene with
-        # probability crossover_rate (line 5); genes are redrawn with mutation_rate (line 6).
-        a = rng.integers(0, population, size=(n_off, 2))
-        b = rng.integers(0, population, size=(n_off, 2))
-        pa = np.minimum(a[:, 0], a[:, 1])  # population is sorted: lower index is fitter
-        pbi = np.minimum(b[:, 0], b[:, 1])
-        better = np.minimum(pa, pbi)
-        worse = np.maximum(pa, pbi)
-        take = rng.random((n_off, n)) < crossover_rate
-        off = np.where(take, pop[better], pop[worse])
-        mut = rng.random((n_off, n)) < mutation_rate
-        off = np.where(mut, rng.random((n_off, n)), off)
-        off_evals = []
-        for j in range(n_off):
-            parent = evals[better[j]]
-            off_evals.append(evaluate(off[j], parent.routes if parent is not None else hint0))
-            if progress is not None and j % 10 == 0:
-                progress.set_fraction(0.9 * (it + 1 + j / n_off) / (iterations + 1))
-        # Next generation (line 7): elites and offspring, sorted (Alg. 1, line 10).
-        pop, evals = ranked(np.vstack([pop[:elites], off]), evals[:elites] + off_evals)
-        if elite_improvements > 0 and evals[0] is not None:
-            # Memetic step: a longer solve of the best chromosome, so its better routes become
-            # the warm start of its offspring.
-            check_canceled(progress)
-            better_ev = router.solve(pop[0], evals[0].routes, improvements=elite_improvements)
-            if better_ev is not None and better_ev.fitness < evals[0].fitness:
-                evals[0] = better_ev
-                cache[_cache_key(pb, pop[0])] = better_ev
-        history.append(longest(evals[0]))
+        pop, evals = ga.next_generation(it, pop, evals, elite_improvements)
+        history.append(_longest(evals[0]))
+    longest, hits = _longest, ga.hits
 
     best_keys, best = pop[0], evals[0]
     if best is not None and polish_improvements > 0:
@@ -643,29 +672,9 @@ def plan_subarea(
             f"({fleet.flight_length:,.0f} m, car legs included); make the sub-area smaller or move the car "
             f"closer."
         )
-    sorties = _sorties_from(pb, best_keys, best.routes, subarea_id, takeoff, landing)
-    if greedy is not None and greedy_eval is not None and greedy_eval.fitness < fit(best):
-        sorties = greedy  # cannot happen when the seed decodes to the witness, kept as a guard
-        best_keys, _ = _keys_of(greedy, trails)
-        notes.append("the GA found nothing better than the greedy baseline")
-    problems = check_sorties(sorties, trails, fleet)
-    if problems:
-        raise PlanCheckError(
-            f"sub-area {subarea_id}: the assignment failed its check: " + "; ".join(problems)
-        )
-    if router.n_time_capped:
-        msg = (f"sub-area {subarea_id}: {router.n_time_capped} of {router.n_solves} routing solves stopped on "
-               f"their time limit (the machine is slow or busy), so this plan may differ from run to run; "
-               f"raise the solve time limit to make it repeatable")
-        notes.append(msg)
-        if progress is not None:
-            progress.warn(msg)
-    idle = n_uavs - len(sorties)
-    if idle > 0:
-        msg = f"sub-area {subarea_id}: {idle} of {n_uavs} UAVs have nothing to fly and stay on the car"
-        notes.append(msg)
-        if progress is not None:
-            progress.warn(msg)
+    sorties, best_keys, notes = _final_sorties(pb, best_keys, best, greedy, greedy_eval, trails, fleet, notes,
+                                               subarea_id, takeoff, landing)
+    idle = _warn_after(router, sorties, n_uavs, subarea_id, notes, progress)
     if progress is not None:
         progress.set_fraction(1.0)
     ga_s = time.perf_counter() - t_start

@@ -1,35 +1,6 @@
-"""The car: take-off and landing stops in each sub-area, and the tour between sub-areas.
+"""The car: take-off and landing stops in each sub-area, and the tour between sub-areas (paper Section VII).
 
-Stops (paper Section VII-A). For each sub-area the car's take-off stop T and landing stop
-L are road nodes where the car may park. Among the pairs that keep the plan feasible, the
-chosen pair minimises the paper's objective
-
-    Σ_k ‖T − first entry_k‖²  +  Σ_k ‖L − last exit_k‖²
-
-(the two sums are the paper's equation for the take-off and for the landing). A pair is
-feasible when
-
-* radio: every UAV stays within ``comm_radius`` of the car at every moment of its sortie,
-  while the car is parked at T, drives the road path T → L, and is parked at L. All UAVs
-  take off together at T; the car leaves ``depart_after_s`` later (>= 0: after the last
-  take-off) and reaches L no later than the first landing. The departure time is chosen
-  within the window the parked spells allow, and the whole sortie is then checked exactly
-  (:func:`coverage_planner.core.timeline.max_separation`);
-* battery and tank: every sortie, with its new first and last legs, meets
-  :meth:`Fleet.sortie_violations` exactly.
-
-The road path T → L is the shortest one inside the band of roads within 2·comm_radius of
-the flown paths: a path that leaves that band is out of radio range of every UAV, so it is
-the shortest path that can be feasible. The partition's witness stop (T = L = the witness,
-car parked throughout) is checked first; pairs are examined best-first by objective, so the
-result is never worse than the witness, and the witness is the fall-back when the search
-budget runs out.
-
-Tour (paper Section VII-B). An asymmetric TSP over the sub-areas, solved with OR-Tools
-routing (one vehicle from and back to the depot; arc cost = road distance from one
-sub-area's landing stop to the next one's take-off stop, whole metres rounded up; guided
-local search stopped by a solution count, so the same inputs give the same tour: OR-Tools
-routing takes no seed, and a time limit alone would make the tour depend on machine load).
+How it works, the paper's deviations and the measured figures: ``docs/car.md``.
 """
 
 from __future__ import annotations
@@ -45,7 +16,19 @@ import shapely
 from scipy.sparse.csgraph import dijkstra
 
 from .errors import InfeasibleError, InputError, RoadError
-from .model import LENGTH_TOL, CarLeg, CarSpec, CarTour, Fleet, Point, Sortie, Stop, SubAreaStops, UavPlan
+from .model import (
+    LENGTH_TOL,
+    CarLeg,
+    CarSpec,
+    CarTour,
+    Fleet,
+    Point,
+    Sortie,
+    Stop,
+    SubAreaStops,
+    UavPlan,
+    polyline_length,
+)
 from .progress import Progress, SubProgress, check_canceled
 from .roads import RoadGraph, check_reachable, path_from_predecessors
 from .timeline import car_trajectory, max_separation, sortie_trajectory
@@ -188,7 +171,6 @@ def choose_stops(
             f"got {radio_margin!r}."
         )
     radius = fleet.comm_radius - radio_margin
-    v = fleet.speed
     for s in plan.sorties:
         if s.spray_length > fleet.spray_length + LENGTH_TOL:
             raise InfeasibleError(
@@ -200,91 +182,158 @@ def choose_stops(
         raise InfeasibleError(f"sub-area {sid}: no sortie flies anything, so there is nothing to stop for.")
     if witness is None:
         witness = _default_witness(plan)
+    search = _StopSearch.build(graph, flights, fleet, car, radius=radius, witness=witness, component=component,
+                               departure_samples=departure_samples, sid=sid, progress=progress)
+    found, w_result, w_obj, checks, best_fail = search.run(max_checks, progress)
+    from_witness = False
+    if found is None:
+        if w_result is None:
+            raise _no_feasible_error(graph, sid, search.hull, radius, component, search.m, checks, best_fail, fleet)
+        found = w_result
+        from_witness = True
+    elif w_result is not None and found[:2] == w_result[:2]:
+        from_witness = True
+    i, j, worst, dep, path = found
+    ti, lj = int(search.cand[i]), int(search.cand[j])
+    if progress is not None:
+        progress.set_fraction(1.0)
+    return SubAreaStops(
+        subarea_id=sid,
+        takeoff=Stop(sid, "takeoff", graph.point(ti), ti),
+        landing=Stop(sid, "landing", graph.point(lj), lj),
+        depart_after_s=float(dep),
+        drive_m=polyline_length(path),
+        drive_coords=tuple(path),
+        objective=float(search.fa[i] + search.gb[j]),
+        witness_objective=w_obj,
+        worst_separation_m=float(worst),
+        from_witness=from_witness,
+        candidates=search.m,
+        pairs_checked=checks,
+        seconds=time.perf_counter() - t_start,
+    )
 
-    # Candidates: parking nodes within radio range of the flown paths; the band of roads
-    # the car may drive on: within 2R of them (farther, no UAV can be in range).
-    pts = np.vstack([f.inner for f in flights])
-    hull = shapely.MultiPoint(pts).convex_hull
-    centre = np.asarray(hull.centroid.coords[0])
-    reach = float(np.max(np.hypot(*(pts - centre).T)))
-    near = graph.nodes_within(tuple(centre), reach + radius, parking_only=True, component=component)
-    d_near = shapely.distance(hull, shapely.points(graph.xy[near])) if len(near) else np.zeros(0)
-    cand = near[d_near <= radius]
-    # The witness (car parked throughout) can only hold if every flown point is within
-    # range of it, so one farther than that from the hull is no candidate.
-    w_node = -1
-    if witness is not None:
-        wn, wd = graph.snap([witness], parking_only=True, component=component)
-        w_node = int(wn[0])
-        if progress is not None and w_node >= 0 and wd[0] > 1.0:
-            progress.warn(
-                f"sub-area {sid}: the partition's car stop is {wd[0]:,.0f} m from the nearest place the car "
-                "may park on the depot's roads; that place was checked instead."
-            )
-        if w_node >= 0 and shapely.distance(hull, shapely.Point(graph.point(w_node))) > radius:
-            w_node = -1
-        if w_node >= 0 and w_node not in set(cand.tolist()):
-            cand = np.sort(np.append(cand, w_node))
-    if not len(cand):
-        raise _no_stop_error(graph, sid, hull, radius, component)
-    band = graph.nodes_within(tuple(centre), reach + 2 * radius, parking_only=False, component=component)
-    band = band[shapely.distance(hull, shapely.points(graph.xy[band])) <= 2 * radius]
-    band = np.union1d(band, cand)
-    sub = graph.matrix[band][:, band].tocsr()
-    cand_local = np.searchsorted(band, cand)
-    cxy = graph.xy[cand]
-    m = len(cand)
 
-    # Per candidate and flight: car legs, objective terms, parked-spell exit distances.
-    nf = len(flights)
-    a = np.empty((m, nf))  # take-off leg, T -> inner[0]
-    b = np.empty((m, nf))  # landing leg, inner[-1] -> L
-    fa = np.zeros(m)
-    gb = np.zeros(m)
-    exit_t = np.empty((m, nf))  # distance flown when leaving disc(T, radius), inf: not before inner[-1]
-    back_l = np.empty((m, nf))  # distance before landing when last outside disc(L, radius), likewise
-    inner_len = np.array([f.arc[-1] for f in flights])
-    fixed = np.array([f.fixed_m for f in flights])
-    for k, f in enumerate(flights):
-        a[:, k] = np.hypot(*(cxy - f.inner[0]).T)
-        b[:, k] = np.hypot(*(cxy - f.inner[-1]).T)
-        fa += np.sum((cxy - f.entry) ** 2, axis=1)
-        gb += np.sum((cxy - f.exit) ** 2, axis=1)
-        exit_t[:, k] = _first_exit(cxy, f.inner, f.arc, radius)
-        rev = f.inner[::-1]
-        back_l[:, k] = _first_exit(cxy, rev, inner_len[k] - f.arc[::-1], radius)
-    check_canceled(progress)
-    entry_xy = np.array([f.inner[0] for f in flights])
-    exit_xy = np.array([f.inner[-1] for f in flights])
-    battery_cap = fleet.flight_length + LENGTH_TOL
-    max_drive = car.car_speed * fleet.flight_length / v
+#: A pair of stops found feasible: (take-off candidate, landing candidate, worst UAV-car
+#: distance, departure time after the take-off, road path take-off .. landing).
+_Found = tuple[int, int, float, float, tuple[Point, ...]]
 
-    dcache: dict[int, tuple[np.ndarray, np.ndarray]] = {}
 
-    def routes_from(i: int) -> tuple[np.ndarray, np.ndarray]:
-        if i not in dcache:
-            dist, pred = dijkstra(sub, indices=int(cand_local[i]), return_predecessors=True, limit=max_drive)
-            dcache[i] = (dist, pred)
-        return dcache[i]
+class _StopSearch:
+    """The stop search of one sub-area: the candidates, what each costs, and the exact check of a pair.
 
-    def window(i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    Built once per sub-area (:meth:`build`); :meth:`run` examines pairs best-first by the
+    paper's objective. Candidates are indexed 0..m-1 (``cand`` holds their node ids).
+    """
+
+    def __init__(self, graph: RoadGraph, flights: list[_Flight], fleet: Fleet, car: CarSpec, *, radius: float,
+                 cand: np.ndarray, w_node: int, hull, band: np.ndarray, departure_samples: int) -> None:
+        self.graph, self.flights, self.fleet, self.car = graph, flights, fleet, car
+        self.radius = radius
+        self.cand = cand
+        self.w_node = w_node
+        self.hull = hull
+        self.band = band
+        self.departure_samples = departure_samples
+        self.sub = graph.matrix[band][:, band].tocsr()
+        self.cand_local = np.searchsorted(band, cand)
+        cxy = self.cxy = graph.xy[cand]
+        m = self.m = len(cand)
+        # Per candidate and flight: car legs, objective terms, parked-spell exit distances.
+        nf = self.nf = len(flights)
+        a = self.a = np.empty((m, nf))  # take-off leg, T -> inner[0]
+        b = self.b = np.empty((m, nf))  # landing leg, inner[-1] -> L
+        self.fa = np.zeros(m)
+        self.gb = np.zeros(m)
+        self.exit_t = np.empty((m, nf))  # distance flown when leaving disc(T, radius), inf: not before inner[-1]
+        self.back_l = np.empty((m, nf))  # distance before landing when last outside disc(L, radius), likewise
+        self.inner_len = np.array([f.arc[-1] for f in flights])
+        self.fixed = np.array([f.fixed_m for f in flights])
+        for k, f in enumerate(flights):
+            a[:, k] = np.hypot(*(cxy - f.inner[0]).T)
+            b[:, k] = np.hypot(*(cxy - f.inner[-1]).T)
+            self.fa += np.sum((cxy - f.entry) ** 2, axis=1)
+            self.gb += np.sum((cxy - f.exit) ** 2, axis=1)
+            self.exit_t[:, k] = _first_exit(cxy, f.inner, f.arc, radius)
+            rev = f.inner[::-1]
+            self.back_l[:, k] = _first_exit(cxy, rev, self.inner_len[k] - f.arc[::-1], radius)
+        self.entry_xy = np.array([f.inner[0] for f in flights])
+        self.exit_xy = np.array([f.inner[-1] for f in flights])
+        self.battery_cap = fleet.flight_length + LENGTH_TOL
+        self.max_drive = car.car_speed * fleet.flight_length / fleet.speed
+        self._routes: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+    @classmethod
+    def build(cls, graph: RoadGraph, flights: list[_Flight], fleet: Fleet, car: CarSpec, *, radius: float,
+              witness: Point | None, component: int | None, departure_samples: int, sid: int,
+              progress: Progress | None) -> _StopSearch:
+        """Candidates: parking nodes within radio range of the flown paths (and the witness's node);
+        the band of roads the car may drive on: within 2R of them (farther, no UAV can be in range).
+
+        Raises
+        ------
+        RoadError : no candidate.
+        """
+        pts = np.vstack([f.inner for f in flights])
+        hull = shapely.MultiPoint(pts).convex_hull
+        centre = np.asarray(hull.centroid.coords[0])
+        reach = float(np.max(np.hypot(*(pts - centre).T)))
+        near = graph.nodes_within(tuple(centre), reach + radius, parking_only=True, component=component)
+        d_near = shapely.distance(hull, shapely.points(graph.xy[near])) if len(near) else np.zeros(0)
+        cand = near[d_near <= radius]
+        # The witness (car parked throughout) can only hold if every flown point is within
+        # range of it, so one farther than that from the hull is no candidate.
+        w_node = -1
+        if witness is not None:
+            wn, wd = graph.snap([witness], parking_only=True, component=component)
+            w_node = int(wn[0])
+            if progress is not None and w_node >= 0 and wd[0] > 1.0:
+                progress.warn(
+                    f"sub-area {sid}: the partition's car stop is {wd[0]:,.0f} m from the nearest place the car "
+                    "may park on the depot's roads; that place was checked instead."
+                )
+            if w_node >= 0 and shapely.distance(hull, shapely.Point(graph.point(w_node))) > radius:
+                w_node = -1
+            if w_node >= 0 and w_node not in set(cand.tolist()):
+                cand = np.sort(np.append(cand, w_node))
+        if not len(cand):
+            raise _no_stop_error(graph, sid, hull, radius, component)
+        band = graph.nodes_within(tuple(centre), reach + 2 * radius, parking_only=False, component=component)
+        band = band[shapely.distance(hull, shapely.points(graph.xy[band])) <= 2 * radius]
+        band = np.union1d(band, cand)
+        search = cls(graph, flights, fleet, car, radius=radius, cand=cand, w_node=w_node, hull=hull, band=band,
+                     departure_samples=departure_samples)
+        check_canceled(progress)
+        return search
+
+    def routes_from(self, i: int) -> tuple[np.ndarray, np.ndarray]:
+        """Road distances and predecessors from take-off candidate ``i`` within the band (cached)."""
+        if i not in self._routes:
+            dist, pred = dijkstra(self.sub, indices=int(self.cand_local[i]), return_predecessors=True,
+                                  limit=self.max_drive)
+            self._routes[i] = (dist, pred)
+        return self._routes[i]
+
+    def window(self, i: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """For take-off candidate i and every landing candidate: ok mask, departure window, drive."""
-        dist, _ = routes_from(i)
-        drive_m = dist[cand_local]
-        drive_s = drive_m / car.car_speed
+        m, nf, a, b, radius = self.m, self.nf, self.a, self.b, self.radius
+        cxy, inner_len, v = self.cxy, self.inner_len, self.fleet.speed
+        dist, _ = self.routes_from(i)
+        drive_m = dist[self.cand_local]
+        drive_s = drive_m / self.car.car_speed
         length = a[i][None, :] + inner_len[None, :] + b  # (m, nf) flown polyline
-        ok = np.all(a[i][None, :] + fixed[None, :] + b <= battery_cap, axis=1) & np.isfinite(drive_m)
+        ok = np.all(a[i][None, :] + self.fixed[None, :] + b <= self.battery_cap, axis=1) & np.isfinite(drive_m)
         # Leaving disc(T): on the inner path, or else on the last leg towards L.
-        ex = np.broadcast_to(exit_t[i][None, :], (m, nf)).copy()
+        ex = np.broadcast_to(self.exit_t[i][None, :], (m, nf)).copy()
         todo = ~np.isfinite(ex)
         if todo.any():
-            sig = _circle_exit(exit_xy[None, :, :], cxy[:, None, :], cxy[i][None, None, :], radius)
+            sig = _circle_exit(self.exit_xy[None, :, :], cxy[:, None, :], cxy[i][None, None, :], radius)
             ex = np.where(todo, a[i][None, :] + inner_len[None, :] + sig, ex)
         # Last outside disc(L), counted back from the landing: inner path, or the first leg.
-        bk = back_l.copy()
+        bk = self.back_l.copy()
         todo = ~np.isfinite(bk)
         if todo.any():
-            sig = _circle_exit(entry_xy[None, :, :], cxy[i][None, None, :], cxy[:, None, :], radius)
+            sig = _circle_exit(self.entry_xy[None, :, :], cxy[i][None, None, :], cxy[:, None, :], radius)
             bk = np.where(todo, b + inner_len[None, :] + sig, bk)
         dur = length / v
         t_exit = np.min(ex, axis=1) / v
@@ -294,109 +343,92 @@ def choose_stops(
         ok &= hi >= lo - 1e-9
         return ok, lo, np.maximum(hi, lo), drive_m
 
-    def exact(i: int, j: int, lo: float, hi: float) -> tuple[float, float, tuple[Point, ...], list[Sortie]]:
+    def exact(self, i: int, j: int, lo: float, hi: float) -> tuple[float, float, tuple[Point, ...], list[Sortie]]:
         """Worst UAV-car distance for stops (i, j), best departure time, road path, sorties."""
-        tp, lp = graph.point(int(cand[i])), graph.point(int(cand[j]))
-        sorties = [_sortie_at(f.sortie, tp, lp) for f in flights]
+        graph, fleet, v = self.graph, self.fleet, self.fleet.speed
+        tp, lp = graph.point(int(self.cand[i])), graph.point(int(self.cand[j]))
+        sorties = [_sortie_at(f.sortie, tp, lp) for f in self.flights]
         if any(fleet.sortie_violations(s.spray_length, s.length) for s in sorties):
             return math.inf, 0.0, (), sorties
         if i == j:
             path: tuple[Point, ...] = (tp,)
             deps = [lo]
         else:
-            _, pred = routes_from(i)
-            loc = path_from_predecessors(pred, int(cand_local[i]), int(cand_local[j]))
-            path = graph.coords_of(band[loc])
-            deps = sorted(set(np.linspace(lo, hi, max(1, departure_samples)).tolist())) if hi > lo else [lo]
+            _, pred = self.routes_from(i)
+            loc = path_from_predecessors(pred, int(self.cand_local[i]), int(self.cand_local[j]))
+            path = graph.coords_of(self.band[loc])
+            deps = (sorted(set(np.linspace(lo, hi, max(1, self.departure_samples)).tolist())) if hi > lo
+                    else [lo])
         trajs = [sortie_trajectory(s, v) for s in sorties]
         best = (math.inf, lo)
         end = max(tr.end for tr in trajs)
         for dep in deps:
-            ctr = car_trajectory(tp, path, depart_s=dep, car_speed=car.car_speed, t0=0.0, t_end=end)
+            ctr = car_trajectory(tp, path, depart_s=dep, car_speed=self.car.car_speed, t0=0.0, t_end=end)
             worst = max(max_separation(tr, ctr, tr.start, tr.end)[0] for tr in trajs)
             if worst < best[0]:
                 best = (worst, dep)
         return best[0], best[1], path, sorties
 
-    # The witness first: its objective bounds the search.
-    checks = 0
-    w_obj = math.nan
-    w_result = None
-    best_fail = (math.inf, -1, -1)
-    if w_node >= 0:
-        wi = int(np.searchsorted(cand, w_node))
-        w_obj = float(fa[wi] + gb[wi])
-        ok, lo, hi, _ = window(wi)
-        worst, dep, path, _ = exact(wi, wi, float(lo[wi]), float(hi[wi]))
-        checks += 1
-        if worst <= radius + LENGTH_TOL:
-            w_result = (wi, wi, worst, dep, path)
-        else:
-            best_fail = (worst, wi, wi)
+    def run(self, max_checks: int, progress: Progress | None
+            ) -> tuple[_Found | None, _Found | None, float, int, float]:
+        """The witness first (its objective bounds the search), then pairs best-first by objective.
 
-    order_l = np.lexsort((np.arange(m), gb))
-    g_min = float(gb[order_l[0]])
-    heap: list[tuple[float, int, int]] = [(float(fa[i] + g_min), int(i), -1) for i in range(m)]
-    heapq.heapify(heap)
-    expanded: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
-    found = None
-    bound = float(w_obj) if w_result is not None else math.inf
-    while heap and checks < max_checks:
-        key, i, pos = heapq.heappop(heap)
-        if key > bound + 1e-9:
-            break
-        if pos < 0:
-            ok, lo, hi, drive_m = window(i)
-            js = np.flatnonzero(ok)
-            js = js[np.lexsort((js, drive_m[js], gb[js]))]
-            expanded[i] = (js, lo, hi, drive_m)
-            if len(js):
-                heapq.heappush(heap, (float(fa[i] + gb[js[0]]), i, 0))
-            continue
-        js, lo, hi, drive_m = expanded[i]
-        j = int(js[pos])
-        if w_result is not None and i == w_result[0] and j == w_result[1]:
-            found = w_result
-            break
-        worst, dep, path, _ = exact(i, j, float(lo[j]), float(hi[j]))
-        checks += 1
-        if checks % 50 == 0:
-            check_canceled(progress)
-        if worst <= radius + LENGTH_TOL:
-            found = (i, j, worst, dep, path)
-            break
-        if worst < best_fail[0]:
-            best_fail = (worst, i, j)
-        if pos + 1 < len(js):
-            heapq.heappush(heap, (float(fa[i] + gb[js[pos + 1]]), i, pos + 1))
-    from_witness = False
-    if found is None:
-        if w_result is None:
-            raise _no_feasible_error(graph, sid, hull, radius, component, m, checks, best_fail[0], fleet)
-        found = w_result
-        from_witness = True
-    elif w_result is not None and found[:2] == w_result[:2]:
-        from_witness = True
-    i, j, worst, dep, path = found
-    ti, lj = int(cand[i]), int(cand[j])
-    drive = float(sum(math.dist(p, q) for p, q in zip(path[:-1], path[1:])))
-    if progress is not None:
-        progress.set_fraction(1.0)
-    return SubAreaStops(
-        subarea_id=sid,
-        takeoff=Stop(sid, "takeoff", graph.point(ti), ti),
-        landing=Stop(sid, "landing", graph.point(lj), lj),
-        depart_after_s=float(dep),
-        drive_m=drive,
-        drive_coords=tuple(path),
-        objective=float(fa[i] + gb[j]),
-        witness_objective=w_obj,
-        worst_separation_m=float(worst),
-        from_witness=from_witness,
-        candidates=m,
-        pairs_checked=checks,
-        seconds=time.perf_counter() - t_start,
-    )
+        Returns the first feasible pair (None if none within ``max_checks``), the witness's
+        result (None when it fails), its objective, the pairs checked and the smallest worst
+        distance among failed pairs.
+        """
+        fa, gb, m, radius = self.fa, self.gb, self.m, self.radius
+        checks = 0
+        w_obj = math.nan
+        w_result = None
+        best_fail = (math.inf, -1, -1)
+        if self.w_node >= 0:
+            wi = int(np.searchsorted(self.cand, self.w_node))
+            w_obj = float(fa[wi] + gb[wi])
+            ok, lo, hi, _ = self.window(wi)
+            worst, dep, path, _ = self.exact(wi, wi, float(lo[wi]), float(hi[wi]))
+            checks += 1
+            if worst <= radius + LENGTH_TOL:
+                w_result = (wi, wi, worst, dep, path)
+            else:
+                best_fail = (worst, wi, wi)
+
+        order_l = np.lexsort((np.arange(m), gb))
+        g_min = float(gb[order_l[0]])
+        heap: list[tuple[float, int, int]] = [(float(fa[i] + g_min), int(i), -1) for i in range(m)]
+        heapq.heapify(heap)
+        expanded: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
+        found = None
+        bound = float(w_obj) if w_result is not None else math.inf
+        while heap and checks < max_checks:
+            key, i, pos = heapq.heappop(heap)
+            if key > bound + 1e-9:
+                break
+            if pos < 0:
+                ok, lo, hi, drive_m = self.window(i)
+                js = np.flatnonzero(ok)
+                js = js[np.lexsort((js, drive_m[js], gb[js]))]
+                expanded[i] = (js, lo, hi, drive_m)
+                if len(js):
+                    heapq.heappush(heap, (float(fa[i] + gb[js[0]]), i, 0))
+                continue
+            js, lo, hi, drive_m = expanded[i]
+            j = int(js[pos])
+            if w_result is not None and i == w_result[0] and j == w_result[1]:
+                found = w_result
+                break
+            worst, dep, path, _ = self.exact(i, j, float(lo[j]), float(hi[j]))
+            checks += 1
+            if checks % 50 == 0:
+                check_canceled(progress)
+            if worst <= radius + LENGTH_TOL:
+                found = (i, j, worst, dep, path)
+                break
+            if worst < best_fail[0]:
+                best_fail = (worst, i, j)
+            if pos + 1 < len(js):
+                heapq.heappush(heap, (float(fa[i] + gb[js[pos + 1]]), i, pos + 1))
+        return found, w_result, w_obj, checks, best_fail[0]
 
 
 def _nearest_parking(graph: RoadGraph, hull, component: int | None) -> tuple[float, int]:

@@ -18,7 +18,7 @@ from shapely.geometry.base import BaseGeometry
 from .model import LENGTH_TOL, TIME_TOL, Fleet, Trail, UavPlan
 
 #: Coverage of the coverable area below this fails the plan. Offset loops leave a dry wedge of
-#: about 2.3 m² behind every right-angled loop corner (core/trails.py), about 1 % on 40 m paddies.
+#: about 2.3 m² behind every right-angled loop corner (docs/trails.md), about 1 % on 40 m paddies.
 MIN_COVERAGE = 0.98
 #: Overspray (share of the sprayable area sprayed outside it) above this fails the plan.
 MAX_OVERSPRAY = 0.002

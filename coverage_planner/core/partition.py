@@ -1,97 +1,6 @@
-"""Partition of the farm into sub-areas, each covered by one battery cycle of the fleet.
+"""Partition of the farm into sub-areas, each covered by one battery cycle of the fleet (paper Section IV).
 
-This is the PARTITION stage (paper Section IV). The sprayable farm (fields minus obstacles)
-is split into sub-areas so that, for every sub-area, the car can park at one stop from
-which
-
-* every point of the sub-area is within ``comm_radius - margin`` (radio), and
-* the sub-area's trails fit in at most ``num_uavs`` sorties that each meet
-  :meth:`Fleet.sortie_violations` exactly, car legs included (battery and tank).
-
-Method
-------
-1. **Clusters.** Two pieces of farm farther apart than ``2·(comm_radius - margin)`` can
-   never share a sub-area (no radio disc holds both), so the farm is first split into
-   clusters: the connected components of "closer than that" (exact GEOS distances).
-   Each cluster is partitioned on its own.
-2. **How many.** The paper's count ``n = ceil(A / (K·A_max))`` is reported as
-   ``n_initial``. Offset trails are a few per cent longer than ``area / swath`` (corners,
-   centre passes), so a cluster starts from ``ceil(need)``, ``need`` the larger of
-   ``A_c / (K·A_max)`` and the offset-trail length of its whole fields over
-   ``K·spray_length``; ``n_start``, the sum over clusters, is never below ``n_initial``.
-3. **Groups.** The paper partitions one farm of seven sub-areas. A cluster needing more
-   than ``max_group`` (8) is first cut by straight lines into groups of at most that many
-   (recursive bisection, areas exactly in the ratio of the halves' counts, along the one of
-   12 directions that cuts the least length of field, compact halves breaking ties). Groups
-   are partitioned apart, so each needs its own slack: such a cluster starts from
-   ``ceil(need / bisect_fill)`` (0.96). This keeps every GA run at the paper's size (about
-   a second) instead of one slow, poorly converging run with 50 seeds on a sparse region.
-4. **GA over Voronoi seeds** (paper IV.1-IV.2). A chromosome is ``n`` seed points inside
-   the group; its sub-areas are the Voronoi cells of the seeds clipped to the farm.
-   The fitness is the paper's equation (1)::
-
-       fitness = w1 / var(A) + w2 · mean(C)² / var(C) + w3 / max(C)
-
-   with its first and third terms scaled by constants of the farm so the weights are
-   comparable: ``w1 · mean(A)² / var(A)`` and ``w3 · C0 / max(C)``, ``C0 = 2·sqrt(pi·A/n)``
-   the perimeter of a disc of the mean area. Since ``mean(A) = A/n`` is the same for every
-   chromosome of a run, this is exactly equation (1) with ``w1' = w1·(A/n)²`` and
-   ``w3' = w3·C0``. The variance ratios are floored at the estimator's accuracy
-   (``AREA_CV2_FLOOR``: 1 % CV, ``PERIMETER_CV2_FLOOR``: 4 % CV), which guards
-   ``var = 0`` and keeps the GA from chasing noise. The paper states the partition is
-   searched "based on the area and dimension constraints": equation (1) is divided by
-   ``1 + penalty · violation`` (:func:`constraint_violation`: cells larger than the
-   fleet's area per cycle, or wider than the radio radius; ``penalty=0`` gives
-   equation (1) alone).
-   Elites are kept; children come from tournament selection, a crossover that pairs the
-   two parents' seeds by an optimal assignment (seeds have no natural order) and takes each
-   pair's seed from either parent, and Gaussian mutation whose step shrinks over the run;
-   seeds that leave the farm move to the nearest sample. A tenth of the first population
-   is Lloyd-relaxed (centroidal Voronoi), which gives the GA compact cells to start from.
-5. **Cheap fitness.** An exact Voronoi clip per chromosome costs tens of milliseconds on a
-   real farm (minutes per run), so the GA scores chromosomes on a sample grid instead:
-   square cells of side ``h`` (about ``samples_per_subarea`` cells per sub-area) clipped
-   exactly to the farm once; each occupied cell is one sample point (the centroid of its
-   clipped part) carrying its exact area, so areas per sub-area are a weighted count of
-   the samples nearest each seed (within about 1 % of the exact clip). Perimeters are the
-   farm boundary (segmented at ``h/2``, each piece given to the seed nearest its midpoint)
-   plus the internal Voronoi edges, estimated from label changes between the 8-neighbours
-   of the grid with the discrete Cauchy-Crofton formula
-   ``L = pi/8 · (h·n_axis + h/sqrt(2)·n_diagonal)`` (within -5 %/+3 % of the true length
-   at any angle). A cell's radius is its farthest sample from its area centroid. Nearest
-   seeds are found for the whole population at once with one matrix product
-   (``|s|² - 2 p·s``). Only the winning chromosome is clipped exactly
-   (``shapely.voronoi_polygons``); then fragments of a cut field that no swath fits into,
-   or smaller than ``snap_fraction`` of the field, join the neighbouring fragment of the
-   same field when that keeps the balance (:func:`_tidy_cuts`).
-6. **Feasibility is real.** For each sub-area, trails are generated per piece with
-   :func:`trails.offset_trails`, long ones cut with :func:`sorties.split_long_trails`, and
-   :func:`sorties.greedy_sorties` must pack them into ``<= K`` sorties from the chosen stop
-   (take-off and landing there); the sorties are checked again against
-   :meth:`Fleet.sortie_violations` and for flying every trail. The stop is a row of
-   ``stop_candidates`` (road nodes) whose farthest distance to the sub-area (a vertex of
-   its convex hull) is within the radio radius, tried nearest the sub-area's centroid
-   first; without candidates it is the centre of the sub-area's smallest enclosing circle.
-   Transit legs are straight lines between the stop and points of the sub-area, so they
-   stay inside the convex hull of both, hence inside the radio disc.
-7. **Raising n.** When some sub-area of a group is infeasible, the group is partitioned
-   again: with another GA seed at the same count once (``retries``) if only battery
-   limits failed, else with one more sub-area (up to ``repartitions`` times; the paper's
-   rule). If sub-areas still fail, the attempt with the fewest failures is kept and only
-   its failing sub-areas are split (GA with 2, then 3 seeds, recursively). The search
-   stops with :class:`InfeasibleError` at ``max_subareas`` (default ``max(4·n_start,
-   n_start + 10)``).
-8. **Unfixable inputs** are reported before any search: a field with a point farther than
-   the radio radius from every stop candidate, or so far that the flight there and back
-   alone exceeds one battery (checked on the field boundary every few metres and on a
-   10 m grid inside). A sub-area that fails the radio test during the search is checked
-   again at 5 m before it is split.
-
-Radio margin
-------------
-The radio radius used is ``comm_radius - margin`` with ``margin = max(5 % of comm_radius,
-10 m)`` by default (25 m for 500 m): it absorbs GNSS error of UAV and car (a few metres
-each) and where along the road the car actually parks (road nodes are 25 m apart).
+How it works, the paper's deviations and the measured figures: ``docs/partition.md``.
 """
 
 from __future__ import annotations
@@ -99,6 +8,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field, replace
+from enum import Enum
 from typing import Any, Callable, Sequence
 
 import numpy as np
@@ -111,10 +21,10 @@ from shapely.geometry.base import BaseGeometry
 
 from .errors import InfeasibleError, InputError
 from .geometry import MIN_PART_AREA, polygon_parts
-from .model import LENGTH_TOL, Fleet, Point, Sortie, SubArea, Trail
+from .model import LENGTH_TOL, NARROW_MODES, Fleet, Point, Sortie, SubArea, Trail
 from .progress import Progress, SubProgress, check_canceled
 
-FieldId = Any  # int | str: the FIELDS feature id a piece comes from
+FieldId = Any  # int | str: the FIELDS feature id a field part comes from
 
 #: Squared coefficients of variation below these count as these: the sample grid measures
 #: areas to about 1 % and perimeters to about 4 % (see the module docstring), so differences
@@ -206,18 +116,18 @@ def default_tools() -> PartitionTools:
 # --------------------------------------------------------------------------- input
 
 
-Piece = tuple[FieldId, Polygon]
+FieldPart = tuple[FieldId, Polygon]
 
 
 def _field_pieces(
     area: BaseGeometry | Sequence[tuple[FieldId, BaseGeometry]],
-) -> tuple[list[Piece], list[str]]:
+) -> tuple[list[FieldPart], list[str]]:
     """Valid, pairwise disjoint polygons with the field each comes from."""
     if isinstance(area, BaseGeometry):
         items: list[tuple[FieldId, BaseGeometry]] = [(i + 1, p) for i, p in enumerate(polygon_parts(area))]
     else:
         items = list(area)
-    pieces: list[Piece] = []
+    pieces: list[FieldPart] = []
     for fid, g in items:
         if g is None or g.is_empty:
             continue
@@ -237,7 +147,7 @@ def _field_pieces(
     for i, j in zip(left.tolist(), right.tolist()):
         if j < i:
             earlier.setdefault(i, []).append(j)
-    out: list[Piece] = []
+    out: list[FieldPart] = []
     for i, (fid, p) in enumerate(pieces):
         js = earlier.get(i)
         if js:
@@ -279,7 +189,7 @@ def _stops_array(stop_candidates: Any) -> np.ndarray | None:
 # --------------------------------------------------------------------------- clusters
 
 
-def _clusters(pieces: Sequence[Piece], gap: float) -> list[list[int]]:
+def _clusters(pieces: Sequence[FieldPart], gap: float) -> list[list[int]]:
     """Connected components of 'closer than ``gap``' (pieces farther apart never share a sub-area)."""
     n = len(pieces)
     parent = list(range(n))
@@ -308,10 +218,10 @@ def _clusters(pieces: Sequence[Piece], gap: float) -> list[list[int]]:
 _CUT_ANGLES = 12
 
 
-def _split_by_halfplane(pieces: Sequence[Piece], half: Polygon) -> tuple[list[Piece], list[Piece]]:
+def _split_by_halfplane(pieces: Sequence[FieldPart], half: Polygon) -> tuple[list[FieldPart], list[FieldPart]]:
     """Pieces inside and outside ``half`` (a huge box standing for a half-plane)."""
-    inside: list[Piece] = []
-    outside: list[Piece] = []
+    inside: list[FieldPart] = []
+    outside: list[FieldPart] = []
     for fid, p in pieces:
         if half.contains(p):
             inside.append((fid, p))
@@ -323,7 +233,7 @@ def _split_by_halfplane(pieces: Sequence[Piece], half: Polygon) -> tuple[list[Pi
     return inside, outside
 
 
-def _bisect(pieces: Sequence[Piece], n: int, max_group: int) -> list[tuple[list[Piece], int]]:
+def _bisect(pieces: Sequence[FieldPart], n: int, max_group: int) -> list[tuple[list[FieldPart], int]]:
     """Cut a cluster by straight lines into groups of at most ``max_group`` sub-areas.
 
     A group needing ``n > max_group`` sub-areas is cut in two with areas in the ratio
@@ -405,7 +315,7 @@ def _grid_spacing(area: float, perimeter: float, target: int, cap: int) -> float
     return h
 
 
-def _build_samples(pieces: Sequence[Piece], n: int, samples_per_subarea: int) -> _Samples:
+def _build_samples(pieces: Sequence[FieldPart], n: int, samples_per_subarea: int) -> _Samples:
     geoms = [p for _, p in pieces]
     area = float(sum(p.area for p in geoms))
     perimeter = float(sum(p.length for p in geoms))
@@ -721,7 +631,7 @@ def _run_ga(
 # --------------------------------------------------------------------------- exact clip
 
 
-def _exact_partition(pieces: Sequence[Piece], seeds: np.ndarray) -> list[list[tuple[int, Polygon]]]:
+def _exact_partition(pieces: Sequence[FieldPart], seeds: np.ndarray) -> list[list[tuple[int, Polygon]]]:
     """Voronoi cells of ``seeds`` (world) clipped to the pieces: per cell, (piece index, polygon) list."""
     seeds = np.unique(seeds, axis=0)
     geoms = [p for _, p in pieces]
@@ -878,18 +788,26 @@ def _hull_points(geom: BaseGeometry) -> np.ndarray:
 # --------------------------------------------------------------------------- feasibility
 
 
+class FailureKind(Enum):
+    """Why a candidate sub-area is not feasible."""
+
+    RADIO = "radio"  # no stop within the radio radius of all of it
+    BATTERY = "battery"  # its trails do not pack into K sorties within tank and battery
+
+
 @dataclass(frozen=True)
 class _Check:
     ok: bool
-    pieces: tuple[Piece, ...]
+    pieces: tuple[FieldPart, ...]
     geometry: BaseGeometry
     stop: Point | None = None
     radius: float = math.inf
     trails: tuple[Trail, ...] = ()
     sorties: tuple[Sortie, ...] = ()
-    reason: str = ""
+    reason: str = ""  # for messages: "<kind>: why"
     warnings: tuple[str, ...] = ()
     narrow_area: float = 0.0
+    kind: FailureKind | None = None  # None when ok
 
 
 class _Checker:
@@ -957,7 +875,7 @@ class _Checker:
         pts = [(float(good[i, 0]), float(good[i, 1])) for i in order_idx]
         return pts, float(gd[order_idx[0]]), ""
 
-    def check(self, pieces: Sequence[Piece], label: str) -> _Check:
+    def check(self, pieces: Sequence[FieldPart], label: str) -> _Check:
         t0 = time.perf_counter()
         self.calls += 1
         try:
@@ -965,11 +883,11 @@ class _Checker:
         finally:
             self.seconds += time.perf_counter() - t0
 
-    def _check(self, pieces: tuple[Piece, ...], label: str) -> _Check:
+    def _check(self, pieces: tuple[FieldPart, ...], label: str) -> _Check:
         geom = shapely.union_all([p for _, p in pieces])
         order, radius, why = self._radio(geom)
         if not order:
-            return _Check(False, pieces, geom, radius=radius, reason=f"radio: {why}")
+            return _Check(False, pieces, geom, radius=radius, reason=f"radio: {why}", kind=FailureKind.RADIO)
         fleet = self.fleet
         trails: list[Trail] = []
         warnings: list[str] = []
@@ -1002,7 +920,7 @@ class _Checker:
             )
         return _Check(
             False, pieces, geom, order[0], radius, trails_t,
-            reason=self._explain(trails_t, order[0]), warnings=tuple(warnings),
+            reason=self._explain(trails_t, order[0]), warnings=tuple(warnings), kind=FailureKind.BATTERY,
         )
 
     @staticmethod
@@ -1054,7 +972,7 @@ def _nearest_stop_profile(poly: Polygon, tree: cKDTree, step: float) -> tuple[fl
 
 
 def _check_reachable(
-    pieces: Sequence[Piece], fleet: Fleet, radius: float, margin: float, stops: np.ndarray | None
+    pieces: Sequence[FieldPart], fleet: Fleet, radius: float, margin: float, stops: np.ndarray | None
 ) -> None:
     """Raise :class:`InfeasibleError` for fields no number of sub-areas can serve."""
     if stops is None:
@@ -1095,7 +1013,7 @@ def _check_reachable(
 
 
 def _trail_lengths(
-    pieces: Sequence[Piece], fleet: Fleet, tools: PartitionTools, narrow: str, progress: Progress | None
+    pieces: Sequence[FieldPart], fleet: Fleet, tools: PartitionTools, narrow: str, progress: Progress | None
 ) -> list[float]:
     """Offset-trail length of every whole piece (m)."""
     out = []
@@ -1156,7 +1074,7 @@ def _validate(
             raise InputError(f"{name} must be between {lo:g} and {hi:g} (got {v!r}).")
     if not (isinstance(mutation_scale, int | float) and mutation_scale > 0):
         raise InputError(f"mutation_scale must be greater than 0 (got {mutation_scale!r}).")
-    if narrow not in ("skip", "centreline"):
+    if narrow not in NARROW_MODES:
         raise InputError(f"narrow must be 'skip' or 'centreline' (got {narrow!r}).")
     return w  # type: ignore[return-value]
 
@@ -1183,6 +1101,155 @@ class _Monotone:
 
     def canceled(self) -> bool:
         return self.parent is not None and self.parent.canceled()
+
+
+@dataclass(frozen=True)
+class _Group:
+    """Field parts the GA partitions together (a cluster, or a straight-cut group of one)."""
+
+    label: str
+    pieces: list[FieldPart]
+    n: int  # sub-areas to start from
+    area_cap: float  # the GA's area cap per sub-area (K·A_max less the trails' overhead)
+
+
+def _plan_groups(pieces: Sequence[FieldPart], clusters: Sequence[Sequence[int]], length_of: Sequence[float],
+                 fleet: Fleet, max_group: int, bisect_fill: float) -> tuple[list[_Group], int]:
+    """The groups the GA runs on, and the sub-area count the search starts from."""
+    cap_area = fleet.num_uavs * fleet.max_area_per_uav
+    spray_cap = fleet.num_uavs * fleet.spray_length
+    n_start = 0
+    work: list[_Group] = []
+    for ci, members in enumerate(clusters):
+        cp = [pieces[i] for i in members]
+        a_c = sum(p.area for _, p in cp)
+        l_c = sum(length_of[i] for i in members)
+        need = max(a_c / cap_area, l_c / spray_cap)
+        nc = max(1, math.ceil(need - 1e-9))
+        if nc > max_group:
+            # Groups are partitioned apart, so each needs its own slack: start at bisect_fill.
+            nc = max(nc, math.ceil(need / bisect_fill - 1e-9))
+        n_start += nc
+        overhead = max(1.0, l_c * fleet.swath_width / a_c) if a_c > 0 else 1.0
+        for gi, (gp, ng) in enumerate(_bisect(cp, nc, max_group)):
+            label = f"cluster {ci + 1}" + (f" group {gi + 1}" if nc > max_group else "")
+            work.append(_Group(label, gp, ng, cap_area / overhead))
+    return work, n_start
+
+
+@dataclass
+class _Search:
+    """The partition search over the groups: GA splits, feasibility checks, and the sub-area count."""
+
+    fleet: Fleet
+    opts: _GaOptions
+    seed: int
+    snap_fraction: float
+    checker: _Checker
+    stops: np.ndarray | None
+    radius: float
+    margin: float
+    limit: int  # max sub-areas
+    n_start: int
+    n_initial: int
+    repartitions: int
+    retries: int
+    progress: Progress | None  # cancel
+    prog: Progress  # fractions and messages
+    count: int  # sub-areas so far, the groups not yet searched at their start count
+    runs: list[GaRun] = field(default_factory=list)
+    timing: dict = field(default_factory=lambda: {"grid_s": 0.0, "ga_s": 0.0, "clip_s": 0.0})
+
+    def split(self, pcs: Sequence[FieldPart], n: int, label: str, key: tuple[int, ...], sub: Progress | None,
+              a_cap: float) -> list[list[FieldPart]]:
+        """GA partition of ``pcs`` into (at most) ``n`` cells, exact clip, small fragments tidied."""
+        if n <= 1:
+            return [list(pcs)]
+        tg = time.perf_counter()
+        smp = _build_samples(pcs, n, self.opts.samples_per_subarea)
+        self.timing["grid_s"] += time.perf_counter() - tg
+        tg = time.perf_counter()
+        rng = np.random.default_rng([self.seed, *key])
+        best, bh, mh = _run_ga(smp, n, replace(self.opts, area_cap=a_cap), rng, sub)
+        dt = time.perf_counter() - tg
+        self.timing["ga_s"] += dt
+        self.runs.append(GaRun(label, n, dt, len(smp.xy), tuple(bh), tuple(mh)))
+        tg = time.perf_counter()
+        cells = _exact_partition(pcs, best + smp.origin)
+        cells = _tidy_cuts(cells, [p.area for _, p in pcs], self.fleet.swath_width, a_cap, self.snap_fraction)
+        self.timing["clip_s"] += time.perf_counter() - tg
+        return [[(pcs[k][0], g) for k, g in cell] for cell in cells]
+
+    def _check_all(self, cells: Sequence[Sequence[FieldPart]], label: str) -> list[_Check]:
+        checks = []
+        for cell in cells:
+            check_canceled(self.progress)
+            checks.append(self.checker.check(cell, label))
+        return checks
+
+    def first_partition(self, wi: int, group: _Group, ga_prog: Progress) -> list[_Check]:
+        """The group partitioned at its start count, again with the same count (another seed) when
+        only batteries fail, then with one more sub-area at a time: the try with fewest failures."""
+        best_try: list[_Check] | None = None
+        n, left, attempt = group.n, self.retries, 0
+        n0 = group.n
+        while n <= n0 + self.repartitions and self.count - n0 + n <= self.limit:
+            cells = self.split(group.pieces, n, group.label, (wi, attempt), ga_prog, group.area_cap)
+            attempt += 1
+            checks = self._check_all(cells, group.label)
+            fails = [c for c in checks if not c.ok]
+            self.prog.info(
+                f"{group.label}: {len(checks)} sub-areas, {len(fails)} infeasible"
+                + "".join(f"; {_describe(c)}: {c.reason}" for c in fails)
+            )
+            if best_try is None or len(fails) < sum(not c.ok for c in best_try):
+                best_try = checks
+            if not fails:
+                break
+            # Trails a little over the tanks are often a matter of where the seeds fell:
+            # another GA run with the same n is cheaper than a sub-area more.
+            if left > 0 and all(c.kind is FailureKind.BATTERY for c in fails):
+                left -= 1
+            else:
+                n += 1
+        assert best_try is not None
+        self.count += len(best_try) - n0
+        return best_try
+
+    def repair(self, wi: int, group: _Group, checks: Sequence[_Check], hi: float) -> list[_Check]:
+        """The feasible sub-areas of ``checks``, each failing one split in two (else three) until all hold.
+
+        Raises
+        ------
+        InfeasibleError : a failure no split can cure, or more than ``limit`` sub-areas.
+        """
+        queue = [c for c in checks if not c.ok]
+        accepted = [c for c in checks if c.ok]
+        splits = 0
+        while queue:
+            check_canceled(self.progress)
+            bad = queue.pop(0)
+            _raise_if_unfixable(bad, self.stops, self.radius, self.margin, self.fleet)
+            cells = [list(bad.pieces)]
+            for m in (2, 3):
+                if self.count - 1 + m > self.limit:
+                    _raise_cap(self.limit, self.n_start, self.n_initial, [bad, *queue])
+                splits += 1
+                sub = SubProgress(self.prog, hi, hi)  # cancel only: the split's share is not known
+                cells = self.split(bad.pieces, m, f"{group.label} split {splits}", (wi, 1000 + splits), sub,
+                                   group.area_cap)
+                if len(cells) >= 2:
+                    break
+            if len(cells) < 2:
+                raise InfeasibleError(
+                    f"{_describe(bad)} cannot be split further and is not feasible: {bad.reason}."
+                )
+            self.count += len(cells) - 1
+            for cell in cells:
+                check_canceled(self.progress)
+                c = self.checker.check(cell, group.label)
+                (accepted.append(c) if c.ok else queue.append(c))
+        return accepted
 
 
 def partition_farm(
@@ -1269,6 +1336,8 @@ def partition_farm(
         ``max_subareas`` sub-areas is feasible.
     Canceled : the user canceled.
     """
+    # Long for its docstring (every knob of the search); the steps are _plan_groups,
+    # _Search.first_partition, _Search.repair and _finalise.
     t_start = time.perf_counter()
     if not isinstance(fleet, Fleet):
         raise InputError("fleet must be a Fleet.")
@@ -1309,23 +1378,7 @@ def partition_farm(
     tl = time.perf_counter()
     length_of = _trail_lengths(pieces, fleet, tools, narrow, progress)
     t_length = time.perf_counter() - tl
-    spray_cap = fleet.num_uavs * fleet.spray_length
-    n_start = 0
-    work: list[tuple[str, list[Piece], int, float]] = []  # (label, pieces, n, area cap) per group
-    for ci, members in enumerate(clusters):
-        cp = [pieces[i] for i in members]
-        a_c = sum(p.area for _, p in cp)
-        l_c = sum(length_of[i] for i in members)
-        need = max(a_c / cap_area, l_c / spray_cap)
-        nc = max(1, math.ceil(need - 1e-9))
-        if nc > max_group:
-            # Groups are partitioned apart, so each needs its own slack: start at bisect_fill.
-            nc = max(nc, math.ceil(need / bisect_fill - 1e-9))
-        n_start += nc
-        overhead = max(1.0, l_c * fleet.swath_width / a_c) if a_c > 0 else 1.0
-        for gi, (gp, ng) in enumerate(_bisect(cp, nc, max_group)):
-            label = f"cluster {ci + 1}" + (f" group {gi + 1}" if nc > max_group else "")
-            work.append((label, gp, ng, cap_area / overhead))
+    work, n_start = _plan_groups(pieces, clusters, length_of, fleet, max_group, bisect_fill)
     limit = max_subareas if max_subareas is not None else max(4 * n_start, n_start + 10)
     if not (isinstance(limit, int) and limit >= 1):
         raise InputError(f"max_subareas must be a whole number of at least 1 (got {max_subareas!r}).")
@@ -1336,93 +1389,24 @@ def partition_farm(
         )
     t_groups = time.perf_counter() - t0 - t_reach - t_length
 
-    checker = _Checker(fleet, radius, stops, tools, narrow, max(1, int(stop_tries)))
-    runs: list[GaRun] = []
-    timing = {"grid_s": 0.0, "ga_s": 0.0, "clip_s": 0.0}
-    state = {"count": n_start}
-
-    def split(
-        pcs: Sequence[Piece], n: int, label: str, key: tuple[int, ...], sub: Progress | None, a_cap: float
-    ) -> list[list[Piece]]:
-        """GA partition of ``pcs`` into (at most) ``n`` cells, exact clip, small fragments tidied."""
-        if n <= 1:
-            return [list(pcs)]
-        tg = time.perf_counter()
-        smp = _build_samples(pcs, n, opts.samples_per_subarea)
-        timing["grid_s"] += time.perf_counter() - tg
-        tg = time.perf_counter()
-        rng = np.random.default_rng([int(seed), *key])
-        best, bh, mh = _run_ga(smp, n, replace(opts, area_cap=a_cap), rng, sub)
-        dt = time.perf_counter() - tg
-        timing["ga_s"] += dt
-        runs.append(GaRun(label, n, dt, len(smp.xy), tuple(bh), tuple(mh)))
-        tg = time.perf_counter()
-        cells = _exact_partition(pcs, best + smp.origin)
-        cells = _tidy_cuts(cells, [p.area for _, p in pcs], fleet.swath_width, a_cap, snap_fraction)
-        timing["clip_s"] += time.perf_counter() - tg
-        return [[(pcs[k][0], g) for k, g in cell] for cell in cells]
-
+    search = _Search(
+        fleet=fleet, opts=opts, seed=int(seed), snap_fraction=snap_fraction,
+        checker=_Checker(fleet, radius, stops, tools, narrow, max(1, int(stop_tries))),
+        stops=stops, radius=radius, margin=margin, limit=limit, n_start=n_start, n_initial=n_initial,
+        repartitions=repartitions, retries=retries, progress=progress, prog=prog, count=n_start,
+    )
     accepted: list[tuple[int, _Check]] = []
     done_area = 0.0
-    for wi, (label, gp, n0, group_cap) in enumerate(work):
+    for wi, group in enumerate(work):
         check_canceled(progress)
-        g_area = sum(p.area for _, p in gp)
+        g_area = sum(p.area for _, p in group.pieces)
         lo = done_area / total_area
         hi = (done_area + g_area) / total_area
-        ga_prog = SubProgress(prog, lo, lo + 0.6 * (hi - lo))
-        best_try: list[_Check] | None = None
-        n, left, attempt = n0, retries, 0
-        while n <= n0 + repartitions and state["count"] - n0 + n <= limit:
-            cells = split(gp, n, label, (wi, attempt), ga_prog, group_cap)
-            attempt += 1
-            checks = []
-            for cell in cells:
-                check_canceled(progress)
-                checks.append(checker.check(cell, label))
-            fails = [c for c in checks if not c.ok]
-            prog.info(
-                f"{label}: {len(checks)} sub-areas, {len(fails)} infeasible"
-                + "".join(f"; {_describe(c)}: {c.reason}" for c in fails)
-            )
-            if best_try is None or len(fails) < sum(not c.ok for c in best_try):
-                best_try = checks
-            if not fails:
-                break
-            # Trails a little over the tanks are often a matter of where the seeds fell:
-            # another GA run with the same n is cheaper than a sub-area more.
-            if left > 0 and all(c.reason.startswith("battery") for c in fails):
-                left -= 1
-            else:
-                n += 1
-        assert best_try is not None
-        state["count"] += len(best_try) - n0
-        queue = [c for c in best_try if not c.ok]
-        accepted.extend((wi, c) for c in best_try if c.ok)
-        splits = 0
-        while queue:
-            check_canceled(progress)
-            bad = queue.pop(0)
-            _raise_if_unfixable(bad, stops, radius, margin, fleet)
-            cells = [list(bad.pieces)]
-            for m in (2, 3):
-                if state["count"] - 1 + m > limit:
-                    _raise_cap(limit, n_start, n_initial, [bad, *queue])
-                splits += 1
-                sub = SubProgress(prog, hi, hi)  # cancel only: the split's share is not known
-                cells = split(bad.pieces, m, f"{label} split {splits}", (wi, 1000 + splits), sub, group_cap)
-                if len(cells) >= 2:
-                    break
-            if len(cells) < 2:
-                raise InfeasibleError(
-                    f"{_describe(bad)} cannot be split further and is not feasible: {bad.reason}."
-                )
-            state["count"] += len(cells) - 1
-            for cell in cells:
-                check_canceled(progress)
-                c = checker.check(cell, label)
-                (accepted.append((wi, c)) if c.ok else queue.append(c))
+        checks = search.first_partition(wi, group, SubProgress(prog, lo, lo + 0.6 * (hi - lo)))
+        accepted.extend((wi, c) for c in search.repair(wi, group, checks, hi))
         done_area += g_area
         prog.set_fraction(done_area / total_area)
+    runs, timing, checker = search.runs, search.timing, search.checker
 
     # Stable order: group (clusters in order), then west to east, south to north by centroid.
     accepted.sort(
@@ -1474,7 +1458,7 @@ def _raise_if_unfixable(
     c: _Check, stops: np.ndarray | None, radius: float, margin: float, fleet: Fleet
 ) -> None:
     """A radio failure no split can cure: some point of the sub-area is beyond R of every stop."""
-    if stops is None or not c.reason.startswith("radio"):
+    if stops is None or c.kind is not FailureKind.RADIO:
         return
     tree = cKDTree(stops)
     for fid, poly in c.pieces:

@@ -1,22 +1,6 @@
 """The road graph the car drives on: built from line geometry, snapped to, routed on.
 
-Input is plain geometry in the local metric frame: ``(LineString, highway)`` pairs, as
-read from OpenStreetMap's ``lines`` layer (GDAL's OSM driver) or from a hand-drawn layer
-of farm tracks.
-
-Noding. OSM ways connect only where they share a node; a bridge or tunnel crosses the
-road below without a junction. The graph therefore joins lines at shared vertices only,
-as routers do (GraphHopper, OSRM, OSMnx). Vertices closer than ``merge_tolerance``
-(1 cm) are one node, so a layer drawn with QGIS snapping connects too. A hand-drawn layer
-whose tracks cross without a shared vertex is joined with ``node_at_crossings=True``,
-which adds a node at every geometric crossing of two lines.
-
-Parking. The car can stop anywhere along a farm track, so every straight piece longer
-than ``max_spacing`` (25 m) is split into equal pieces, each new node a parking
-candidate. Motorways and trunk roads (and their links) are driven but never parked on.
-
-Shortest paths use :func:`scipy.sparse.csgraph.dijkstra`; snapping uses a
-:class:`scipy.spatial.cKDTree` over the nodes.
+How it works, the paper's deviations and the measured figures: ``docs/roads.md``.
 """
 
 from __future__ import annotations

@@ -1,21 +1,6 @@
-"""Sorties: how a UAV flies its trails, the greedy baseline, and the plan checker.
+"""Sorties: how a UAV flies its trails, the greedy baseline, and the sortie checker.
 
-This module is the shared vocabulary of the UAV-PLAN stage (paper Section VI):
-
-* :func:`decode_key` / :func:`encode_point` map an access point to and from its random
-  key, the normalised arc position along a closed trail (paper eq. 17-18). For an open
-  trail the key only chooses the direction: ``key < 0.5`` flies it from its first point
-  to its last, ``key >= 0.5`` the other way.
-* :func:`visit_for` / :func:`build_sortie` turn (trail, key) pairs into :class:`Visit` and
-  :class:`Sortie` objects whose spray path is exactly the trail geometry (a loop is flown
-  whole, from the access point round to the access point).
-* :func:`split_long_trails` cuts trails longer than one tank into open arcs.
-* :func:`greedy_sorties` is the plain baseline and the cheap feasibility witness the
-  partition stage calls many times.
-* :func:`check_sorties` is the one checker every stage's output goes through.
-
-Sortie feasibility is always :meth:`Fleet.sortie_violations` on the built sortie (car legs
-included): nothing here checks a looser rule.
+How it works, the paper's deviations and the measured figures: ``docs/sorties.md``.
 """
 
 from __future__ import annotations

@@ -1,22 +1,6 @@
 """Times every UAV and the car over the whole mission, and checks radio range over time.
 
-The mission, as the car and the fleet fly it:
-
-1. the car drives (``CarSpec.car_speed``) from the depot to the first sub-area's take-off
-   stop;
-2. the UAVs take off together and fly their sorties at ``Fleet.speed``; the car waits at
-   the take-off stop, leaves ``depart_after_s`` after the take-off (chosen by
-   :mod:`coverage_planner.core.car`), drives the road path to the landing stop and waits
-   there;
-3. the UAVs land; batteries and tanks are swapped (``CarSpec.service_time``) at the car;
-4. the UAVs ride on the car to the next sub-area, and so on; after the last sub-area the
-   car drives back to the depot (no service there): the mission time is its arrival.
-
-Every UAV and the car move along polylines at constant speed, so both positions are
-piecewise linear in time. Between two consecutive breakpoints (a vertex of either
-trajectory) the UAV-car distance is a convex function of time, so its maximum over any
-interval is reached at a breakpoint or an end of the interval: :func:`max_separation`
-evaluates exactly those instants, which makes the radio check exact rather than sampled.
+How it works, the paper's deviations and the measured figures: ``docs/timeline.md``.
 """
 
 from __future__ import annotations
