@@ -154,7 +154,7 @@ def _simplified_ring(trail: Trail) -> np.ndarray:
 
 
 def _same_point(p: Point, q: Point) -> bool:
-    return abs(p[0] - q[0]) <= 1e-6 and abs(p[1] - q[1]) <= 1e-6
+    return abs(p[0] - q[0]) <= LENGTH_TOL and abs(p[1] - q[1]) <= LENGTH_TOL
 
 
 def _sortie_with(sortie: Sortie, tmap: dict[object, Trail], choices: Sequence) -> Sortie:
@@ -584,6 +584,8 @@ def _miqp(
     the status is reported as ``optimal``. The gap is computed from SCIP's dual bound against the
     better of the start and SCIP's incumbent.
     """
+    # Long because the model is stated in one place (variables, eq. 9-11, objective, SCIP's start): splitting it would
+    # scatter the formulation.
     try:
         import cvxpy as cp
     except ImportError as exc:  # pragma: no cover - cvxpy is a hard requirement
@@ -1023,6 +1025,7 @@ def refine_access_points(
     InputError
         The plan has no sorties, flies a trail not given, or a setting is out of range.
     """
+    # Long for its docstring (every solver knob); the steps are _refine_one and _verdict.
     t0 = time.perf_counter()
     tmap = _trail_map(trails)
     if not plan.sorties:

@@ -13,7 +13,7 @@ from typing import Sequence
 import numpy as np
 
 from .errors import InfeasibleError, InputError, MissingDependency, PlanCheckError
-from .model import Fleet, Point, Sortie, Trail, UavPlan
+from .model import LENGTH_TOL, Fleet, Point, Sortie, Trail, UavPlan
 from .progress import Progress, check_canceled
 from .sorties import build_sortie, check_sorties, encode_point, greedy_sorties
 
@@ -210,6 +210,7 @@ class _Router:
         time_limit_ms: int | None = None,
         improvements: int | None = None,
     ) -> _Eval | None:
+        # Long because one OR-Tools model is set up in one place (dimensions, limits, warm start).
         pb = self.pb
         n = len(pb.trails)
         n_uavs = pb.fleet.num_uavs
@@ -338,14 +339,14 @@ def _check_inputs(
         raise InputError(f"sub-area {subarea_id}: two trails share an id; trail ids must be unique.")
     n_uavs = fleet.num_uavs
     total = float(sum(t.length for t in trails))
-    if total > n_uavs * fleet.spray_length + 1e-6:
+    if total > n_uavs * fleet.spray_length + LENGTH_TOL:
         raise InfeasibleError(
             f"sub-area {subarea_id}: its trails need {total / 1000:,.2f} km of spraying but {n_uavs} UAVs "
             f"spray {n_uavs * fleet.spray_length / 1000:,.2f} km in one battery cycle (one tank each); "
             f"make the sub-area smaller or add UAVs."
         )
     for t in trails:
-        if t.length > fleet.spray_length + 1e-6:
+        if t.length > fleet.spray_length + LENGTH_TOL:
             raise InfeasibleError(
                 f"sub-area {subarea_id}: trail {t.trail_id} is {t.length / 1000:,.2f} km long but one tank "
                 f"sprays {fleet.spray_length / 1000:,.2f} km; split it into arcs first (split_long_trails)."
@@ -363,7 +364,7 @@ def _check_inputs(
                 float(np.hypot(*(c[0] - to)) + np.hypot(*(c[-1] - la))),
                 float(np.hypot(*(c[-1] - to)) + np.hypot(*(c[0] - la))),
             )
-        if t.length + best > fleet.flight_length + 1e-6:
+        if t.length + best > fleet.flight_length + LENGTH_TOL:
             raise InfeasibleError(
                 f"sub-area {subarea_id}: trail {t.trail_id} ({t.length:,.0f} m) is too far from the car: "
                 f"a sortie flying only it is about {t.length + best:,.0f} m but one battery flies "

@@ -18,6 +18,7 @@ from scipy.sparse.csgraph import dijkstra
 from .errors import InfeasibleError, InputError, RoadError
 from .model import (
     LENGTH_TOL,
+    TIME_TOL,
     CarLeg,
     CarSpec,
     CarTour,
@@ -163,6 +164,7 @@ def choose_stops(
     InfeasibleError
         A sortie sprays more than one tank, whatever the stops.
     """
+    # Long for its docstring; the search is _StopSearch.
     t_start = time.perf_counter()
     sid = plan.subarea_id
     if not (math.isfinite(radio_margin) and 0.0 <= radio_margin < fleet.comm_radius):
@@ -340,7 +342,7 @@ class _StopSearch:
         t_last_in = np.max(np.where(np.isfinite(bk), dur - bk / v, 0.0), axis=1)
         lo = np.maximum(0.0, t_last_in - drive_s)
         hi = np.minimum(t_exit, np.min(dur, axis=1) - drive_s)
-        ok &= hi >= lo - 1e-9
+        ok &= hi >= lo - TIME_TOL
         return ok, lo, np.maximum(hi, lo), drive_m
 
     def exact(self, i: int, j: int, lo: float, hi: float) -> tuple[float, float, tuple[Point, ...], list[Sortie]]:

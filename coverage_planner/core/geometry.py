@@ -20,6 +20,7 @@ from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 
 from .errors import GeometryError, InputError
+from .model import Point
 
 #: Polygon parts smaller than this (m²) are dropped while cleaning (repair debris).
 MIN_PART_AREA = 1e-3
@@ -162,6 +163,65 @@ def as_multipolygon(geom: BaseGeometry | None, min_area: float = MIN_PART_AREA) 
     """The polygon parts of ``geom`` larger than ``min_area`` (m² in the local frame)."""
     parts = [p for p in polygon_parts(geom) if p.area > min_area]
     return MultiPolygon(parts)
+
+
+# ---------------------------------------------------------------------------- circles and hulls
+
+
+def _circle_two(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, float]:
+    c = (a + b) / 2.0
+    return c, float(np.hypot(*(a - c)))
+
+
+def _circle_three(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, float]:
+    bx, by = b - a
+    cx, cy = c - a
+    d = 2.0 * (bx * cy - by * cx)
+    if abs(d) < 1e-12 * max(1.0, bx * bx + by * by + cx * cx + cy * cy):
+        pairs = [_circle_two(a, b), _circle_two(a, c), _circle_two(b, c)]
+        return max(pairs, key=lambda t: t[1])
+    ux = (cy * (bx * bx + by * by) - by * (cx * cx + cy * cy)) / d
+    uy = (bx * (cx * cx + cy * cy) - cx * (bx * bx + by * by)) / d
+    centre = a + np.array([ux, uy])
+    return centre, float(math.hypot(ux, uy))
+
+
+def min_enclosing_circle(points: np.ndarray) -> tuple[Point, float]:
+    """Smallest circle holding every point (Welzl's algorithm, iterative, deterministic order).
+
+    Returns
+    -------
+    (centre, radius); the radius is at least the farthest distance from the centre to a point.
+    """
+    pts = np.unique(np.asarray(points, dtype=float).reshape(-1, 2), axis=0)
+    if len(pts) == 0:
+        raise ValueError("no points")
+    pts = pts[np.random.default_rng(0).permutation(len(pts))]
+    eps = 1e-9
+
+    def outside(p: np.ndarray, c: np.ndarray, r: float) -> bool:
+        return float(np.hypot(*(p - c))) > r * (1.0 + 1e-12) + eps
+
+    c, r = pts[0].copy(), 0.0
+    for i in range(1, len(pts)):
+        if not outside(pts[i], c, r):
+            continue
+        c, r = pts[i].copy(), 0.0
+        for j in range(i):
+            if not outside(pts[j], c, r):
+                continue
+            c, r = _circle_two(pts[i], pts[j])
+            for k in range(j):
+                if outside(pts[k], c, r):
+                    c, r = _circle_three(pts[i], pts[j], pts[k])
+    r = float(np.max(np.hypot(*(pts - c).T)))
+    return (float(c[0]), float(c[1])), r
+
+
+def hull_points(geom: BaseGeometry) -> np.ndarray:
+    """The vertices of the convex hull of ``geom``, (n, 2)."""
+    hull = geom.convex_hull
+    return shapely.get_coordinates(hull)
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,9 @@ Point = tuple[float, float]
 #: Lengths are compared with this absolute tolerance (m): a plan within a micrometre
 #: of a limit is within it. Stages that round (OR-Tools works in integers) round up.
 LENGTH_TOL = 1e-6
+#: A count from a ratio (``ceil(x - RATIO_TOL)``): a ratio this close above a whole number is that number.
+RATIO_TOL = 1e-9
+
 #: Times (s) are compared with this absolute tolerance: "never backwards", "within a leg".
 TIME_TOL = 1e-9
 

@@ -20,8 +20,8 @@ from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 
 from .errors import InfeasibleError, InputError
-from .geometry import MIN_PART_AREA, polygon_parts
-from .model import LENGTH_TOL, NARROW_MODES, Fleet, Point, Sortie, SubArea, Trail
+from .geometry import MIN_PART_AREA, hull_points, min_enclosing_circle, polygon_parts
+from .model import LENGTH_TOL, NARROW_MODES, RATIO_TOL, Fleet, Point, Sortie, SubArea, Trail
 from .progress import Progress, SubProgress, check_canceled
 
 FieldId = Any  # int | str: the FIELDS feature id a field part comes from
@@ -316,6 +316,7 @@ def _grid_spacing(area: float, perimeter: float, target: int, cap: int) -> float
 
 
 def _build_samples(pieces: Sequence[FieldPart], n: int, samples_per_subarea: int) -> _Samples:
+    # Long because the sample grid, its weights and its spatial index are built together in one pass.
     geoms = [p for _, p in pieces]
     area = float(sum(p.area for p in geoms))
     perimeter = float(sum(p.length for p in geoms))
@@ -730,61 +731,6 @@ def _tidy_cuts(
 # --------------------------------------------------------------------------- radio
 
 
-def _circle_two(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, float]:
-    c = (a + b) / 2.0
-    return c, float(np.hypot(*(a - c)))
-
-
-def _circle_three(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, float]:
-    bx, by = b - a
-    cx, cy = c - a
-    d = 2.0 * (bx * cy - by * cx)
-    if abs(d) < 1e-12 * max(1.0, bx * bx + by * by + cx * cx + cy * cy):
-        pairs = [_circle_two(a, b), _circle_two(a, c), _circle_two(b, c)]
-        return max(pairs, key=lambda t: t[1])
-    ux = (cy * (bx * bx + by * by) - by * (cx * cx + cy * cy)) / d
-    uy = (bx * (cx * cx + cy * cy) - cx * (bx * bx + by * by)) / d
-    centre = a + np.array([ux, uy])
-    return centre, float(math.hypot(ux, uy))
-
-
-def min_enclosing_circle(points: np.ndarray) -> tuple[Point, float]:
-    """Smallest circle holding every point (Welzl's algorithm, iterative, deterministic order).
-
-    Returns
-    -------
-    (centre, radius); the radius is at least the farthest distance from the centre to a point.
-    """
-    pts = np.unique(np.asarray(points, dtype=float).reshape(-1, 2), axis=0)
-    if len(pts) == 0:
-        raise ValueError("no points")
-    pts = pts[np.random.default_rng(0).permutation(len(pts))]
-    eps = 1e-9
-
-    def outside(p: np.ndarray, c: np.ndarray, r: float) -> bool:
-        return float(np.hypot(*(p - c))) > r * (1.0 + 1e-12) + eps
-
-    c, r = pts[0].copy(), 0.0
-    for i in range(1, len(pts)):
-        if not outside(pts[i], c, r):
-            continue
-        c, r = pts[i].copy(), 0.0
-        for j in range(i):
-            if not outside(pts[j], c, r):
-                continue
-            c, r = _circle_two(pts[i], pts[j])
-            for k in range(j):
-                if outside(pts[k], c, r):
-                    c, r = _circle_three(pts[i], pts[j], pts[k])
-    r = float(np.max(np.hypot(*(pts - c).T)))
-    return (float(c[0]), float(c[1])), r
-
-
-def _hull_points(geom: BaseGeometry) -> np.ndarray:
-    hull = geom.convex_hull
-    return shapely.get_coordinates(hull)
-
-
 # --------------------------------------------------------------------------- feasibility
 
 
@@ -834,7 +780,7 @@ class _Checker:
 
     def _radio(self, geom: BaseGeometry) -> tuple[list[Point], float, str]:
         """Stops to try (best first), the farthest distance from the first, or why none fits."""
-        hv = _hull_points(geom)
+        hv = hull_points(geom)
         radius = self.radius
         centroid = np.array(geom.centroid.coords[0])
         if self.stops is None:
@@ -925,7 +871,7 @@ class _Checker:
 
     @staticmethod
     def _farthest(geom: BaseGeometry, stop: Point) -> float:
-        hv = _hull_points(geom)
+        hv = hull_points(geom)
         return float(np.max(np.hypot(hv[:, 0] - stop[0], hv[:, 1] - stop[1])))
 
     def _explain(self, trails: Sequence[Trail], stop: Point) -> str:
@@ -1125,10 +1071,10 @@ def _plan_groups(pieces: Sequence[FieldPart], clusters: Sequence[Sequence[int]],
         a_c = sum(p.area for _, p in cp)
         l_c = sum(length_of[i] for i in members)
         need = max(a_c / cap_area, l_c / spray_cap)
-        nc = max(1, math.ceil(need - 1e-9))
+        nc = max(1, math.ceil(need - RATIO_TOL))
         if nc > max_group:
             # Groups are partitioned apart, so each needs its own slack: start at bisect_fill.
-            nc = max(nc, math.ceil(need / bisect_fill - 1e-9))
+            nc = max(nc, math.ceil(need / bisect_fill - RATIO_TOL))
         n_start += nc
         overhead = max(1.0, l_c * fleet.swath_width / a_c) if a_c > 0 else 1.0
         for gi, (gp, ng) in enumerate(_bisect(cp, nc, max_group)):
@@ -1366,7 +1312,7 @@ def partition_farm(
         float(mutation_scale), float(cvt_fraction), int(samples_per_subarea),
         float(penalty), cap_area, radius,
     )
-    n_initial = max(1, math.ceil(total_area / cap_area - 1e-9))
+    n_initial = max(1, math.ceil(total_area / cap_area - RATIO_TOL))
 
     t0 = time.perf_counter()
     _check_reachable(pieces, fleet, radius, margin, stops)
@@ -1573,7 +1519,7 @@ def strip_baseline(
         if strip.is_empty:
             radius = 0.0
         else:
-            _, radius = min_enclosing_circle(_hull_points(strip))
+            _, radius = min_enclosing_circle(hull_points(strip))
         out.append(SubArea(k + 1, strip, float(strip.area), float(strip.length), (), radius))
     return tuple(out)
 

@@ -28,6 +28,7 @@ def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[st
 
     ``map_png``, a picture of the plan (the QGIS floor draws it with QGIS's map renderer), is
     embedded so the file stands alone."""
+    # Long because it is the report's layout, section by section.
     from .outputs import car_legs
     from .pipeline import mission_summary
 

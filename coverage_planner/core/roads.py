@@ -18,7 +18,7 @@ from shapely.geometry import LineString, MultiLineString
 from shapely.geometry.base import BaseGeometry
 
 from .errors import GeometryError, RoadError
-from .model import Point
+from .model import RATIO_TOL, Point
 from .progress import Progress, check_canceled
 
 #: OSM ``highway`` classes a car (a pick-up with a trailer) may drive.
@@ -318,6 +318,7 @@ def build_road_graph(
     GeometryError
         A feature that is not a line.
     """
+    # Long for its docstring and the graph's statistics; its steps are marked by the comments below.
     drivable = frozenset(_norm_class(c) for c in drivable) - {None}
     no_parking = frozenset(_norm_class(c) for c in no_parking) - {None}
     if not (max_spacing > 0 and math.isfinite(max_spacing)):
@@ -410,7 +411,7 @@ def build_road_graph(
     # Parking candidates along long straight pieces: an edge of length w becomes
     # k = ceil(w / max_spacing) equal pieces, nodes [lo, f, f+1, ..., f+k-2, hi].
     xy = uniq
-    k = np.maximum(np.ceil(w / max_spacing - 1e-9).astype(np.int64), 1)
+    k = np.maximum(np.ceil(w / max_spacing - RATIO_TOL).astype(np.int64), 1)
     long_ = k > 1
     n_new = int((k[long_] - 1).sum())
     if n_new:

@@ -427,11 +427,11 @@ def _path_follows_trail(trail: Trail, v: Visit) -> str | None:
     cum = _cumulative(trail.coords)
     for p in path:
         _, dist = _project(trail.coords, cum, p)
-        if dist > 1e-6:
+        if dist > POINT_TOL:
             return f"its path leaves the trail (a point is {dist:.3g} m off it)"
     pxy = np.asarray(path, dtype=float)
     for q in trail.coords[:-1]:
-        if not np.any(np.hypot(pxy[:, 0] - q[0], pxy[:, 1] - q[1]) <= 1e-6):
+        if not np.any(np.hypot(pxy[:, 0] - q[0], pxy[:, 1] - q[1]) <= POINT_TOL):
             return "its path skips a corner of the loop"
     return None
 

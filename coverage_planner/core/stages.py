@@ -36,7 +36,7 @@ from shapely.geometry.base import BaseGeometry
 from . import outputs
 from .checker import check_car_plan
 from .errors import GeometryError, InfeasibleError, InputError, PlanCheckError, RoadError
-from .geometry import Farm, LocalFrame, local_frame, polygon_parts, prepare_farm
+from .geometry import Farm, LocalFrame, hull_points, local_frame, min_enclosing_circle, polygon_parts, prepare_farm
 from .model import LENGTH_TOL, CarTour, Fleet, MissionSettings, Sortie, SubAreaStops, Trail, UavPlan, Visit
 from .outputs import STOP_KINDS, Row
 from .partition import PartitionResult
@@ -323,6 +323,28 @@ def _radio_error(sid: int, dist: float, at: XY, fleet: Fleet, frame: LocalFrame,
     )
 
 
+def _stop_candidates(sid: int, area: BaseGeometry, given: Mapping[int, tuple[XY, XY]], graph: RoadGraph | None,
+                     parking: np.ndarray | None) -> tuple[list[tuple[XY, XY]], str]:
+    """(take-off, landing) pairs to plan a sub-area from, best first, and where they come from."""
+    if sid in given:
+        return [given[sid]], "STOPS"
+    if graph is not None:
+        takeoff, _ = _nearest_road_stop(graph, parking, area)
+        return [(takeoff, takeoff)], "road"
+    # What partitionfarm proves a sub-area feasible from when the car may park anywhere: the
+    # centre of its smallest enclosing circle (nearest to all of it), else its centroid.
+    return [(p, p) for p in free_stop_candidates(area)], "circle"
+
+
+def _stop_phrase(source: str, first: bool) -> str:
+    """Where a sub-area takes off from, for the log (``first``: the first candidate was kept)."""
+    if source == "road":
+        return "the parking place on ROADS nearest the whole sub-area"
+    if first:
+        return "the centre of its smallest enclosing circle (no STOPS and no ROADS: the car is assumed to park there)"
+    return "its centroid (no STOPS and no ROADS: the car is assumed to park there)"
+
+
 def run_uav_paths(
     subareas: Sequence[FeatureIn],
     obstacles: Sequence[FeatureIn] = (),
@@ -355,6 +377,7 @@ def run_uav_paths(
     InfeasibleError : a sub-area the fleet cannot cover in one cycle, or a sortie point out of
         radio range of the stop (named, with the distance).
     """
+    # Long for its docstring (every input of planuavpaths); the steps are _stop_candidates and _plan_from_stop.
 
     settings = settings or MissionSettings()
     fleet = settings.fleet
@@ -405,15 +428,7 @@ def run_uav_paths(
                             f"narrower than one {fleet.swath_width:g} m swath), so it is left out.")
             continue
         next_id = max(int(tr.trail_id) for tr in trails) + 1
-        if sid in given:
-            candidates, source_of[sid] = [given[sid]], "STOPS"
-        elif graph is not None:
-            takeoff, _ = _nearest_road_stop(graph, parking, fa.sprayable)
-            candidates, source_of[sid] = [(takeoff, takeoff)], "road"
-        else:
-            # What partitionfarm proves a sub-area feasible from when the car may park anywhere: the
-            # centre of its smallest enclosing circle (nearest to all of it), else its centroid.
-            candidates, source_of[sid] = [(p, p) for p in free_stop_candidates(fa.sprayable)], "circle"
+        candidates, source_of[sid] = _stop_candidates(sid, fa.sprayable, given, graph, parking)
         for attempt, (takeoff, landing) in enumerate(candidates):
             try:
                 plans[sid], trails_of[sid], radio_of[sid] = _plan_from_stop(
@@ -426,10 +441,7 @@ def run_uav_paths(
             stop_of[sid] = (takeoff, landing)
             break
         if source_of[sid] != "STOPS":
-            where = ("the parking place on ROADS nearest the whole sub-area" if source_of[sid] == "road"
-                     else "the centre of its smallest enclosing circle (no STOPS and no ROADS: the car is assumed "
-                     "to park there)" if stop_of[sid][0] == candidates[0][0]
-                     else "its centroid (no STOPS and no ROADS: the car is assumed to park there)")
+            where = _stop_phrase(source_of[sid], stop_of[sid][0] == candidates[0][0])
             progress.info(f"sub-area {sid}: take-off and landing at {where}, {_where(frame, stop_of[sid][0])}.")
         progress.set_fraction((k + 1) / n)
     if not plans:
@@ -444,10 +456,7 @@ def run_uav_paths(
 def free_stop_candidates(area: BaseGeometry) -> list[XY]:
     """Where the car should park for ``area`` when it may park anywhere, best first: the centre of
     the smallest circle around the area (the least radio range), then its centroid."""
-    from .partition import min_enclosing_circle
-
-    centre, _ = min_enclosing_circle(np.asarray(area.convex_hull.exterior.coords if area.convex_hull.geom_type
-                                                == "Polygon" else area.convex_hull.coords, dtype=float))
+    centre, _ = min_enclosing_circle(hull_points(area))
     centroid = point_xy(area.centroid)
     return [centre] if math.dist(centre, centroid) <= 1.0 else [centre, centroid]
 

@@ -231,6 +231,7 @@ def mission_timeline(
     PlanCheckError
         A sortie does not take off or land at its sub-area's stop.
     """
+    # Long for its docstring; one pass over the tour in time order (drive, spell at a sub-area, checks).
     route: list[tuple[float, float, float]] = []
     timed: list[TimedSortie] = []
     out_stops: list[Stop] = []
@@ -256,7 +257,7 @@ def mission_timeline(
         for s in plan.sorties:
             ends = (("take off", s.takeoff, st.takeoff.point), ("land", s.landing, st.landing.point))
             for which, p, q in ends:
-                if math.dist(p, q) > 1e-6:
+                if math.dist(p, q) > LENGTH_TOL:
                     raise PlanCheckError(
                         f"sub-area {sid}, UAV {s.uav}: the sortie would {which} at ({p[0]:.1f}, "
                         f"{p[1]:.1f}) but the car stops at ({q[0]:.1f}, {q[1]:.1f}): rebuild the "

@@ -122,26 +122,36 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         default = QgsProcessing.TEMPORARY_OUTPUT if main else None
         self.addParameter(QgsProcessingParameterFeatureSink(name, self.tr(label), typ, default, True, True))
 
-    # The fleet model's parameters: one set of names for every algorithm. Each is the Fleet or
-    # CarSpec field in upper case, and its default is that field's (the DJI T16 figures).
-    FLEET_PARAMS = (
-        ("NUM_UAVS", "Number of UAVs (K)", True),
-        ("SPEED", "UAV speed (m/s)", False),
-        ("SWATH_WIDTH", "Swath width (m)", False),
-        ("SPRAY_TIME", "Spraying time per tank (min)", False),
-        ("FLIGHT_TIME", "Flight time per battery, to and from the car included (min)", False),
-        ("COMM_RADIUS", "Radio range UAV-car (m)", False),
+    # The number parameters every algorithm shares, in one table: (parameter, label, integer, group).
+    # The parameter is the Fleet, CarSpec or MissionSettings field in upper case, and its default is
+    # that field's (the fleet's are the DJI T16 figures); "advanced" ones are solver knobs.
+    NUMBER_PARAMS = (
+        ("NUM_UAVS", "Number of UAVs (K)", True, "fleet"),
+        ("SPEED", "UAV speed (m/s)", False, "fleet"),
+        ("SWATH_WIDTH", "Swath width (m)", False, "fleet"),
+        ("SPRAY_TIME", "Spraying time per tank (min)", False, "fleet"),
+        ("FLIGHT_TIME", "Flight time per battery, to and from the car included (min)", False, "fleet"),
+        ("COMM_RADIUS", "Radio range UAV-car (m)", False, "fleet"),
+        ("CAR_SPEED", "Car speed (m/s)", False, "car"),
+        ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", False, "car"),
+        ("PARTITION_POPULATION", "Partition GA: population", True, "advanced"),
+        ("PARTITION_ITERATIONS", "Partition GA: iterations", True, "advanced"),
+        ("UAV_POPULATION", "UAV plan GA (RKGA): population", True, "advanced"),
+        ("UAV_ITERATIONS", "UAV plan GA (RKGA): iterations", True, "advanced"),
+        ("SOLVE_TIME_LIMIT_MS", "OR-Tools routing: safety time limit per solve (ms)", True, "advanced"),
+        ("MIQP_TIME_LIMIT_S", "Access-point MIQP (SCIP): safety time limit per sub-area (s)", False, "advanced"),
     )
-    CAR_PARAMS = (
-        ("CAR_SPEED", "Car speed (m/s)", False),
-        ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", False),
-    )
+
+    @classmethod
+    def number_params(cls, group: str) -> tuple[tuple[str, str, bool], ...]:
+        """(parameter, label, integer) of one group of :attr:`NUMBER_PARAMS`."""
+        return tuple((n, label, integer) for n, label, integer, g in cls.NUMBER_PARAMS if g == group)
 
     def add_fleet_parameters(self, *, car: bool = False) -> None:
         from ..core.model import CarSpec, Fleet
 
-        for spec, params in ((Fleet(), self.FLEET_PARAMS), (CarSpec(), self.CAR_PARAMS if car else ())):
-            for name, label, integer in params:
+        for spec, group in ((Fleet(), "fleet"), (CarSpec(), "car") if car else (None, "")):
+            for name, label, integer in self.number_params(group):
                 self.add_number(name, label, getattr(spec, name.lower()), integer=integer)
 
     def add_seed_parameter(self) -> None:

@@ -23,16 +23,8 @@ REQUIRED_ALL = ("numpy", "shapely", "pyclipper", "scipy", "pyproj", "ortools", "
 class MissionParameters:
     """Parameters and settings shared by planmission and the stage algorithms."""
 
-    # (parameter, label, integer); the parameter is the MissionSettings field in upper case,
-    # and its default is that field's default.
-    ADVANCED = (
-        ("PARTITION_POPULATION", "Partition GA: population", True),
-        ("PARTITION_ITERATIONS", "Partition GA: iterations", True),
-        ("UAV_POPULATION", "UAV plan GA (RKGA): population", True),
-        ("UAV_ITERATIONS", "UAV plan GA (RKGA): iterations", True),
-        ("SOLVE_TIME_LIMIT_MS", "OR-Tools routing: safety time limit per solve (ms)", True),
-        ("MIQP_TIME_LIMIT_S", "Access-point MIQP (SCIP): safety time limit per sub-area (s)", False),
-    )
+    # (parameter, label, integer): CoveragePlannerAlgorithm.NUMBER_PARAMS' advanced group.
+    ADVANCED = CoveragePlannerAlgorithm.number_params("advanced")
 
     @staticmethod
     def add_advanced(alg: CoveragePlannerAlgorithm, names: tuple[str, ...] | None = None) -> None:

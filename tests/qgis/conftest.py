@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
+from typing import Mapping
 
 import pytest
 
@@ -78,3 +80,15 @@ def memory_layer(geom_type: str, crs: str, wkts: list[str], fields: dict[str, li
     pr.addFeatures(feats)
     lyr.updateExtents()
     return lyr
+
+
+def assert_fails_writing_nothing(run_alg, alg: str, params: dict, outputs: Mapping[str, str], match: str) -> None:
+    """Run ``alg`` with ``params`` and the ``outputs`` destinations: it must raise a
+    QgsProcessingException whose message matches ``match`` (``re.search``), and none of the
+    ``outputs`` files may exist afterwards."""
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException, match=match):
+        run_alg(alg, {**params, **outputs})
+    for name, path in outputs.items():
+        assert not os.path.exists(path), f"{name} was written by a failed run"

@@ -6,9 +6,9 @@ import json
 import subprocess
 
 import pytest
-from qgis.core import QgsProcessingException, QgsVectorLayer
+from qgis.core import QgsVectorLayer
 
-from .conftest import FARM, ROOT, memory_layer
+from .conftest import FARM, ROOT, assert_fails_writing_nothing, memory_layer
 
 pytestmark = pytest.mark.qgis
 
@@ -66,11 +66,7 @@ def test_both_patterns_report_their_metrics(run_alg, tmp_path):
 
 
 def _fails(run_alg, tmp_path, params, match):
-    out = tmp_path / "never.gpkg"
-    params = {"TRAILS": str(out), **params}
-    with pytest.raises(QgsProcessingException, match=match):
-        run_alg("generatetrails", params)
-    assert not out.exists(), "a failed run must not leave an output behind"
+    assert_fails_writing_nothing(run_alg, "generatetrails", params, {"TRAILS": str(tmp_path / "never.gpkg")}, match)
 
 
 def test_bad_input_is_rejected_with_advice(run_alg, tmp_path):

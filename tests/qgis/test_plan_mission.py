@@ -6,11 +6,11 @@ import json
 import subprocess
 
 import pytest
-from qgis.core import QgsGeometry, QgsProcessingException, QgsVectorLayer, QgsWkbTypes
+from qgis.core import QgsGeometry, QgsVectorLayer, QgsWkbTypes
 
 from tests.farms import ll, ll_box, ll_line, mini_farm
 
-from .conftest import FARM, ROOT, memory_layer
+from .conftest import FARM, ROOT, assert_fails_writing_nothing, memory_layer
 
 pytestmark = pytest.mark.qgis
 
@@ -149,11 +149,11 @@ def test_layers_in_differing_crs_are_reprojected(run_alg, tmp_path):
 
 
 def _fails(run_alg, tmp_path, lyrs, match, **extra):
-    outs = outputs(tmp_path, "bad")
-    with pytest.raises(QgsProcessingException, match=match):
-        plan(run_alg, tmp_path, *lyrs, tag="bad", **extra)
-    for k, p in outs.items():
-        assert not (tmp_path / p).exists(), f"{k} was written by a failed run"
+    fl, ob, rd, dp = lyrs
+    params = {"FIELDS": fl, "OBSTACLES": ob, "ROADS": rd, "SEED": 3, **FAST, **extra}
+    if dp is not None:
+        params["DEPOT"] = dp
+    assert_fails_writing_nothing(run_alg, "planmission", params, outputs(tmp_path, "bad"), match)
 
 
 def test_bad_roads_are_named(run_alg, tmp_path):
@@ -162,14 +162,15 @@ def test_bad_roads_are_named(run_alg, tmp_path):
     empty = memory_layer("LineString", "EPSG:4326", [], {}, name="noroads")
     _fails(run_alg, tmp_path, (fl, ob, empty, dp), "ROADS .*has no features")
     foot = memory_layer("LineString", "EPSG:4326", [roads[0][0].wkt], {"highway": ["footway"]}, name="paths")
-    _fails(run_alg, tmp_path, (fl, ob, foot, dp), "none of a drivable class|no drivable")
+    _fails(run_alg, tmp_path, (fl, ob, foot, dp), r"ROADS has 1 lines but none of a drivable class \(footway 1\)")
 
 
 def test_field_beyond_radio_range_of_every_road_is_named(run_alg, tmp_path):
     fields, obstacles, roads, depot = mini_farm(3)
     far = (99, ll_box(0, 1500, 80, 1560))  # 1.5 km north of the only road
     lyrs = layers_of(fields + [far], obstacles, roads, depot)
-    _fails(run_alg, tmp_path, lyrs, r"(?s)field 4\b.*(road|radio)")
+    _fails(run_alg, tmp_path, lyrs,
+           r"field 4 is 1,500 m from the nearest road \(stop candidate\)\. COMM_RADIUS is 500 m")
 
 
 def test_road_graph_in_pieces_names_what_the_car_cannot_reach(run_alg, tmp_path):
@@ -177,7 +178,9 @@ def test_road_graph_in_pieces_names_what_the_car_cannot_reach(run_alg, tmp_path)
     island_field = (50, ll_box(3000, 5, 3090, 75))
     island_road = (ll_line((2980, 0), (3120, 0)), "track")
     lyrs = layers_of(fields + [island_field], obstacles, roads + [island_road], depot)
-    _fails(run_alg, tmp_path, lyrs, "cannot reach|not connected|separate pieces|reach")
+    _fails(run_alg, tmp_path, lyrs,
+           r"The car cannot reach every field from the depot: the roads next to field 4 \(the nearest road "
+           r"the car can reach from the depot is [\d,]+ m away\) are on a piece of the road network not connected")
 
 
 def test_depot_far_off_the_roads_is_snapped_with_a_warning(run_alg, tmp_path):

@@ -18,7 +18,7 @@ from shapely.geometry import Point
 
 from tests.farms import ll, ll_box, ll_line, mini_farm
 
-from .conftest import FARM, memory_layer
+from .conftest import FARM, assert_fails_writing_nothing, memory_layer
 
 pytestmark = pytest.mark.qgis
 
@@ -113,11 +113,7 @@ def outs(tmp_path, keys, tag=""):
     return {k: str(tmp_path / f"{k.lower()}{tag}.gpkg") for k in keys}
 
 
-def fails(run_alg, alg, params, out_paths, match):
-    with pytest.raises(QgsProcessingException, match=match):
-        run_alg(alg, {**params, **out_paths})
-    for k, p in out_paths.items():
-        assert not os.path.exists(p), f"{k} was written by a failed run"
+fails = assert_fails_writing_nothing
 
 
 def features(path):

@@ -13,6 +13,7 @@ from hypothesis import strategies as st
 from shapely import affinity
 from shapely.geometry import LineString, MultiPolygon, Polygon, box
 
+from coverage_planner.core import geometry
 from coverage_planner.core import partition as part
 from coverage_planner.core.errors import Canceled, FleetError, InfeasibleError, InputError
 from coverage_planner.core.model import Fleet
@@ -411,9 +412,9 @@ def _brute_circle(pts):
     best = math.inf
     cands = []
     for a, b in itertools.combinations(pts, 2):
-        cands.append(part._circle_two(a, b))
+        cands.append(geometry._circle_two(a, b))
     for a, b, c in itertools.combinations(pts, 3):
-        cands.append(part._circle_three(a, b, c))
+        cands.append(geometry._circle_three(a, b, c))
     for c, r in cands:
         if np.all(np.hypot(*(pts - c).T) <= r + 1e-7):
             best = min(best, r)

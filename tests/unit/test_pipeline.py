@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -64,15 +66,24 @@ def test_random_small_farms_get_a_checked_plan(farm, seed):
     assert sorted(res.tour.order) == sorted(sa.subarea_id for sa in res.partition.subareas)
 
 
-def test_same_seed_same_rows_and_another_seed_may_differ():
+def test_same_seed_same_rows_and_another_seed_a_checked_plan_of_the_same_trails():
     fields = [(i + 1, box(X0 + i * 95, Y0 + 6, X0 + i * 95 + 90, Y0 + 126)) for i in range(9)]
     roads = [(LineString([(X0 - 20, Y0), (X0 + 900, Y0)]), "track")]
     depot = Point(X0 - 20, Y0)
-    a = mission_rows(plan_mission(fields, [], roads, depot, crs="EPSG:32654", settings=FAST))
-    b = mission_rows(plan_mission(fields, [], roads, depot, crs="EPSG:32654", settings=FAST))
-    for k in a:
-        assert [(r.geometry.wkt, r.attributes, r.m) for r in a[k]] == [(r.geometry.wkt, r.attributes, r.m)
-                                                                       for r in b[k]], k
+
+    def rows(res):
+        return {k: [(r.geometry.wkt, r.attributes, r.m) for r in v] for k, v in mission_rows(res).items()}
+
+    a = rows(plan_mission(fields, [], roads, depot, crs="EPSG:32654", settings=FAST))
+    b = rows(plan_mission(fields, [], roads, depot, crs="EPSG:32654", settings=FAST))
+    assert a == b
+    other = plan_mission(fields, [], roads, depot, crs="EPSG:32654", settings=replace(FAST, seed=FAST.seed + 1))
+    assert other.check.ok and other.settings.seed == FAST.seed + 1
+    # another seed, another partition: still every trail flown once, and the whole farm covered
+    flown = sorted(v.trail_id for p in other.plans.values() for so in p.sorties for v in so.visits)
+    assert flown == sorted(t.trail_id for t in other.trails)
+    assert other.check.coverage >= 0.98 and sum(sa.area for sa in other.partition.subareas) == pytest.approx(
+        sum(f.area for _, f in fields), rel=1e-6)
 
 
 def test_a_fleet_that_cannot_reach_gets_a_planning_error_not_a_bad_plan():
@@ -97,6 +108,11 @@ def test_run_trails_keeps_going_past_awkward_fields():
     obstacles = [(9, box(295, -5, 345, 45))]
     res = run_trails(fields, obstacles, crs="EPSG:32654", swath_width=6.5)
     assert {r.attributes["field_fid"] for r in res.rows} == {1}
-    text = " ".join(res.warnings)
-    assert "2" in text and "3" in text
+    assert res.warnings == (
+        "field 2: the whole field (796 m²) is narrower than one swath (6.5 m) and left unsprayed; choose "
+        "'spray a centre line' for NARROW_PARTS to spray it, accepting drift beyond the edges.",
+        "field 3: obstacles cover the whole field; nothing to spray, field skipped.",
+    )
+    assert [(f.field_fid, f.trails > 0, f.skipped) for f in res.per_field] == [
+        (1, True, False), (2, False, False), (3, False, True)]
     assert res.coverage >= 0.99

@@ -285,6 +285,8 @@ def offset_trails(
     40 m × 35 m paddy is covered whole (plain loops: 0.987) for 7.6 % more length. Pulling takes about
     two thirds as long again as the plain loops (``bench/bench_trails.py``).
     """
+    # Long for its docstring; the steps are the first loop, the pulled levels, the centre passes and the narrow-part
+    # warnings, in order below.
     w = check_width(swath_width)
     if narrow not in NARROW_MODES:
         raise InputError(f"NARROW_PARTS must be one of {', '.join(NARROW_MODES)} (got {narrow!r}).")

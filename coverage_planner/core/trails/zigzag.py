@@ -12,23 +12,7 @@ from shapely.geometry.base import BaseGeometry
 
 from ..geometry import polygon_parts
 from ..progress import Progress, check_canceled
-from .base import (
-    ARC_TOLERANCE,
-    DRY_SHARE,
-    NARROW_WARN_FACTOR,
-    SPECK_AREA,
-    TrailResult,
-    check_width,
-    clip_boolean,
-    clip_offset,
-    coords_length,
-    dedupe_coords,
-    field_start,
-    make_trail,
-    narrow_phrase,
-    paths_geometry,
-    region_list,
-)
+from . import base as shared
 from .centre import inside_parts
 from .first_loop import fill_passes, first_loop
 
@@ -148,7 +132,7 @@ def _boustrophedon(
                 trails.append([(a, y), (b, y)])
                 nxt.append((len(trails) - 1, 1, b))
         ends = nxt
-    return [dedupe_coords(_unrot(np.array(t), theta) + origin) for t in trails]
+    return [shared.dedupe_coords(_unrot(np.array(t), theta) + origin) for t in trails]
 
 
 def _zigzag_angle(
@@ -199,7 +183,7 @@ def _zigzag_angle(
     for i, (t, swept) in enumerate(cands[:shortlist]):
         check_canceled(progress)
         trails = _boustrophedon(region, t, w, origin, links=links, inset=inset)
-        key = (len(trails), swept, round(sum(coords_length(c) for c in trails), 3), t)
+        key = (len(trails), swept, round(sum(shared.coords_length(c) for c in trails), 3), t)
         best = key if best is None or key < best else best
         if progress is not None:
             progress.set_fraction(0.1 + 0.7 * (i + 1) / min(shortlist, len(cands)))
@@ -216,7 +200,7 @@ def zigzag_trails(
     field_id: int | str = 0,
     first_id: int = 0,
     progress: Progress | None = None,
-) -> TrailResult:
+) -> shared.TrailResult:
     """The zigzag (boustrophedon) baseline: a headland loop, then straight passes one swath apart,
     linked into open trails, as spraying contractors and Fields2Cover fly a field.
 
@@ -254,25 +238,26 @@ def zigzag_trails(
         Either way no swath sprays outside the area, and parts narrower than a swath stay dry,
         with a warning as in :func:`offset_trails`.
     """
-    w = check_width(swath_width)
-    st = field_start(area, field_id)
-    if isinstance(st, TrailResult):
+    # Long for its docstring; the steps are the headland, the pass direction, the passes and the fill passes.
+    w = shared.check_width(swath_width)
+    st = shared.field_start(area, field_id)
+    if isinstance(st, shared.TrailResult):
         return st
     frame, base, r = st.frame, st.base, w / 2.0
-    eps = 2.0 * ARC_TOLERANCE
+    eps = 2.0 * shared.ARC_TOLERANCE
     check_canceled(progress)
     first = first_loop(st, w)
-    inner = paths_geometry(first.inner, frame)
+    inner = shared.paths_geometry(first.inner, frame)
     if inner is None or inner.is_empty:
-        return TrailResult(
+        return shared.TrailResult(
             (),
-            (f"{narrow_phrase(field_id, True, st.total_area, [], w)} and left unsprayed.",),
+            (f"{shared.narrow_phrase(field_id, True, st.total_area, [], w)} and left unsprayed.",),
             st.total_area,
             skipped=False,
         )
     origin = np.array([frame.ox, frame.oy])
     if headland:
-        region, inset = paths_geometry(clip_offset(base, -w, frame), frame), r
+        region, inset = shared.paths_geometry(shared.clip_offset(base, -w, frame), frame), r
     else:
         region, inset = inner, 0.0
     if progress is not None:
@@ -287,25 +272,26 @@ def zigzag_trails(
         passes = _boustrophedon(region, theta, w, origin, links=inner, inset=inset)
         coords = [c for c in passes if len(c) >= 2]
     rings = first.rings if headland else []
-    trails = [make_trail(first_id + i, c, True, field_id, "loop") for i, c in enumerate(rings)]
-    trails += [make_trail(first_id + len(trails) + i, c, False, field_id, "zigzag") for i, c in enumerate(coords)]
+    trails = [shared.make_trail(first_id + i, c, True, field_id, "loop") for i, c in enumerate(rings)]
+    trails += [shared.make_trail(first_id + len(trails) + i, c, False, field_id, "zigzag")
+               for i, c in enumerate(coords)]
     if headland:
         # Dry: what lies more than a swath inside the edge (beyond the headland's swath) and out of
         # the passes' reach, with the ground round summits the headland has no loop for.
         check_canceled(progress)
         pass_paths = [frame.to_int(c) for c in coords]
-        reach = clip_offset(pass_paths, r + eps, frame, arc_tolerance=eps, end=pyclipper.ET_OPENROUND)
-        core = clip_offset(base, -(w + eps), frame)
+        reach = shared.clip_offset(pass_paths, r + eps, frame, arc_tolerance=eps, end=pyclipper.ET_OPENROUND)
+        core = shared.clip_offset(base, -(w + eps), frame)
         dry = list(first.summit_dry)
-        dry += region_list(clip_boolean(core, reach, pyclipper.CT_DIFFERENCE), frame, SPECK_AREA)
-        budget = DRY_SHARE * (st.total_area - sum(p.area for p in first.narrow_parts))
+        dry += shared.region_list(shared.clip_boolean(core, reach, pyclipper.CT_DIFFERENCE), frame, shared.SPECK_AREA)
+        budget = shared.DRY_SHARE * (st.total_area - sum(p.area for p in first.narrow_parts))
         for c in fill_passes(dry, w, inner, budget):
             for q in inside_parts(c, inner):
-                trails.append(make_trail(first_id + len(trails), q, False, field_id, "centre"))
-    big = [p for p in first.narrow_parts if p.area >= NARROW_WARN_FACTOR * w * w]
+                trails.append(shared.make_trail(first_id + len(trails), q, False, field_id, "centre"))
+    big = [p for p in first.narrow_parts if p.area >= shared.NARROW_WARN_FACTOR * w * w]
     warnings = (
-        (f"{narrow_phrase(field_id, False, st.total_area, big, w)} and left unsprayed.",) if big else ()
+        (f"{shared.narrow_phrase(field_id, False, st.total_area, big, w)} and left unsprayed.",) if big else ()
     )
     if progress is not None:
         progress.set_fraction(1.0)
-    return TrailResult(tuple(trails), warnings, float(sum(p.area for p in big)), skipped=False)
+    return shared.TrailResult(tuple(trails), warnings, float(sum(p.area for p in big)), skipped=False)
