@@ -1,22 +1,6 @@
 """The road graph the car drives on: built from line geometry, snapped to, routed on.
 
-Input is plain geometry in the local metric frame: ``(LineString, highway)`` pairs, as
-read from OpenStreetMap's ``lines`` layer (GDAL's OSM driver) or from a hand-drawn layer
-of farm tracks.
-
-Noding. OSM ways connect only where they share a node; a bridge or tunnel crosses the
-road below without a junction. The graph therefore joins lines at shared vertices only,
-as routers do (GraphHopper, OSRM, OSMnx). Vertices closer than ``merge_tolerance``
-(1 cm) are one node, so a layer drawn with QGIS snapping connects too. A hand-drawn layer
-whose tracks cross without a shared vertex is joined with ``node_at_crossings=True``,
-which adds a node at every geometric crossing of two lines.
-
-Parking. The car can stop anywhere along a farm track, so every straight piece longer
-than ``max_spacing`` (25 m) is split into equal pieces, each new node a parking
-candidate. Motorways and trunk roads (and their links) are driven but never parked on.
-
-Shortest paths use :func:`scipy.sparse.csgraph.dijkstra`; snapping uses a
-:class:`scipy.spatial.cKDTree` over the nodes.
+How it works, the paper's deviations and the measured figures: ``docs/roads.md``.
 """
 
 from __future__ import annotations
@@ -34,7 +18,7 @@ from shapely.geometry import LineString, MultiLineString
 from shapely.geometry.base import BaseGeometry
 
 from .errors import GeometryError, RoadError
-from .model import Point
+from .model import RATIO_TOL, Point
 from .progress import Progress, check_canceled
 
 #: OSM ``highway`` classes a car (a pick-up with a trailer) may drive.
@@ -334,6 +318,7 @@ def build_road_graph(
     GeometryError
         A feature that is not a line.
     """
+    # Long for its docstring and the graph's statistics; its steps are marked by the comments below.
     drivable = frozenset(_norm_class(c) for c in drivable) - {None}
     no_parking = frozenset(_norm_class(c) for c in no_parking) - {None}
     if not (max_spacing > 0 and math.isfinite(max_spacing)):
@@ -426,7 +411,7 @@ def build_road_graph(
     # Parking candidates along long straight pieces: an edge of length w becomes
     # k = ceil(w / max_spacing) equal pieces, nodes [lo, f, f+1, ..., f+k-2, hi].
     xy = uniq
-    k = np.maximum(np.ceil(w / max_spacing - 1e-9).astype(np.int64), 1)
+    k = np.maximum(np.ceil(w / max_spacing - RATIO_TOL).astype(np.int64), 1)
     long_ = k > 1
     n_new = int((k[long_] - 1).sum())
     if n_new:

@@ -122,23 +122,37 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         default = QgsProcessing.TEMPORARY_OUTPUT if main else None
         self.addParameter(QgsProcessingParameterFeatureSink(name, self.tr(label), typ, default, True, True))
 
-    # The fleet model's parameters: one set of names for every algorithm (defaults: DJI T16).
-    FLEET_PARAMS = (
-        ("NUM_UAVS", "Number of UAVs (K)", 4, True),
-        ("SPEED", "UAV speed (m/s)", 6.0, False),
-        ("SWATH_WIDTH", "Swath width (m)", 6.5, False),
-        ("SPRAY_TIME", "Spraying time per tank (min)", 10.0, False),
-        ("FLIGHT_TIME", "Flight time per battery, to and from the car included (min)", 15.0, False),
-        ("COMM_RADIUS", "Radio range UAV-car (m)", 500.0, False),
-    )
-    CAR_PARAMS = (
-        ("CAR_SPEED", "Car speed (m/s)", 8.0, False),
-        ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", 5.0, False),
+    # The number parameters every algorithm shares, in one table: (parameter, label, integer, group).
+    # The parameter is the Fleet, CarSpec or MissionSettings field in upper case, and its default is
+    # that field's (the fleet's are the DJI T16 figures); "advanced" ones are solver knobs.
+    NUMBER_PARAMS = (
+        ("NUM_UAVS", "Number of UAVs (K)", True, "fleet"),
+        ("SPEED", "UAV speed (m/s)", False, "fleet"),
+        ("SWATH_WIDTH", "Swath width (m)", False, "fleet"),
+        ("SPRAY_TIME", "Spraying time per tank (min)", False, "fleet"),
+        ("FLIGHT_TIME", "Flight time per battery, to and from the car included (min)", False, "fleet"),
+        ("COMM_RADIUS", "Radio range UAV-car (m)", False, "fleet"),
+        ("CAR_SPEED", "Car speed (m/s)", False, "car"),
+        ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", False, "car"),
+        ("PARTITION_POPULATION", "Partition GA: population", True, "advanced"),
+        ("PARTITION_ITERATIONS", "Partition GA: iterations", True, "advanced"),
+        ("UAV_POPULATION", "UAV plan GA (RKGA): population", True, "advanced"),
+        ("UAV_ITERATIONS", "UAV plan GA (RKGA): iterations", True, "advanced"),
+        ("SOLVE_TIME_LIMIT_MS", "OR-Tools routing: safety time limit per solve (ms)", True, "advanced"),
+        ("MIQP_TIME_LIMIT_S", "Access-point MIQP (SCIP): safety time limit per sub-area (s)", False, "advanced"),
     )
 
+    @classmethod
+    def number_params(cls, group: str) -> tuple[tuple[str, str, bool], ...]:
+        """(parameter, label, integer) of one group of :attr:`NUMBER_PARAMS`."""
+        return tuple((n, label, integer) for n, label, integer, g in cls.NUMBER_PARAMS if g == group)
+
     def add_fleet_parameters(self, *, car: bool = False) -> None:
-        for name, label, default, integer in self.FLEET_PARAMS + (self.CAR_PARAMS if car else ()):
-            self.add_number(name, label, default, integer=integer)
+        from ..core.model import CarSpec, Fleet
+
+        for spec, group in ((Fleet(), "fleet"), (CarSpec(), "car") if car else (None, "")):
+            for name, label, integer in self.number_params(group):
+                self.add_number(name, label, getattr(spec, name.lower()), integer=integer)
 
     def add_seed_parameter(self) -> None:
         self.add_number("SEED", "Random seed (same inputs and seed give the same plan)", 0, integer=True)
