@@ -19,7 +19,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
-from bench.bench_mission import FARM, SHARED, run_planmission  # noqa: E402
+from bench.bench_mission import md_table, mission_cases, run_planmission  # noqa: E402
 
 
 def run_export(plan_dir: Path, out: Path):
@@ -49,21 +49,9 @@ def kb(n: int) -> str:
 
 
 def main() -> None:
-    cases = [("sample farm", {"FIELDS": str(FARM / "fields.geojson"), "OBSTACLES": str(FARM / "obstacles.geojson"),
-                              "ROADS": str(FARM / "roads.geojson"), "DEPOT": str(FARM / "depot.geojson")})]
-    osm = SHARED / "graphhopper_osm" / "north-bayreuth.osm.gz"
-    farmland = SHARED / "graphhopper_osm" / "north_bayreuth_farmland.geojson"
     tmp = Path(tempfile.mkdtemp(prefix="bench_export_"))
-    if osm.exists() and farmland.exists():
-        import gzip
-        import shutil
-
-        plain = tmp / "north-bayreuth.osm"
-        with gzip.open(osm, "rb") as src, open(plain, "wb") as dst:
-            shutil.copyfileobj(src, dst)
-        cases.append(("Bayreuth (162 OSM fields)", {"FIELDS": str(farmland), "ROADS": f"{plain}|layername=lines"}))
-    else:
-        print(f"(Bayreuth skipped: {osm} not found)")
+    cases = [(name.split(" (")[0] if name.startswith("sample") else "Bayreuth (162 OSM fields)", inputs)
+             for name, inputs, _ in mission_cases(tmp)]
     rows = []
     for name, inputs in cases:
         plan_dir = tmp / name.split()[0].lower()
@@ -84,18 +72,15 @@ def main() -> None:
           "ArduPilot, spray = transit 3 m)")
     head = ("farm", "plan s", "sorties", "export s", "wall s", "files", ".plan KB", ".waypoints KB", ".fence KB",
             "mission.gpx KB", "mission.kml KB", "items per sortie min/median/max")
-    print(" | ".join(head))
-    print(" | ".join("---" for _ in head))
-    for r in rows:
-        if len(r) == 2:
-            print(f"{r[0]} | {r[1]}")
-            continue
+
+    def cells(r):
         name, res, pwall, ex, wall, sz, items = r
-        print(" | ".join([
-            name, f"{pwall:.0f}", str(ex["SORTIE_COUNT"]), f"{float(ex['EXPORT_TIME_S']):.2f}", f"{wall:.1f}",
-            str(ex["FILE_COUNT"]), kb(sz.get(".plan", 0)), kb(sz.get(".waypoints", 0)), kb(sz.get(".fence", 0)),
-            kb(sz.get("mission.gpx", 0)), kb(sz.get("mission.kml", 0)),
-            f"{items[0]}/{items[len(items) // 2]}/{items[-1]}"]))
+        return [name, f"{pwall:.0f}", str(ex["SORTIE_COUNT"]), f"{float(ex['EXPORT_TIME_S']):.2f}", f"{wall:.1f}",
+                str(ex["FILE_COUNT"]), kb(sz.get(".plan", 0)), kb(sz.get(".waypoints", 0)), kb(sz.get(".fence", 0)),
+                kb(sz.get("mission.gpx", 0)), kb(sz.get("mission.kml", 0)),
+                f"{items[0]}/{items[len(items) // 2]}/{items[-1]}"]
+
+    md_table(head, rows, cells)
     for r in rows:
         if len(r) > 2:
             print(f"{r[0]}: items per sortie: {', '.join(map(str, r[6]))}")

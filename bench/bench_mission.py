@@ -49,17 +49,25 @@ def sortie_minutes(uav_paths: str) -> list[float]:
     return [(f.GetField("end_s") - f.GetField("start_s")) / 60.0 for f in lyr]
 
 
-def main() -> None:
-    rows = []
+def md_table(head, rows, cells) -> None:
+    """Prints a Markdown table: ``cells(row)`` for each row; a (name, message) row is a failed case."""
+    print(" | ".join(head))
+    print(" | ".join("---" for _ in head))
+    for r in rows:
+        print(f"{r[0]} | {r[1]}" if len(r) == 2 else " | ".join(cells(r)))
+
+
+def mission_cases(tmp: Path) -> list[tuple[str, dict[str, str], str]]:
+    """(name, planmission inputs, target) for the sample farm and, when ../shared has it, Bayreuth.
+
+    QGIS 3.22's Processing cannot open a /vsigzip/ string as a layer: the OSM file is unzipped to
+    ``tmp`` (outside the project), as a user would before calling qgis_process."""
     cases = [("sample farm (65 paddies, 620,004 m²)", {
         "FIELDS": str(FARM / "fields.geojson"), "OBSTACLES": str(FARM / "obstacles.geojson"),
         "ROADS": str(FARM / "roads.geojson"), "DEPOT": str(FARM / "depot.geojson")}, "≤ 20 s")]
     osm = SHARED / "graphhopper_osm" / "north-bayreuth.osm.gz"
     farmland = SHARED / "graphhopper_osm" / "north_bayreuth_farmland.geojson"
-    tmp = Path(tempfile.mkdtemp(prefix="bench_mission_"))
     if osm.exists() and farmland.exists():
-        # QGIS 3.22's Processing cannot open a /vsigzip/ string as a layer: unzip to a temp file
-        # (outside the project), as a user would before calling qgis_process.
         import gzip
         import shutil
 
@@ -70,6 +78,12 @@ def main() -> None:
             "FIELDS": str(farmland), "ROADS": f"{plain}|layername=lines"}, "≤ 180 s, ≤ 2 GB"))
     else:
         print(f"(Bayreuth skipped: {osm} not found)")
+    return cases
+
+
+def main() -> None:
+    rows = []
+    cases = mission_cases(Path(tempfile.mkdtemp(prefix="bench_mission_")))
     digests = []
     for name, inputs, target in cases:
         with tempfile.TemporaryDirectory() as d:
@@ -83,18 +97,15 @@ def main() -> None:
     print("\nplanmission through scripts/qgis_process (seed 0, default settings)")
     head = ("farm", "wall s", "planning s", "peak MB", "target", "sub-areas", "sorties", "sortie min",
             "mission h", "lower bound h", "transit share", "coverage")
-    print(" | ".join(head))
-    print(" | ".join("---" for _ in head))
-    for r in rows:
-        if len(r) == 2:
-            print(f"{r[0]} | {r[1]}")
-            continue
+
+    def cells(r):
         name, res, wall, peak, target, lo, hi = r
-        print(" | ".join([
-            name, f"{wall:.1f}", f"{float(res['PLANNING_TIME_S']):.1f}", f"{peak:.0f}", target,
-            str(res["SUBAREA_COUNT"]), str(res["SORTIE_COUNT"]), f"{lo:.2f}–{hi:.2f}",
-            f"{float(res['MISSION_TIME_S']) / 3600:.2f}", f"{float(res['MISSION_LOWER_BOUND_S']) / 3600:.2f}",
-            f"{float(res['TRANSIT_SHARE']):.3f}", f"{float(res['COVERAGE']):.4f}"]))
+        return [name, f"{wall:.1f}", f"{float(res['PLANNING_TIME_S']):.1f}", f"{peak:.0f}", target,
+                str(res["SUBAREA_COUNT"]), str(res["SORTIE_COUNT"]), f"{lo:.2f}–{hi:.2f}",
+                f"{float(res['MISSION_TIME_S']) / 3600:.2f}", f"{float(res['MISSION_LOWER_BOUND_S']) / 3600:.2f}",
+                f"{float(res['TRANSIT_SHARE']):.3f}", f"{float(res['COVERAGE']):.4f}"]
+
+    md_table(head, rows, cells)
     print("paper: UAV planning alone < 4 min; flight per sub-area 8.4–9.97 min (Table III); mission 1.5 h")
     print("\nlayer digests (scripts/plan_digest.py: OGR-read features, fid order; a refactor must keep them)")
     for name, d in digests:

@@ -80,24 +80,23 @@ def subareas(layer) -> None:
     _labels(layer, label, size=10, placement=QgsPalLayerSettings.OverPoint)
 
 
-def trails(layer) -> None:
+def _line(layer, color: str, width: str, line_style: str, arrow_interval_mm: float) -> None:
+    """A line coloured by its UAV, with direction arrows."""
     from qgis.core import QgsLineSymbol, QgsSingleSymbolRenderer, QgsSymbolLayer
 
-    color = f"color_hsv({HUE_UAV}, 80, 75)"
-    sym = QgsLineSymbol.createSimple({"width": "0.5", "capstyle": "round", "joinstyle": "round"})
+    sym = QgsLineSymbol.createSimple({"width": width, "line_style": line_style, "capstyle": "round",
+                                      "joinstyle": "round"})
     sym.symbolLayer(0).setDataDefinedProperty(QgsSymbolLayer.PropertyStrokeColor, _dd(color))
-    sym.appendSymbolLayer(_arrows(color, 12.0))
+    sym.appendSymbolLayer(_arrows(color, arrow_interval_mm))
     layer.setRenderer(QgsSingleSymbolRenderer(sym))
+
+
+def trails(layer) -> None:
+    _line(layer, f"color_hsv({HUE_UAV}, 80, 75)", "0.5", "solid", 12.0)  # spraying: solid
 
 
 def uav_paths(layer) -> None:
-    from qgis.core import QgsLineSymbol, QgsSingleSymbolRenderer, QgsSymbolLayer
-
-    color = f"color_hsv({HUE_UAV}, 60, 55)"
-    sym = QgsLineSymbol.createSimple({"width": "0.25", "line_style": "dash", "capstyle": "round"})
-    sym.symbolLayer(0).setDataDefinedProperty(QgsSymbolLayer.PropertyStrokeColor, _dd(color))
-    sym.appendSymbolLayer(_arrows(color, 20.0))
-    layer.setRenderer(QgsSingleSymbolRenderer(sym))
+    _line(layer, f"color_hsv({HUE_UAV}, 60, 55)", "0.25", "dash", 20.0)  # the whole sortie, transit: dashed
 
 
 def car_route(layer) -> None:

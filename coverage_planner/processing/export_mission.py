@@ -369,6 +369,16 @@ TRANSIT_PEN = "PEN(c:#FFA000FF,w:2px,p:\"4px 4px\")"
 CAR_PEN = "PEN(c:#000000FF,w:3px)"
 
 
+def _kml_folder(ds, name: str, srs, geometry_type, fields):
+    """A KML folder (an OGR layer of the LIBKML driver) with the given fields."""
+    from osgeo import ogr
+
+    lyr = ds.CreateLayer(name, srs, geometry_type, options=["FOLDER=YES"])
+    for n, t in fields:
+        lyr.CreateField(ogr.FieldDefn(n, t))
+    return lyr
+
+
 def write_kml(path: Path, missions, legs, stops, start: _dt.datetime) -> None:
     """A folder per sub-area with its sorties (spraying green and thick, transit orange and thin;
     altitude relative to ground), a folder with the car route and one with the stops; OGR's
@@ -386,9 +396,7 @@ def write_kml(path: Path, missions, legs, stops, start: _dt.datetime) -> None:
     for m in missions:
         by_sub.setdefault(m.plan.sortie.subarea_id, []).append(m)
     for sid in sorted(by_sub):
-        lyr = ds.CreateLayer(f"sub-area {sid}", srs, ogr.wkbLineString25D, options=["FOLDER=YES"])
-        for n, t in fields:
-            lyr.CreateField(ogr.FieldDefn(n, t))
+        lyr = _kml_folder(ds, f"sub-area {sid}", srs, ogr.wkbLineString25D, fields)
         for m in by_sub[sid]:
             s = m.plan.sortie
             for piece in sortie_pieces(m):
@@ -403,9 +411,7 @@ def write_kml(path: Path, missions, legs, stops, start: _dt.datetime) -> None:
                 f.SetGeometry(ogr.CreateGeometryFromWkt(f"LINESTRING Z ({coords})"))
                 lyr.CreateFeature(f)
     if legs:
-        lyr = ds.CreateLayer("car route", srs, ogr.wkbLineString, options=["FOLDER=YES"])
-        for n, t in fields:
-            lyr.CreateField(ogr.FieldDefn(n, t))
+        lyr = _kml_folder(ds, "car route", srs, ogr.wkbLineString, fields)
         for leg in legs:
             if len(leg.lonlat) < 2:
                 continue
@@ -419,9 +425,7 @@ def write_kml(path: Path, missions, legs, stops, start: _dt.datetime) -> None:
             f.SetGeometry(ogr.CreateGeometryFromWkt(f"LINESTRING ({coords})"))
             lyr.CreateFeature(f)
     if stops:
-        lyr = ds.CreateLayer("car stops", srs, ogr.wkbPoint, options=["FOLDER=YES"])
-        for n, t in fields:
-            lyr.CreateField(ogr.FieldDefn(n, t))
+        lyr = _kml_folder(ds, "car stops", srs, ogr.wkbPoint, fields)
         for st in stops:
             f = ogr.Feature(lyr.GetLayerDefn())
             f.SetField("name", f"sub-area {st.subarea_id} {st.kind}")

@@ -33,7 +33,7 @@
             <Option type="QString" name="dash_pattern_offset_map_unit_scale" value="3x:0,0,0,0,0,0"/>
             <Option type="QString" name="dash_pattern_offset_unit" value="MM"/>
             <Option type="QString" name="draw_inside_polygon" value="0"/>
-            <Option type="QString" name="joinstyle" value="bevel"/>
+            <Option type="QString" name="joinstyle" value="round"/>
             <Option type="QString" name="line_color" value="35,35,35,255"/>
             <Option type="QString" name="line_style" value="dash"/>
             <Option type="QString" name="line_width" value="0.25"/>
@@ -61,7 +61,7 @@
           <prop k="dash_pattern_offset_map_unit_scale" v="3x:0,0,0,0,0,0"/>
           <prop k="dash_pattern_offset_unit" v="MM"/>
           <prop k="draw_inside_polygon" v="0"/>
-          <prop k="joinstyle" v="bevel"/>
+          <prop k="joinstyle" v="round"/>
           <prop k="line_color" v="35,35,35,255"/>
           <prop k="line_style" v="dash"/>
           <prop k="line_width" v="0.25"/>

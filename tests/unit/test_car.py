@@ -23,6 +23,7 @@ from coverage_planner.core.car import (
 )
 from coverage_planner.core.errors import InfeasibleError, RoadError
 from coverage_planner.core.model import CarSpec, Fleet, Point, Sortie, Stop, SubArea, UavPlan, Visit
+from coverage_planner.core.progress import NullProgress
 from coverage_planner.core.roads import build_road_graph
 
 W = 6.5
@@ -388,21 +389,13 @@ def test_single_subarea_tour():
     assert tour.between_m == pytest.approx(there.length + back.length)
 
 
-class _CancelAfter:
+class _CancelAfter(NullProgress):
     """A progress whose user presses Cancel after ``n`` questions."""
 
     def __init__(self, n: int) -> None:
+        super().__init__()
         self.n = n
         self.asked = 0
-
-    def set_fraction(self, fraction: float) -> None:
-        pass
-
-    def info(self, message: str) -> None:
-        pass
-
-    def warn(self, message: str) -> None:
-        pass
 
     def canceled(self) -> bool:
         self.asked += 1

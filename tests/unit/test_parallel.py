@@ -8,24 +8,17 @@ import pytest
 
 from coverage_planner.core.errors import Canceled, InfeasibleError
 from coverage_planner.core.parallel import WorkerLost, python_executable, run_tasks
+from coverage_planner.core.progress import NullProgress
 from tests.unit import parallel_tasks as tasks
 
 
-class CancelAfter:
+class CancelAfter(NullProgress):
     """A Progress that asks to cancel once ``after`` seconds have passed."""
 
     def __init__(self, after: float) -> None:
+        super().__init__()
         self.t0 = time.perf_counter()
         self.after = after
-
-    def set_fraction(self, fraction: float) -> None:
-        pass
-
-    def info(self, message: str) -> None:
-        pass
-
-    def warn(self, message: str) -> None:
-        pass
 
     def canceled(self) -> bool:
         return time.perf_counter() - self.t0 > self.after

@@ -293,7 +293,7 @@ def test_uav_stage_without_stops_or_roads_takes_off_where_the_partition_proves_f
     from shapely.geometry import MultiPolygon
 
     sub = [(1, MultiPolygon([ll_box(0, 0, 100, 100), ll_box(820, 40, 840, 60)]))]
-    progress = _Recorder()
+    progress = NullProgress()
     res = stages.run_uav_paths(sub, crs=CRS, settings=FAST, progress=progress)
     takeoff, landing = res.stops[1]
     assert takeoff == landing
@@ -302,23 +302,6 @@ def test_uav_stage_without_stops_or_roads_takes_off_where_the_partition_proves_f
 
     centre, radius = min_enclosing_circle(np.asarray(res.frame.to_local(sub[0][1]).convex_hull.exterior.coords))
     assert math.dist(takeoff, centre) < 1e-6 and radius < 430
-    assert any("smallest enclosing circle" in m for m in progress.infos)
+    assert any("smallest enclosing circle" in m for m in progress.messages)
     flown = {v.trail_id for s in res.plans[1].sorties for v in s.visits}
     assert flown == {t.trail_id for t in res.subarea_trails[1]}
-
-
-class _Recorder:
-    def __init__(self):
-        self.infos: list[str] = []
-
-    def set_fraction(self, fraction: float) -> None:
-        pass
-
-    def info(self, message: str) -> None:
-        self.infos.append(message)
-
-    def warn(self, message: str) -> None:
-        self.infos.append(message)
-
-    def canceled(self) -> bool:
-        return False
