@@ -67,6 +67,10 @@ class Fleet:
     spray_time : minutes of spraying one tank allows.
     flight_time : minutes of flight one battery allows, transit to and from the car included.
     comm_radius : m; every UAV stays within this distance of the car at every moment.
+    tank_volume : litres one tank holds (TANK_VOLUME; the T16's is 16 L).
+    application_rate : litres per hectare (APPLICATION_RATE); 0 = off, the tank then lasts
+        SPRAY_TIME. When set, one tank sprays ``tank_volume·10,000 / (rate·swath_width)`` m, and
+        the tighter of that and SPRAY_TIME binds.
     """
 
     num_uavs: int = 4
@@ -75,6 +79,8 @@ class Fleet:
     spray_time: float = 10.0
     flight_time: float = 15.0
     comm_radius: float = 500.0
+    tank_volume: float = 16.0
+    application_rate: float = 0.0
 
     def __post_init__(self) -> None:
         if not isinstance(self.num_uavs, int) or isinstance(self.num_uavs, bool) or self.num_uavs < 1:
@@ -92,11 +98,31 @@ class Fleet:
                 f"SPRAY_TIME ({self.spray_time:g} min) cannot exceed FLIGHT_TIME "
                 f"({self.flight_time:g} min): spraying is part of the flight."
             )
+        _positive("TANK_VOLUME", self.tank_volume)
+        if not (isinstance(self.application_rate, (int, float)) and math.isfinite(self.application_rate)
+                and self.application_rate >= 0):
+            raise FleetError(f"APPLICATION_RATE must be 0 (off) or a number of litres per hectare above 0 "
+                             f"(got {self.application_rate!r}).")
+
+    @property
+    def tank_spray_length(self) -> float:
+        """Metres one tank sprays at APPLICATION_RATE: TANK_VOLUME·10,000 / (rate·SWATH_WIDTH); inf when off."""
+        if self.application_rate <= 0:
+            return math.inf
+        return self.tank_volume * 10_000.0 / (self.application_rate * self.swath_width)
 
     @property
     def spray_length(self) -> float:
-        """Metres of spraying one tank allows: SPRAY_TIME·60·SPEED."""
-        return self.spray_time * 60.0 * self.speed
+        """Metres of spraying one tank allows: SPRAY_TIME·60·SPEED, or less when the litres bind."""
+        by_time = self.spray_time * 60.0 * self.speed
+        return min(by_time, self.tank_spray_length) if self.application_rate > 0 else by_time
+
+    def litres(self, spray_m: float) -> float:
+        """Litres sprayed over ``spray_m`` metres: rate·area at APPLICATION_RATE; with the rate off, the
+        share of the tank that SPRAY_TIME empties (a full tank lasts SPRAY_TIME)."""
+        if self.application_rate > 0:
+            return spray_m * self.swath_width * self.application_rate / 10_000.0
+        return self.tank_volume * spray_m / (self.spray_time * 60.0 * self.speed)
 
     @property
     def flight_length(self) -> float:
@@ -113,7 +139,8 @@ class Fleet:
         out = []
         if spray_m > self.spray_length + LENGTH_TOL:
             out.append(
-                f"sprays {spray_m:,.0f} m but one tank sprays {self.spray_length:,.0f} m"
+                f"sprays {spray_m:,.0f} m ({self.litres(spray_m):,.1f} L) but one tank sprays "
+                f"{self.spray_length:,.0f} m"
             )
         if flight_m > self.flight_length + LENGTH_TOL:
             out.append(

@@ -17,7 +17,7 @@ from shapely.geometry import LineString, Point, shape
 from shapely.geometry import mapping as _mapping
 from shapely.geometry.base import BaseGeometry
 
-from .model import TIME_TOL, UavPlan, polyline_length
+from .model import TIME_TOL, Fleet, UavPlan, polyline_length
 
 if TYPE_CHECKING:
     from .geometry import LocalFrame
@@ -73,7 +73,7 @@ FLOWN_TRAILS = Layer(GeometryKind.LINESTRING, (
 #: planmission UAV_PATHS and routecar TIMED_UAV_PATHS: one sortie each, timed.
 TIMED_UAV_PATHS = Layer(GeometryKind.LINESTRING_M, (
     ("subarea_id", int), ("uav", int), ("start_s", float), ("end_s", float), ("length_m", float),
-    ("spray_m", float)))
+    ("spray_m", float), ("litres", float)))
 #: planmission and routecar CAR_ROUTE: legs covering the whole mission in time order.
 CAR_ROUTE = Layer(GeometryKind.LINESTRING_M, (
     ("leg", int), ("from_subarea", int), ("to_subarea", int), ("length_m", float)))
@@ -88,7 +88,8 @@ PARTITION_SUBAREAS = Layer(GeometryKind.MULTIPOLYGON, (
 PARTITION_STOPS = Layer(GeometryKind.POINT, (("subarea_id", int), ("kind", str)))
 #: planuavpaths UAV_PATHS: one sortie each, car to car, untimed.
 UAV_PATHS = Layer(GeometryKind.LINESTRING, (
-    ("subarea_id", int), ("uav", int), ("length_m", float), ("spray_m", float), ("transit_m", float)))
+    ("subarea_id", int), ("uav", int), ("length_m", float), ("spray_m", float), ("transit_m", float),
+    ("litres", float)))
 
 #: The layers of planmission, by output name.
 MISSION_LAYERS: dict[str, Layer] = {
@@ -145,24 +146,27 @@ def flown_trail_rows(plans: Mapping[int, UavPlan], order: Iterable[int], frame: 
     return rows
 
 
-def uav_path_rows(plans: Mapping[int, UavPlan], order: Iterable[int], frame: LocalFrame) -> list[Row]:
-    """planuavpaths' UAV_PATHS: one untimed line per sortie, car to car."""
+def uav_path_rows(plans: Mapping[int, UavPlan], order: Iterable[int], frame: LocalFrame,
+                  fleet: Fleet) -> list[Row]:
+    """planuavpaths' UAV_PATHS: one untimed line per sortie, car to car, with the litres it sprays."""
     rows: list[Row] = []
     for sid in order:
         for s in plans[sid].sorties:
             xy = [p for p, _ in s.waypoints()]
             rows.append(Row(LineString(frame.points_to_input(xy)), {
                 "subarea_id": sid, "uav": s.uav, "length_m": round(s.length, 3),
-                "spray_m": round(s.spray_length, 3), "transit_m": round(s.transit_length, 3)}))
+                "spray_m": round(s.spray_length, 3), "transit_m": round(s.transit_length, 3),
+                "litres": round(fleet.litres(s.spray_length), 3)}))
     return rows
 
 
-def timed_uav_path_rows(timeline: MissionTimeline, frame: LocalFrame) -> list[Row]:
+def timed_uav_path_rows(timeline: MissionTimeline, frame: LocalFrame, fleet: Fleet) -> list[Row]:
     """UAV_PATHS of planmission (TIMED_UAV_PATHS of routecar): one LineStringM per sortie."""
     return [Row(LineString(frame.points_to_input(ts.coords)), {
         "subarea_id": ts.subarea_id, "uav": ts.uav, "start_s": round(ts.times[0], 3),
         "end_s": round(ts.times[-1], 3), "length_m": round(ts.length, 3),
-        "spray_m": round(ts.spray_length, 3)}, m=tuple(ts.times)) for ts in timeline.sorties]
+        "spray_m": round(ts.spray_length, 3), "litres": round(fleet.litres(ts.spray_length), 3)},
+        m=tuple(ts.times)) for ts in timeline.sorties]
 
 
 @dataclass(frozen=True)
@@ -226,8 +230,9 @@ def car_stop_rows(timeline: MissionTimeline, frame: LocalFrame) -> list[Row]:
     return rows
 
 
-def car_rows(timeline: MissionTimeline, frame: LocalFrame) -> dict[str, list[Row]]:
+def car_rows(timeline: MissionTimeline, frame: LocalFrame, fleet: Fleet) -> dict[str, list[Row]]:
     """The layers the car's plan makes: UAV_PATHS (timed), CAR_ROUTE, STOPS."""
-    return {"UAV_PATHS": timed_uav_path_rows(timeline, frame), "CAR_ROUTE": car_route_rows(timeline, frame),
+    return {"UAV_PATHS": timed_uav_path_rows(timeline, frame, fleet),
+            "CAR_ROUTE": car_route_rows(timeline, frame),
             "STOPS": car_stop_rows(timeline, frame)}
 

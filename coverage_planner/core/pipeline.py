@@ -30,6 +30,7 @@ from .roads import RoadGraph
 from .steps import (
     RoadIn,
     SubAreaPlan,
+    check_tank_reach,
     depot_point,
     plan_car,
     plan_uavs,
@@ -207,6 +208,7 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     warnings = list(farm.notes)
     if farm.area <= 0:
         raise InputError("Nothing is left to spray: the obstacles cover every field.")
+    check_tank_reach(farm, settings.fleet)
     warnings.extend(f"FIELDS feature {fa.fid}: the obstacles cover it, so it has nothing to spray."
                     for fa in farm.fields if fa.sprayable.is_empty)
     graph = road_graph(roads, farm.frame, settings)
@@ -351,7 +353,7 @@ def mission_rows(res: MissionResult) -> dict[str, list[Row]]:
     frame = res.farm.frame
     rows = {"SUBAREAS": outputs.subarea_rows(res.partition, res.tour.order, frame),
             "TRAILS": outputs.flown_trail_rows(res.plans, res.tour.order, frame)}
-    rows.update(outputs.car_rows(res.timeline, frame))
+    rows.update(outputs.car_rows(res.timeline, frame, res.settings.fleet))
     return {name: rows[name] for name in outputs.MISSION_LAYERS}
 
 

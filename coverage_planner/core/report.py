@@ -68,7 +68,11 @@ def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[st
     parts.append("<h2>Fleet and car</h2>")
     parts.append(_table(["parameter", "value"], [
         ["UAVs (K)", fleet.num_uavs], ["speed", f"{fleet.speed:g} m/s"], ["swath width", f"{fleet.swath_width:g} m"],
-        ["spraying per tank", f"{fleet.spray_time:g} min = {fleet.spray_length:,.0f} m"],
+        ["spraying per tank", f"{fleet.spray_time:g} min = {fleet.spray_time * 60 * fleet.speed:,.0f} m"],
+        ["tank", f"{fleet.tank_volume:g} L" + (
+            f" at {fleet.application_rate:g} L/ha = {fleet.tank_spray_length:,.0f} m" if fleet.application_rate > 0
+            else " (no application rate: a tank lasts the spraying time)")],
+        ["spray length per tank (the tighter binds)", f"{fleet.spray_length:,.0f} m"],
         ["flight per battery (car legs included)", f"{fleet.flight_time:g} min = {fleet.flight_length:,.0f} m"],
         ["radio range UAV–car", f"{fleet.comm_radius:,.0f} m"],
         ["car speed", f"{carspec.car_speed:g} m/s"], ["service per stop", f"{carspec.service_time:g} min"],
@@ -89,9 +93,10 @@ def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[st
             _fmt(rep.inter_trail_before if rep else float("nan")),
             _fmt(rep.inter_trail_after if rep else float("nan")),
             f"{t.flight_min:.2f}", _fmt(radio[sid].worst_m),
+            f"{sum(fleet.litres(s.spray_length) for s in res.plans[sid].sorties):,.1f}",
         ])
     parts.append(_table(["sub-area", "visit", "area m²", "trails", "sorties", "inter-trail m after GA",
-                         "after MIQP", "flight min", "worst UAV–car m"], rows))
+                         "after MIQP", "flight min", "worst UAV–car m", "litres"], rows))
 
     parts.append("<h2>Sorties</h2>")
     rows = []
@@ -100,9 +105,15 @@ def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[st
         rows.append([ts.subarea_id, ts.uav, _fmt(ts.length), _fmt(ts.spray_length), f"{share:.3f}",
                      f"{(ts.times[-1] - ts.times[0]) / 60:.2f}", f"{ts.times[0] / 60:.1f}",
                      f"{ts.times[-1] / 60:.1f}",
-                     f"{ts.spray_length / fleet.spray_length:.3f}", f"{ts.length / fleet.flight_length:.3f}"])
+                     f"{ts.spray_length / fleet.spray_length:.3f}", f"{ts.length / fleet.flight_length:.3f}",
+                     f"{fleet.litres(ts.spray_length):,.2f}"])
     parts.append(_table(["sub-area", "UAV", "length m", "spray m", "spray share", "time min", "take-off min",
-                         "landing min", "tank used", "battery used"], rows))
+                         "landing min", "tank used", "battery used", "litres"], rows))
+    total_l = sum(fleet.litres(ts.spray_length) for ts in tl.sorties)
+    parts.append(f"<p><b>Litres:</b> {total_l:,.1f} L in all, in {len(tl.sorties)} tank fills at the car "
+                 f"(one per sortie, {fleet.tank_volume:g} L tanks: {total_l / fleet.tank_volume:,.1f} tanks' worth"
+                 f"{'' if fleet.application_rate > 0 else '; litres from the spraying time, no APPLICATION_RATE set'})."
+                 "</p>")
 
     if exports is not None:
         from .export import report_html

@@ -46,6 +46,7 @@ from .roads import RoadGraph
 from .sorties import dedupe_path
 from .steps import (
     RoadIn,
+    check_tank_reach,
     depot_point,
     main_parking,
     plan_car,
@@ -155,6 +156,7 @@ def run_partition(
     timings: dict[str, float] = {}
     t = time.perf_counter()
     farm = prepare_farm(fields, obstacles, crs=crs)
+    check_tank_reach(farm, settings.fleet)
     warnings = list(farm.notes)
     if farm.area <= 0:
         raise InputError("Nothing is left to spray: the obstacles cover every field.")
@@ -392,6 +394,7 @@ def run_uav_paths(
     timings: dict[str, float] = {"trails_s": 0.0, "ga_s": 0.0, "miqp_s": 0.0}
     t_all = time.perf_counter()
     farm = prepare_farm(subareas, obstacles, crs=crs, fields_name="SUBAREAS")
+    check_tank_reach(farm, settings.fleet, "SUBAREAS")
     frame = farm.frame
     warnings = list(farm.notes)
     given = _stops_by_subarea(stops, frame, set(ids), warnings) if stops is not None else {}
@@ -446,7 +449,7 @@ def run_uav_paths(
         progress.set_fraction((k + 1) / n)
     if not plans:
         raise InputError("No sub-area has a trail: every sub-area is narrower than one swath.")
-    trail_rows, path_rows = uav_rows(plans, frame)
+    trail_rows, path_rows = uav_rows(plans, frame, fleet)
     timings["total_s"] = time.perf_counter() - t_all
     progress.set_fraction(1.0)
     return UavStageResult(trail_rows, path_rows, plans, trails_of, stop_of, source_of, radio_of, frame,
@@ -499,10 +502,10 @@ def _plan_from_stop(sid: int, trails: Sequence[Trail], takeoff: XY, landing: XY,
     return plan, trails, worst
 
 
-def uav_rows(plans: Mapping[int, UavPlan], frame: LocalFrame) -> tuple[list[Row], list[Row]]:
+def uav_rows(plans: Mapping[int, UavPlan], frame: LocalFrame, fleet: Fleet) -> tuple[list[Row], list[Row]]:
     """TRAILS (the flown spray path of each visit) and UAV_PATHS (car to car) rows, input CRS."""
     order = sorted(plans)
-    return outputs.flown_trail_rows(plans, order, frame), outputs.uav_path_rows(plans, order, frame)
+    return outputs.flown_trail_rows(plans, order, frame), outputs.uav_path_rows(plans, order, frame, fleet)
 
 
 # ---------------------------------------------------------------------------- the car
@@ -672,7 +675,7 @@ def run_route_car(
     if problems:
         raise PlanCheckError("The plan checker rejected the car plan, so nothing was written: "
                              + "; ".join(problems[:5]))
-    rows = outputs.car_rows(car.timeline, frame)
+    rows = outputs.car_rows(car.timeline, frame, fleet)
     timings["total_s"] = time.perf_counter() - t_all
     progress.set_fraction(1.0)
     return CarStageResult(rows["CAR_ROUTE"], rows["STOPS"], rows["UAV_PATHS"], car.plans, car.stops, car.tour,

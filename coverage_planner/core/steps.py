@@ -17,9 +17,9 @@ from shapely.geometry import Point as ShapelyPoint
 from shapely.geometry.base import BaseGeometry
 
 from .access import RefineReport
-from .errors import InputError, RoadError
-from .geometry import LocalFrame
-from .model import CarTour, MissionSettings, Point, SubAreaStops, Trail, UavPlan
+from .errors import FleetError, InputError, RoadError
+from .geometry import Farm, LocalFrame
+from .model import CarTour, Fleet, MissionSettings, Point, SubAreaStops, Trail, UavPlan
 from .progress import Progress, SubProgress
 from .roads import RoadGraph
 from .timeline import MissionTimeline
@@ -57,6 +57,36 @@ def point_xy(geom: BaseGeometry) -> Point:
     """A point geometry as (x, y); the centroid of any other geometry."""
     p = geom if geom.geom_type == "Point" else geom.centroid
     return (float(p.x), float(p.y))
+
+
+def check_tank_reach(farm: Farm, fleet: Fleet, layer: str = "FIELDS") -> None:
+    """Refuses an APPLICATION_RATE whose tank sprays less than one straight run of a trail.
+
+    The longest straight run is estimated by the longest outline edge of a field less one swath
+    (the first loop runs half a swath inside it at both ends).
+
+    Raises
+    ------
+    FleetError : naming the rate that would work with this tank and swath.
+    """
+    if fleet.application_rate <= 0:
+        return
+    longest, where = 0.0, None
+    for fa in farm.fields:
+        for poly in fa.sprayable.geoms:
+            xy = np.asarray(poly.exterior.coords)
+            if len(xy) > 1:
+                edge = float(np.max(np.hypot(*np.diff(xy, axis=0).T))) - fleet.swath_width
+                if edge > longest:
+                    longest, where = edge, fa.fid
+    if longest > 0 and fleet.tank_spray_length < longest:
+        works = fleet.tank_volume * 10_000.0 / (fleet.swath_width * longest)
+        raise FleetError(
+            f"APPLICATION_RATE {fleet.application_rate:g} L/ha lets one {fleet.tank_volume:g} L tank spray "
+            f"{fleet.tank_spray_length:,.0f} m of a {fleet.swath_width:g} m swath, less than one straight run of the "
+            f"trails ({longest:,.0f} m in {layer} feature {where}): at most {works:,.1f} L/ha works with this tank "
+            "and swath (or give TANK_VOLUME the tank's real litres)."
+        )
 
 
 #: A DEPOT farther than this (m) from every drivable road is a wrong point (or a wrong CRS), not a yard.

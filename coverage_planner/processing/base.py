@@ -132,6 +132,8 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         ("SPRAY_TIME", "Spraying time per tank (min)", False, "fleet"),
         ("FLIGHT_TIME", "Flight time per battery, to and from the car included (min)", False, "fleet"),
         ("COMM_RADIUS", "Radio range UAV-car (m)", False, "fleet"),
+        ("TANK_VOLUME", "Tank volume (L)", False, "fleet"),
+        ("APPLICATION_RATE", "Application rate (L/ha; 0 = off: a tank lasts the spraying time)", False, "fleet"),
         ("CAR_SPEED", "Car speed (m/s)", False, "car"),
         ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", False, "car"),
         ("PARTITION_POPULATION", "Partition GA: population", True, "advanced"),
@@ -170,6 +172,8 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                 spray_time=self.parameterAsDouble(parameters, "SPRAY_TIME", context),
                 flight_time=self.parameterAsDouble(parameters, "FLIGHT_TIME", context),
                 comm_radius=self.parameterAsDouble(parameters, "COMM_RADIUS", context),
+                tank_volume=self.parameterAsDouble(parameters, "TANK_VOLUME", context),
+                application_rate=self.parameterAsDouble(parameters, "APPLICATION_RATE", context),
             )
         except FleetError as e:
             raise QgsProcessingException(str(e)) from e

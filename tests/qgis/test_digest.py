@@ -22,7 +22,8 @@ from plan_digest import layer_digest  # noqa: E402
 DEMO_DIGESTS = {
     "SUBAREAS": "ebcf823cde23edf0 (8 features)",
     "TRAILS": "df3f8b5023b90b56 (488 features)",
-    "UAV_PATHS": "80619dffbc849760 (32 features)",
+    # 80619dffbc849760 until UAV_PATHS gained `litres` (issue 10): the same geometry and fields, one more field
+    "UAV_PATHS": "e05e5befc04adc25 (32 features)",
     "CAR_ROUTE": "cbbe95d34f08d3d4 (17 features)",
     "STOPS": "01d0796637a6f252 (16 features)",
 }

@@ -248,7 +248,7 @@ def test_planuavpaths_flies_every_trail_once_within_limits_and_radio_range(mini)
     trails = read(uav["TRAILS"])
     paths = read(uav["UAV_PATHS"])
     assert names(trails) == ["trail_id", "subarea_id", "uav", "seq", "length_m"]
-    assert names(paths) == ["subarea_id", "uav", "length_m", "spray_m", "transit_m"]
+    assert names(paths) == ["subarea_id", "uav", "length_m", "spray_m", "transit_m", "litres"]
     ids = [f["trail_id"] for f in trails.getFeatures()]
     assert len(ids) == len(set(ids)) == uav["TRAIL_COUNT"]
     stops = {}
@@ -362,7 +362,7 @@ def check_car_plan(res, roads, uav_paths_in=None, *, depot=None):
     stops = read(res["STOPS"])
     assert names(route) == ["leg", "from_subarea", "to_subarea", "length_m"]
     assert names(stops) == ["subarea_id", "kind", "arrive_s", "depart_s"]
-    assert names(timed) == ["subarea_id", "uav", "start_s", "end_s", "length_m", "spray_m"]
+    assert names(timed) == ["subarea_id", "uav", "start_s", "end_s", "length_m", "spray_m", "litres"]
     assert QgsWkbTypes.hasM(route.wkbType()) and QgsWkbTypes.hasM(timed.wkbType())
     assert route.crs().authid() == "EPSG:4326"
     # the car: legs back to back in time, from the depot and back, on the drivable roads
