@@ -71,6 +71,8 @@ class Fleet:
     application_rate : litres per hectare (APPLICATION_RATE); 0 = off, the tank then lasts
         SPRAY_TIME. When set, one tank sprays ``tank_volume·10,000 / (rate·swath_width)`` m, and
         the tighter of that and SPRAY_TIME binds.
+    reserve : percent of FLIGHT_TIME never planned (RESERVE, 0-90): one battery flies
+        FLIGHT_TIME·(1 − RESERVE/100).
     """
 
     num_uavs: int = 4
@@ -81,6 +83,7 @@ class Fleet:
     comm_radius: float = 500.0
     tank_volume: float = 16.0
     application_rate: float = 0.0
+    reserve: float = 0.0
 
     def __post_init__(self) -> None:
         if not isinstance(self.num_uavs, int) or isinstance(self.num_uavs, bool) or self.num_uavs < 1:
@@ -103,6 +106,8 @@ class Fleet:
                 and self.application_rate >= 0):
             raise FleetError(f"APPLICATION_RATE must be 0 (off) or a number of litres per hectare above 0 "
                              f"(got {self.application_rate!r}).")
+        if not (isinstance(self.reserve, (int, float)) and math.isfinite(self.reserve) and 0 <= self.reserve <= 90):
+            raise FleetError(f"RESERVE must be between 0 and 90 % of FLIGHT_TIME (got {self.reserve!r}).")
 
     @property
     def tank_spray_length(self) -> float:
@@ -126,8 +131,9 @@ class Fleet:
 
     @property
     def flight_length(self) -> float:
-        """Metres of flight one battery allows: FLIGHT_TIME·60·SPEED."""
-        return self.flight_time * 60.0 * self.speed
+        """Metres of flight one battery allows: FLIGHT_TIME·60·SPEED, less the RESERVE never planned."""
+        full = self.flight_time * 60.0 * self.speed
+        return full * (1.0 - self.reserve / 100.0) if self.reserve > 0 else full
 
     @property
     def max_area_per_uav(self) -> float:

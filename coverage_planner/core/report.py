@@ -73,7 +73,9 @@ def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[st
             f" at {fleet.application_rate:g} L/ha = {fleet.tank_spray_length:,.0f} m" if fleet.application_rate > 0
             else " (no application rate: a tank lasts the spraying time)")],
         ["spray length per tank (the tighter binds)", f"{fleet.spray_length:,.0f} m"],
-        ["flight per battery (car legs included)", f"{fleet.flight_time:g} min = {fleet.flight_length:,.0f} m"],
+        ["flight per battery (car legs included)", f"{fleet.flight_time:g} min"
+         + (f", {fleet.reserve:g} % kept in reserve" if fleet.reserve > 0 else "")
+         + f" = {fleet.flight_length:,.0f} m"],
         ["radio range UAV–car", f"{fleet.comm_radius:,.0f} m"],
         ["car speed", f"{carspec.car_speed:g} m/s"], ["service per stop", f"{carspec.service_time:g} min"],
         ["seed", res.settings.seed],

@@ -134,6 +134,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         ("COMM_RADIUS", "Radio range UAV-car (m)", False, "fleet"),
         ("TANK_VOLUME", "Tank volume (L)", False, "fleet"),
         ("APPLICATION_RATE", "Application rate (L/ha; 0 = off: a tank lasts the spraying time)", False, "fleet"),
+        ("RESERVE", "Battery reserve never planned (% of the flight time)", False, "fleet"),
         ("CAR_SPEED", "Car speed (m/s)", False, "car"),
         ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", False, "car"),
         ("PARTITION_POPULATION", "Partition GA: population", True, "advanced"),
@@ -174,6 +175,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                 comm_radius=self.parameterAsDouble(parameters, "COMM_RADIUS", context),
                 tank_volume=self.parameterAsDouble(parameters, "TANK_VOLUME", context),
                 application_rate=self.parameterAsDouble(parameters, "APPLICATION_RATE", context),
+                reserve=self.parameterAsDouble(parameters, "RESERVE", context),
             )
         except FleetError as e:
             raise QgsProcessingException(str(e)) from e

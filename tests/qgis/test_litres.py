@@ -42,3 +42,19 @@ def test_bad_tank_figures_are_named_and_nothing_written(run_alg, tmp_path, extra
     with pytest.raises(QgsProcessingException, match=msg):
         run_alg("planmission", _params(tmp_path, **extra))
     assert not list(tmp_path.iterdir())
+
+
+def _longest_sortie(path: str) -> float:
+    ds = ogr.Open(path)
+    return max(f.GetField("length_m") for f in ds.GetLayer(0))
+
+
+def test_reserve_shortens_every_sortie(run_alg, tmp_path):
+    battery = 0.40 * 15 * 60 * 6.0  # 15 min less a 60 % reserve: 2,160 m
+    full, _ = run_alg("planmission", _params(tmp_path / "full", NUM_UAVS=1))
+    assert _longest_sortie(full["UAV_PATHS"]) > battery  # without the reserve some sortie flies farther
+    res, _ = run_alg("planmission", _params(tmp_path, NUM_UAVS=1, RESERVE=60.0))
+    assert _longest_sortie(res["UAV_PATHS"]) <= battery + 1e-3
+    assert "60 % kept in reserve" in open(res["REPORT"], encoding="utf-8").read()
+    with pytest.raises(QgsProcessingException, match=r"RESERVE must be between 0 and 90 %"):
+        run_alg("planmission", _params(tmp_path / "bad", RESERVE=95.0))

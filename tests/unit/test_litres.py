@@ -65,3 +65,13 @@ def test_a_rate_whose_tank_cannot_spray_one_run_names_a_rate_that_works():
                                          r"at most 216\.\d L/ha works"):
         plan_mission(fields, [], roads, depot, crs="EPSG:32654", settings=FAST.__class__(
             **{**FAST.__dict__, "fleet": Fleet(application_rate=300.0)}))
+
+
+def test_reserve_is_never_planned():
+    f = Fleet(reserve=20.0)  # 15 min at 6 m/s = 5,400 m, 20 % kept: 4,320 m
+    assert f.flight_length == pytest.approx(4320.0)
+    assert Fleet().flight_length == 5400.0
+    assert f.sortie_violations(1000.0, 4400.0) == ["flies 4,400 m but one battery flies 4,320 m"]
+    for bad in (-1.0, 95.0, float("nan")):
+        with pytest.raises(FleetError, match="RESERVE must be between 0 and 90 %"):
+            Fleet(reserve=bad)
