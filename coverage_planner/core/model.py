@@ -117,23 +117,26 @@ class Fleet:
         return self.tank_volume * 10_000.0 / (self.application_rate * self.swath_width)
 
     @property
+    def timed_spray_length(self) -> float:
+        """Metres one tank sprays by SPRAY_TIME: SPRAY_TIME·60·SPEED."""
+        return self.spray_time * 60.0 * self.speed
+
+    @property
     def spray_length(self) -> float:
-        """Metres of spraying one tank allows: SPRAY_TIME·60·SPEED, or less when the litres bind."""
-        by_time = self.spray_time * 60.0 * self.speed
-        return min(by_time, self.tank_spray_length) if self.application_rate > 0 else by_time
+        """Metres of spraying one tank allows: the tighter of SPRAY_TIME and the litres."""
+        return min(self.timed_spray_length, self.tank_spray_length)
 
     def litres(self, spray_m: float) -> float:
         """Litres sprayed over ``spray_m`` metres: rate·area at APPLICATION_RATE; with the rate off, the
         share of the tank that SPRAY_TIME empties (a full tank lasts SPRAY_TIME)."""
         if self.application_rate > 0:
             return spray_m * self.swath_width * self.application_rate / 10_000.0
-        return self.tank_volume * spray_m / (self.spray_time * 60.0 * self.speed)
+        return self.tank_volume * spray_m / self.timed_spray_length
 
     @property
     def flight_length(self) -> float:
         """Metres of flight one battery allows: FLIGHT_TIME·60·SPEED, less the RESERVE never planned."""
-        full = self.flight_time * 60.0 * self.speed
-        return full * (1.0 - self.reserve / 100.0) if self.reserve > 0 else full
+        return self.flight_time * 60.0 * self.speed * (1.0 - self.reserve / 100.0)
 
     @property
     def max_area_per_uav(self) -> float:

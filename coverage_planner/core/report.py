@@ -68,7 +68,7 @@ def mission_report(res, *, title: str = "Spraying mission plan", inputs: dict[st
     parts.append("<h2>Fleet and car</h2>")
     parts.append(_table(["parameter", "value"], [
         ["UAVs (K)", fleet.num_uavs], ["speed", f"{fleet.speed:g} m/s"], ["swath width", f"{fleet.swath_width:g} m"],
-        ["spraying per tank", f"{fleet.spray_time:g} min = {fleet.spray_time * 60 * fleet.speed:,.0f} m"],
+        ["spraying per tank", f"{fleet.spray_time:g} min = {fleet.timed_spray_length:,.0f} m"],
         ["tank", f"{fleet.tank_volume:g} L" + (
             f" at {fleet.application_rate:g} L/ha = {fleet.tank_spray_length:,.0f} m" if fleet.application_rate > 0
             else " (no application rate: a tank lasts the spraying time)")],

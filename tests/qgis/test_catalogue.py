@@ -9,6 +9,7 @@ table lists the messages; ``test_qgis_process_catalogue`` runs a subset through 
 from __future__ import annotations
 
 import math
+import re
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -328,7 +329,7 @@ def test_catalogue(run_alg, tmp_path, case):
             assert QgsVectorLayer(res[k], k, "ogr").featureCount() > 0, k
         assert res["COVERAGE"] >= 0.98 and res["OVERSPRAY"] <= 0.002
         if case.warn:
-            assert any(__import__("re").search(case.warn, w) for w in fb.warnings), fb.warnings
+            assert any(re.search(case.warn, w) for w in fb.warnings), fb.warnings
         if case.check:
             case.check(res)
     else:

@@ -11,10 +11,12 @@ from qgis.core import (
     QgsProcessingFeedback,
     QgsProcessingOutputLayerDefinition,
     QgsProject,
+    QgsPropertyCollection,
     QgsSingleSymbolRenderer,
     QgsSymbolLayer,
     QgsVectorLayer,
 )
+from qgis.PyQt.QtGui import QColor
 
 from tests.farms import mini_farm
 
@@ -85,9 +87,8 @@ def test_loaded_layers_get_the_style_through_a_post_processor(provider, tmp_path
 def test_a_users_own_style_in_an_existing_output_is_kept(provider, tmp_path):
     res, _ = _plan(tmp_path)
     mine = QgsVectorLayer(res["SUBAREAS"], "mine", "ogr")
-    mine.renderer().symbol().setColor(__import__("qgis.PyQt.QtGui", fromlist=["QColor"]).QColor("#123456"))
-    mine.renderer().symbol().symbolLayer(0).setDataDefinedProperties(type(
-        mine.renderer().symbol().symbolLayer(0).dataDefinedProperties())())
+    mine.renderer().symbol().setColor(QColor("#123456"))
+    mine.renderer().symbol().symbolLayer(0).setDataDefinedProperties(QgsPropertyCollection())  # a plain fill
     mine.saveStyleToDatabase("my look", "", True, "")
     del mine
     res2, _ = _plan(tmp_path)  # the same destinations again
