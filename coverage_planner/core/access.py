@@ -918,11 +918,12 @@ def _refine_one(s: Sortie, tmap: dict[int, Trail], fleet: Fleet, *, scip_params:
                                s.length, False, why, **common), f["n_pruned"]
     obj_after = squared_objective(new)
     why = ""
-    viol = fleet.sortie_violations(new.spray_length, new.length)
+    viol = fleet.sortie_problems(new)
     if viol:
         why = "the new access points break a limit: " + "; ".join(viol)
-    elif new.length >= s.length - LENGTH_TOL:
-        why = (f"the real flight would not get shorter ({new.length:,.1f} m vs {s.length:,.1f} m): "
+    elif fleet.flown_m(new) >= fleet.flown_m(s) - LENGTH_TOL:
+        what = "shorter" if fleet.acceleration <= 0 else "quicker"
+        why = (f"the real flight would not get {what} ({_flight_text(fleet, new)} vs {_flight_text(fleet, s)}): "
                f"the squared-distance objective is only a proxy")
     else:
         bad = check_sorties([new], [tmap[v.trail_id] for v in s.visits], fleet)
@@ -934,12 +935,18 @@ def _refine_one(s: Sortie, tmap: dict[int, Trail], fleet: Fleet, *, scip_params:
                                flown.length, kept, why, **common), f["n_pruned"]
 
 
+def _flight_text(fleet: Fleet, s: Sortie) -> str:
+    if fleet.acceleration <= 0:
+        return f"{s.length:,.1f} m"
+    return f"{fleet.flight_s(s) / 60:,.2f} min"
+
+
 def _verdict(plan: UavPlan, out_sorties: list[Sortie], rep: Sequence[SortieRefine], trails: Sequence[Trail],
              fleet: Fleet, time_limit_s: float) -> tuple[list[Sortie], bool, str, bool]:
     """Whether the refined plan replaces the GA's (it must pass the sortie check and fly less), and
     the message that says why. Returns the sorties, accepted, the message, time-capped."""
-    total_before = sum(s.length for s in plan.sorties)
-    total_after = sum(s.length for s in out_sorties)
+    total_before = sum(fleet.flown_m(s) for s in plan.sorties)
+    total_after = sum(fleet.flown_m(s) for s in out_sorties)
     problems = check_sorties(out_sorties, trails, fleet)
     n_kept = sum(r.kept for r in rep)
     time_capped = any(r.time_capped for r in rep)
@@ -954,8 +961,11 @@ def _verdict(plan: UavPlan, out_sorties: list[Sortie], rep: Sequence[SortieRefin
         message = "kept the GA plan: no sortie got shorter" + (f" ({reasons})" if reasons else "")
     else:
         accepted = True
-        message = (f"new access points on {n_kept} of {len(rep)} sorties: total flight "
-                   f"{total_before:,.0f} m -> {total_after:,.0f} m")
+        if fleet.acceleration <= 0:
+            change = f"{total_before:,.0f} m -> {total_after:,.0f} m"
+        else:
+            change = f"{total_before / fleet.speed / 60:,.1f} min -> {total_after / fleet.speed / 60:,.1f} min"
+        message = f"new access points on {n_kept} of {len(rep)} sorties: total flight {change}"
         not_kept = [r for r in rep if not r.kept]
         if not_kept:
             message += "; " + "; ".join(

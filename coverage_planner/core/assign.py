@@ -31,6 +31,7 @@ class _Problem:
     fleet: Fleet
     closed: np.ndarray  # bool (n,)
     lengths: np.ndarray  # (n,) m
+    trail_m: np.ndarray  # (n,) flight metres of each trail (Fleet.trail_m; its length with ACCELERATION 0)
     cums: tuple[np.ndarray, ...]  # per trail: cumulative arc length of its vertices
     xs: tuple[np.ndarray, ...]
     ys: tuple[np.ndarray, ...]
@@ -59,6 +60,8 @@ def _problem(trails: Sequence[Trail], takeoff: Point, landing: Point, fleet: Fle
         xs.append(c[:, 0].copy())
         ys.append(c[:, 1].copy())
     lengths = np.array([t.length for t in trails], dtype=float)
+    # Flight metres of each trail flown whole from rest to rest, for any access point (Fleet.trail_m).
+    trail_m = np.array([fleet.trail_m(t) for t in trails], dtype=float) if fleet.acceleration > 0 else lengths
     base = np.zeros(len(trails))
     axis, axis_x, axis_y = [], [], []
     at = 0.0
@@ -80,6 +83,7 @@ def _problem(trails: Sequence[Trail], takeoff: Point, landing: Point, fleet: Fle
         fleet=fleet,
         closed=np.array([t.closed for t in trails], dtype=bool),
         lengths=lengths,
+        trail_m=trail_m,
         cums=tuple(cums),
         xs=tuple(xs),
         ys=tuple(ys),
@@ -221,8 +225,10 @@ class _Router:
         frm = np.vstack([pb.takeoff, pb.landing, exit_])
         to = np.vstack([pb.takeoff, pb.landing, entry])
         dist = np.hypot(frm[:, None, 0] - to[None, :, 0], frm[:, None, 1] - to[None, :, 1])
-        service = np.concatenate([[0.0, 0.0], pb.lengths])
-        flight_m = dist + service[:, None]
+        # Flight metres, each leg and trail from rest to rest (equal to metres with ACCELERATION 0):
+        # never less than the sortie flown through, so a route within the cap holds the rule.
+        service = np.concatenate([[0.0, 0.0], pb.trail_m])
+        flight_m = pb.fleet.leg_m(dist) + service[:, None]
         units = np.ceil(flight_m * UNITS_PER_M).astype(np.int64)
         np.fill_diagonal(units, 0)
 
@@ -307,9 +313,19 @@ def _keys_of(sorties: Sequence[Sortie], trails: Sequence[Trail]) -> tuple[np.nda
     return keys, routes
 
 
-def _eval_of(sorties: Sequence[Sortie], trails: Sequence[Trail]) -> _Eval:
+def _eval_of(sorties: Sequence[Sortie], trails: Sequence[Trail], fleet: Fleet) -> _Eval:
+    """The fitness of built sorties in the router's units: metres, or with ACCELERATION the flight
+    metres of each leg and trail from rest to rest (:meth:`Fleet.leg_m`, :meth:`Fleet.trail_m`)."""
     _, routes = _keys_of(sorties, trails)
-    lens = [s.length for s in sorties]
+    if fleet.acceleration <= 0:
+        lens = [s.length for s in sorties]
+    else:
+        tm = {t.trail_id: fleet.trail_m(t) for t in trails}
+        lens = []
+        for s in sorties:
+            pts = [s.takeoff] + [p for v in s.visits for p in (v.entry, v.exit)] + [s.landing]
+            legs = [math.dist(pts[k], pts[k + 1]) for k in range(0, len(pts), 2)]
+            lens.append(float(sum(fleet.leg_m(d) for d in legs)) + sum(tm[v.trail_id] for v in s.visits))
     return _Eval(routes, max(lens), float(sum(lens)))
 
 
@@ -364,6 +380,8 @@ def _check_inputs(
                 float(np.hypot(*(c[0] - to)) + np.hypot(*(c[-1] - la))),
                 float(np.hypot(*(c[-1] - to)) + np.hypot(*(c[0] - la))),
             )
+        # Metres are a lower bound of flight metres (a UAV never flies faster than SPEED), as an
+        # early refusal must be; the exact rule is checked on the plan.
         if t.length + best > fleet.flight_length + LENGTH_TOL:
             raise InfeasibleError(
                 f"sub-area {subarea_id}: trail {t.trail_id} ({t.length:,.0f} m) is too far from the car: "
@@ -639,7 +657,7 @@ def plan_subarea(
     # Long for its docstring and the stats it returns; the GA's steps are _Rkga's methods.
 
     greedy = greedy_sorties(trails, takeoff, landing, fleet, subarea_id=subarea_id)
-    greedy_eval = _eval_of(greedy, trails) if greedy else None
+    greedy_eval = _eval_of(greedy, trails, fleet) if greedy else None
     ga = _Rkga(pb, router, rng, population=population, iterations=iterations, elites=elites,
                crossover_rate=crossover_rate, mutation_rate=mutation_rate, init_from_greedy=init_from_greedy,
                progress=progress)

@@ -53,17 +53,22 @@ class _Flight:
     arc: np.ndarray  # (n,) arc length along ``inner``
     entry: np.ndarray  # first access point (objective)
     exit: np.ndarray  # last access point (objective)
-    fixed_m: float  # Sortie.length without the two car legs
+    fixed_m: float  # flight metres without the two car legs (Sortie.length without them at constant speed)
 
     @staticmethod
-    def of(s: Sortie) -> _Flight:
+    def of(s: Sortie, fleet: Fleet) -> _Flight:
         wp = s.waypoints()
         inner = np.array([p for p, _ in wp[1:-1]], dtype=float)
         step = np.hypot(*np.diff(inner, axis=0).T) if len(inner) > 1 else np.zeros(0)
         arc = np.concatenate([[0.0], np.cumsum(step)])
         e = np.asarray(s.visits[0].entry, dtype=float)
         x = np.asarray(s.visits[-1].exit, dtype=float)
-        fixed = s.length - math.dist(s.takeoff, s.visits[0].entry) - math.dist(s.visits[-1].exit, s.landing)
+        if fleet.acceleration > 0:
+            # flown from rest to rest between the car legs: with them from rest to rest too, never
+            # less than the sortie flown through (Fleet.flown_m, which the exact check applies)
+            fixed = fleet.path_m(inner)
+        else:
+            fixed = s.length - math.dist(s.takeoff, s.visits[0].entry) - math.dist(s.visits[-1].exit, s.landing)
         return _Flight(s, inner, arc, e, x, fixed)
 
 
@@ -179,7 +184,7 @@ def choose_stops(
                 f"sub-area {sid}, UAV {s.uav}: the sortie sprays {s.spray_length:,.0f} m but one tank "
                 f"sprays {fleet.spray_length:,.0f} m, wherever the car stops: re-plan the sub-area."
             )
-    flights = [_Flight.of(s) for s in plan.sorties if s.visits]
+    flights = [_Flight.of(s, fleet) for s in plan.sorties if s.visits]
     if not flights:
         raise InfeasibleError(f"sub-area {sid}: no sortie flies anything, so there is nothing to stop for.")
     if witness is None:
@@ -324,7 +329,9 @@ class _StopSearch:
         drive_m = dist[self.cand_local]
         drive_s = drive_m / self.car.car_speed
         length = a[i][None, :] + inner_len[None, :] + b  # (m, nf) flown polyline
-        ok = np.all(a[i][None, :] + self.fixed[None, :] + b <= self.battery_cap, axis=1) & np.isfinite(drive_m)
+        fl = self.fleet
+        ok = np.all(fl.leg_m(a[i][None, :]) + self.fixed[None, :] + fl.leg_m(b) <= self.battery_cap, axis=1)
+        ok &= np.isfinite(drive_m)
         # Leaving disc(T): on the inner path, or else on the last leg towards L.
         ex = np.broadcast_to(self.exit_t[i][None, :], (m, nf)).copy()
         todo = ~np.isfinite(ex)
@@ -347,10 +354,10 @@ class _StopSearch:
 
     def exact(self, i: int, j: int, lo: float, hi: float) -> tuple[float, float, tuple[Point, ...], list[Sortie]]:
         """Worst UAV-car distance for stops (i, j), best departure time, road path, sorties."""
-        graph, fleet, v = self.graph, self.fleet, self.fleet.speed
+        graph, fleet = self.graph, self.fleet
         tp, lp = graph.point(int(self.cand[i])), graph.point(int(self.cand[j]))
         sorties = [_sortie_at(f.sortie, tp, lp) for f in self.flights]
-        if any(fleet.sortie_violations(s.spray_length, s.length) for s in sorties):
+        if any(fleet.sortie_problems(s) for s in sorties):
             return math.inf, 0.0, (), sorties
         if i == j:
             path: tuple[Point, ...] = (tp,)
@@ -361,7 +368,7 @@ class _StopSearch:
             path = graph.coords_of(self.band[loc])
             deps = (sorted(set(np.linspace(lo, hi, max(1, self.departure_samples)).tolist())) if hi > lo
                     else [lo])
-        trajs = [sortie_trajectory(s, v) for s in sorties]
+        trajs = [sortie_trajectory(s, fleet) for s in sorties]
         best = (math.inf, lo)
         end = max(tr.end for tr in trajs)
         for dep in deps:

@@ -53,6 +53,51 @@ class PlanCheck:
                 for i in self.items if not i.ok]
 
 
+#: Metres between the samples of the checker's own speed profile (:func:`envelope_flight_s`).
+PROFILE_STEP_M = 0.25
+#: Seconds the checker's flight time may exceed the battery before it fails the plan: its own
+#: profile is sampled, so it differs from the planner's closed form by far less than this.
+FLIGHT_TOL_S = 0.05
+
+
+def envelope_flight_s(coords, speed: float, acceleration: float) -> float:
+    """Seconds to fly a polyline from rest to rest, found without the planner's code.
+
+    The fastest speed profile allowed by the corner model is the lower envelope of one cone per
+    vertex: ``v(s)² = min(SPEED², min_j u_j² + 2·a·|s − s_j|)`` with ``u_j`` the vertex's corner
+    limit (0 at both ends, ``SPEED·max(0, cos θ)`` between). It is sampled every
+    :data:`PROFILE_STEP_M` and at every vertex, and ``∫ ds / v`` is summed with ``v²`` linear on
+    each step, exact there. With ``acceleration == 0`` this is the length over SPEED.
+    """
+    xy = np.asarray(coords, dtype=float).reshape(-1, 2)
+    step = np.hypot(*np.diff(xy, axis=0).T) if len(xy) > 1 else np.zeros(0)
+    keep = np.concatenate([[True], step > 0.0]) if len(xy) else np.zeros(0, dtype=bool)
+    xy = xy[keep]
+    if len(xy) < 2:
+        return 0.0
+    seg = np.hypot(*np.diff(xy, axis=0).T)
+    if acceleration <= 0:
+        return float(seg.sum() / speed)
+    s_v = np.concatenate([[0.0], np.cumsum(seg)])
+    u = np.full(len(xy), float(speed))
+    u[0] = u[-1] = 0.0
+    if len(xy) > 2:
+        din, dout = xy[1:-1] - xy[:-2], xy[2:] - xy[1:-1]
+        cos = np.einsum("ij,ij->i", din, dout) / (np.hypot(*din.T) * np.hypot(*dout.T))
+        u[1:-1] = speed * np.clip(cos, 0.0, 1.0)
+    n_steps = np.maximum(1, np.ceil(seg / PROFILE_STEP_M).astype(int))
+    s = np.concatenate([s_v[i] + seg[i] * np.arange(k) / k for i, k in enumerate(n_steps)] + [s_v[-1:]])
+    v2 = np.full(len(s), float(speed) ** 2)
+    reach = (speed * speed - u * u) / (2.0 * acceleration)  # how far each cone is below SPEED²
+    for j in np.flatnonzero(reach > 0):
+        lo, hi = np.searchsorted(s, [s_v[j] - reach[j], s_v[j] + reach[j]])
+        v2[lo:hi] = np.minimum(v2[lo:hi], u[j] ** 2 + 2.0 * acceleration * np.abs(s[lo:hi] - s_v[j]))
+    v = np.sqrt(np.maximum(v2, 0.0))
+    ds = np.diff(s)
+    denom = v[:-1] + v[1:]
+    return float(np.sum(np.where(denom > 0, 2.0 * ds / np.where(denom > 0, denom, 1.0), 0.0)))
+
+
 def car_off_road(route_xy: np.ndarray, graph) -> tuple[float, int]:
     """Largest distance (m) of the car route (vertices and segment midpoints) from the roads."""
     u, v, _ = graph.edges()
@@ -116,11 +161,21 @@ def check_plan(
     n_sorties = sum(len(p.sorties) for p in plans.values())
     worst_spray = max((s.spray_length for p in plans.values() for s in p.sorties), default=0.0)
     worst_flight = max((s.length for p in plans.values() for s in p.sorties), default=0.0)
+    battery_s = fleet.flight_length / fleet.speed
+    worst_s = max((envelope_flight_s([q for q, _ in s.waypoints()], fleet.speed, fleet.acceleration)
+                   for p in plans.values() for s in p.sorties), default=0.0)
     items.append(CheckItem("longest spray of a sortie", worst_spray <= fleet.spray_length + LENGTH_TOL,
                            f"{worst_spray:,.0f} m", f"≤ {fleet.spray_length:,.0f} m (one tank)",
                            f"{n_sorties} sorties"))
-    items.append(CheckItem("longest flight of a sortie", worst_flight <= fleet.flight_length + LENGTH_TOL,
-                           f"{worst_flight:,.0f} m", f"≤ {fleet.flight_length:,.0f} m (one battery)"))
+    if fleet.acceleration <= 0:
+        items.append(CheckItem("longest flight of a sortie", worst_flight <= fleet.flight_length + LENGTH_TOL,
+                               f"{worst_flight:,.0f} m", f"≤ {fleet.flight_length:,.0f} m (one battery)"))
+    else:
+        items.append(CheckItem("longest flight of a sortie, braking for corners",
+                               worst_s <= battery_s + FLIGHT_TOL_S, f"{worst_s / 60:,.2f} min",
+                               f"≤ {battery_s / 60:,.2f} min (one battery)",
+                               f"the longest flies {worst_flight:,.0f} m at up to {fleet.speed:g} m/s, "
+                               f"{fleet.acceleration:g} m/s² to speed up and slow down"))
 
     worst_radio = max((r.worst_m for r in timeline.radio), default=0.0)
     bad_radio = [r for r in timeline.radio if not r.ok]

@@ -100,10 +100,67 @@ def vertex_times(coords: Sequence[Point], motion: Motion) -> np.ndarray:
     return t[np.cumsum(keep) - 1]  # a repeated point shares the time of the point it repeats
 
 
+def profile_points(coords: Sequence[Point], motion: Motion) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The flight as pieces of known motion: points (m, 2), their times (m,) from 0 and, per piece
+    (m − 1,), whether the speed is constant on it.
+
+    Each segment is cut where the UAV stops accelerating and where it starts braking, so the cruise
+    between is flown at constant speed (exactly linear in time) and only the short ramps
+    (at most SPEED²/(2·ACCELERATION) m each) are not. With ``acceleration == 0`` these are the
+    polyline's own vertices, every piece constant.
+    """
+    xy = np.asarray(coords, dtype=float).reshape(-1, 2)
+    t = vertex_times(xy, motion)
+    if motion.constant_speed or len(xy) < 2:
+        return xy, t, np.ones(max(len(xy) - 1, 0), dtype=bool)
+    seg = np.linalg.norm(np.diff(xy, axis=0), axis=1)
+    keep = np.concatenate([[True], seg > 0.0])
+    pts, tt = xy[keep], t[keep]
+    if len(pts) < 2:
+        return xy[:1], t[:1], np.zeros(0, dtype=bool)
+    v = vertex_speeds(pts, motion)
+    a, vmax = motion.acceleration, motion.speed
+    out_xy: list[np.ndarray] = [pts[0]]
+    out_t: list[float] = [float(tt[0])]
+    lin: list[bool] = []
+    for i in range(len(pts) - 1):
+        p, q = pts[i], pts[i + 1]
+        length = float(np.hypot(*(q - p)))
+        v0, v1 = float(v[i]), float(v[i + 1])
+        peak = min(vmax, math.sqrt(max(0.0, (2.0 * a * length + v0 * v0 + v1 * v1) / 2.0)))
+        d_acc = max(0.0, (peak * peak - v0 * v0) / (2.0 * a))
+        d_brk = max(0.0, (peak * peak - v1 * v1) / (2.0 * a))
+        cruise = length - d_acc - d_brk
+        u = (q - p) / length
+        t0 = out_t[-1]
+        if cruise > 1e-9:
+            t_acc = t0 + (peak - v0) / a
+            if d_acc > 1e-9:
+                out_xy.append(p + d_acc * u)
+                out_t.append(t_acc)
+                lin.append(v0 == peak)
+            out_xy.append(p + (length - d_brk) * u)
+            out_t.append(t_acc + cruise / peak)
+            lin.append(True)
+            if d_brk > 1e-9:
+                out_xy.append(q)
+                out_t.append(float(tt[i + 1]))
+                lin.append(v1 == peak)
+            else:
+                out_xy[-1] = q
+                out_t[-1] = float(tt[i + 1])
+        else:
+            out_xy.append(q)
+            out_t.append(float(tt[i + 1]))
+            lin.append(False)
+    return np.asarray(out_xy), np.asarray(out_t), np.asarray(lin, dtype=bool)
+
+
 def flight_time(coords: Sequence[Point], motion: Motion) -> float:
     """Seconds to fly the polyline from rest to rest."""
     t = vertex_times(coords, motion)
     return float(t[-1]) if len(t) else 0.0
 
 
-__all__ = ["Motion", "corner_limits", "flight_time", "segment_time", "vertex_speeds", "vertex_times"]
+__all__ = ["Motion", "corner_limits", "flight_time", "profile_points", "segment_time", "vertex_speeds",
+           "vertex_times"]

@@ -19,6 +19,7 @@ if TYPE_CHECKING:
     import numpy as np
 
 from .errors import FleetError
+from .kinematics import Motion, flight_time
 
 Point = tuple[float, float]
 
@@ -44,7 +45,8 @@ def _positive(name: str, value: float) -> None:
 
 #: Upper bounds of the fleet figures, far above any spraying UAV's (DJI T16: 10 m/s top speed, 6.5 m
 #: swath, 15 min battery): a larger value is a unit slip (km/h for m/s, s for min), not a UAV.
-FLEET_MAXIMA = {"SPEED": (30.0, "m/s"), "SWATH_WIDTH": (50.0, "m"), "FLIGHT_TIME": (180.0, "min")}
+FLEET_MAXIMA = {"SPEED": (30.0, "m/s"), "SWATH_WIDTH": (50.0, "m"), "FLIGHT_TIME": (180.0, "min"),
+                "ACCELERATION": (20.0, "m/s²")}
 
 
 def _at_most(name: str, value: float) -> None:
@@ -73,6 +75,11 @@ class Fleet:
         the tighter of that and SPRAY_TIME binds.
     reserve : percent of FLIGHT_TIME never planned (RESERVE, 0-90): one battery flies
         FLIGHT_TIME·(1 − RESERVE/100).
+    acceleration : m/s² (ACCELERATION; 2.5 is ArduPilot's WPNAV_ACCEL default; 0 = the paper's
+        constant speed). A UAV starts and ends a sortie at rest, passes a vertex where its heading
+        turns by θ at no more than SPEED·max(0, cos θ) and accelerates and brakes at this rate
+        between (:mod:`coverage_planner.core.kinematics`). Flight is then measured in *flight
+        metres*: seconds of flight times SPEED, so that one battery is still ``flight_length``.
     """
 
     num_uavs: int = 4
@@ -84,6 +91,7 @@ class Fleet:
     tank_volume: float = 16.0
     application_rate: float = 0.0
     reserve: float = 0.0
+    acceleration: float = 2.5
 
     def __post_init__(self) -> None:
         if not isinstance(self.num_uavs, int) or isinstance(self.num_uavs, bool) or self.num_uavs < 1:
@@ -108,6 +116,11 @@ class Fleet:
                              f"(got {self.application_rate!r}).")
         if not (isinstance(self.reserve, (int, float)) and math.isfinite(self.reserve) and 0 <= self.reserve <= 90):
             raise FleetError(f"RESERVE must be between 0 and 90 % of FLIGHT_TIME (got {self.reserve!r}).")
+        if not (isinstance(self.acceleration, (int, float)) and math.isfinite(self.acceleration)
+                and self.acceleration >= 0):
+            raise FleetError(f"ACCELERATION must be 0 (the paper's constant speed) or a number of m/s² above 0 "
+                             f"(got {self.acceleration!r}).")
+        _at_most("ACCELERATION", self.acceleration)
 
     @property
     def tank_spray_length(self) -> float:
@@ -143,8 +156,64 @@ class Fleet:
         """A_max of the paper: m² one tank sprays, spray_length · swath_width."""
         return self.spray_length * self.swath_width
 
+    # -- flight metres: seconds of flight under the corner model, times SPEED ----------------
+    @property
+    def motion(self) -> Motion:
+        return Motion(self.speed, self.acceleration)
+
+    @property
+    def stop_m(self) -> float:
+        """Flight metres one full stop costs over flying through at SPEED: SPEED²/ACCELERATION (0 when off)."""
+        return self.speed * self.speed / self.acceleration if self.acceleration > 0 else 0.0
+
+    def leg_m(self, d):
+        """Flight metres of a straight leg of ``d`` m flown from rest to rest (numpy arrays too).
+
+        ``d + SPEED²/a`` when the UAV reaches SPEED (``d ≥ SPEED²/a``), else ``2·SPEED·√(d/a)``;
+        ``d`` itself with ACCELERATION 0. Never less than the leg's share of a sortie flown through.
+        """
+        if self.acceleration <= 0:
+            return d
+        import numpy as np
+
+        a, v = self.acceleration, self.speed
+        dd = np.asarray(d, dtype=float)
+        out = np.where(dd >= v * v / a, dd + v * v / a, 2.0 * v * np.sqrt(np.maximum(dd, 0.0) / a))
+        return float(out) if out.ndim == 0 else out
+
+    def path_m(self, coords: Sequence[Point]) -> float:
+        """Flight metres of a polyline flown from rest to rest (its length with ACCELERATION 0)."""
+        if self.acceleration <= 0:
+            return polyline_length(coords)
+        return flight_time(coords, self.motion) * self.speed
+
+    def trail_m(self, trail: Trail) -> float:
+        """Flight metres of flying ``trail`` whole from rest to rest, whatever its access point: a bound.
+
+        An open trail is flown end to end (the profile is the same either way). A loop entered at
+        any point takes at most its time from ``coords[0]`` plus one full stop (SPEED/a seconds:
+        adding a stop to a profile never costs more), so ``path_m(coords) + stop_m`` holds for every key.
+        """
+        if self.acceleration <= 0:
+            return trail.length
+        return self.path_m(trail.coords) + (self.stop_m if trail.closed else 0.0)
+
+    def flown_m(self, sortie: Sortie) -> float:
+        """Flight metres of the whole sortie flown take-off to landing: the battery's figure."""
+        if self.acceleration <= 0:
+            return sortie.length
+        return self.path_m([p for p, _ in sortie.waypoints()])
+
+    def flight_s(self, sortie: Sortie) -> float:
+        """Seconds the sortie flies, take-off to landing."""
+        return self.flown_m(sortie) / self.speed
+
     def sortie_violations(self, spray_m: float, flight_m: float) -> list[str]:
-        """The one feasibility rule for a sortie; empty list when feasible."""
+        """The one feasibility rule for a sortie; empty list when feasible.
+
+        ``flight_m`` is in flight metres (:meth:`flown_m`): the flight's length with ACCELERATION 0,
+        its seconds times SPEED otherwise.
+        """
         out = []
         if spray_m > self.spray_length + LENGTH_TOL:
             out.append(
@@ -152,10 +221,18 @@ class Fleet:
                 f"{self.spray_length:,.0f} m"
             )
         if flight_m > self.flight_length + LENGTH_TOL:
-            out.append(
-                f"flies {flight_m:,.0f} m but one battery flies {self.flight_length:,.0f} m"
-            )
+            if self.acceleration > 0:
+                out.append(
+                    f"flies {flight_m / self.speed / 60:,.2f} min but one battery flies "
+                    f"{self.flight_length / self.speed / 60:,.2f} min"
+                )
+            else:
+                out.append(f"flies {flight_m:,.0f} m but one battery flies {self.flight_length:,.0f} m")
         return out
+
+    def sortie_problems(self, sortie: Sortie) -> list[str]:
+        """:meth:`sortie_violations` of a built sortie: its spray length and its flight (:meth:`flown_m`)."""
+        return self.sortie_violations(sortie.spray_length, self.flown_m(sortie))
 
     def sortie_ok(self, spray_m: float, flight_m: float) -> bool:
         return not self.sortie_violations(spray_m, flight_m)

@@ -858,7 +858,7 @@ class _Checker:
             if sorties is None or len(sorties) > fleet.num_uavs:
                 continue
             flown = {v.trail_id for s in sorties for v in s.visits}
-            if flown != ids or any(fleet.sortie_violations(s.spray_length, s.length) for s in sorties):
+            if flown != ids or any(fleet.sortie_problems(s) for s in sorties):
                 continue
             return _Check(
                 True, pieces, geom, stop, self._farthest(geom, stop), trails_t, tuple(sorties), "",

@@ -290,8 +290,12 @@ def _pack(
     fleet: Fleet,
     spray_cap: float,
     flight_cap: float,
+    trail_m: Sequence[float],
 ) -> list[list[tuple[int, float]]] | None:
-    """Fill sorties one after the other with the nearest trail that still fits."""
+    """Fill sorties one after the other with the nearest trail that still fits.
+
+    Flight is counted in flight metres, each piece from rest to rest (:meth:`Fleet.leg_m`,
+    ``trail_m``): never less than the sortie flown through, so a packed sortie holds the rule."""
     left = list(order_pool)
     sorties: list[list[tuple[int, float]]] = []
     n_uavs = fleet.num_uavs
@@ -310,7 +314,7 @@ def _pack(
                     continue
                 for entry, exit_, key in ends[idx]:
                     leg = _d(cur, entry)
-                    if flown + leg + length + _d(exit_, landing) > flight_cap:
+                    if flown + fleet.leg_m(leg) + trail_m[idx] + fleet.leg_m(_d(exit_, landing)) > flight_cap:
                         continue
                     if best is None or leg < best[0]:
                         best = (leg, idx, exit_, key)
@@ -319,7 +323,7 @@ def _pack(
             leg, idx, exit_, key = best
             seq.append((idx, key))
             spray += trails[idx].length
-            flown += leg + trails[idx].length
+            flown += fleet.leg_m(leg) + trail_m[idx]
             cur = exit_
             left.remove(idx)
         if not seq:
@@ -336,6 +340,7 @@ def _balanced_pack(
     fleet: Fleet,
     spray_cap: float,
     flight_cap: float,
+    trail_m: Sequence[float],
 ) -> list[list[tuple[int, float]]] | None:
     """Fallback: longest trail first into the emptiest sortie it fits, then NN order per sortie."""
     n_uavs = fleet.num_uavs
@@ -353,7 +358,7 @@ def _balanced_pack(
     for members in bins:
         if not members:
             continue
-        one = _pack(members, trails, ends, takeoff, landing, fleet, spray_cap, flight_cap)
+        one = _pack(members, trails, ends, takeoff, landing, fleet, spray_cap, flight_cap, trail_m)
         if one is None or len(one) != 1:
             return None
         out.append(one[0])
@@ -388,9 +393,10 @@ def greedy_sorties(
     spray_cap = fleet.spray_length - 1e-7
     flight_cap = fleet.flight_length - 1e-7
     ends = [_ends(t) for t in trails]
-    plan = _pack(list(range(len(trails))), trails, ends, takeoff, landing, fleet, spray_cap, flight_cap)
+    trail_m = [fleet.trail_m(t) for t in trails]
+    plan = _pack(list(range(len(trails))), trails, ends, takeoff, landing, fleet, spray_cap, flight_cap, trail_m)
     if plan is None:
-        plan = _balanced_pack(trails, ends, takeoff, landing, fleet, spray_cap, flight_cap)
+        plan = _balanced_pack(trails, ends, takeoff, landing, fleet, spray_cap, flight_cap, trail_m)
     if plan is None:
         return None
     sorties = tuple(
@@ -398,7 +404,7 @@ def greedy_sorties(
         for k, seq in enumerate(plan)
     )
     for s in sorties:
-        if fleet.sortie_violations(s.spray_length, s.length):
+        if fleet.sortie_problems(s):
             return None
     return sorties
 
@@ -459,7 +465,7 @@ def check_sorties(sorties: Sequence[Sortie], trails: Sequence[Trail], fleet: Fle
         if not (isinstance(s.uav, int) and 1 <= s.uav <= n_uavs):
             out.append(f"{label}: UAV number must be 1..{n_uavs}")
         seen_uav[s.uav] = seen_uav.get(s.uav, 0) + 1
-        for msg in fleet.sortie_violations(s.spray_length, s.length):
+        for msg in fleet.sortie_problems(s):
             out.append(f"{label}: the sortie {msg}")
         for v in s.visits:
             flown_by.setdefault(v.trail_id, []).append(s.uav)

@@ -12,6 +12,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from .errors import PlanCheckError
+from .kinematics import profile_points, vertex_times
 from .model import LENGTH_TOL, CarSpec, CarTour, Fleet, Point, Sortie, Stop, SubAreaStops, UavPlan
 
 # ---------------------------------------------------------------------- trajectories
@@ -19,13 +20,18 @@ from .model import LENGTH_TOL, CarSpec, CarTour, Fleet, Point, Sortie, Stop, Sub
 
 @dataclass(frozen=True, eq=False)
 class Trajectory:
-    """A position that moves linearly between (time, point) breakpoints.
+    """A position that moves between (time, point) breakpoints along straight segments.
 
-    ``t`` is non-decreasing; before ``t[0]`` and after ``t[-1]`` the position is held.
+    ``t`` is non-decreasing; before ``t[0]`` and after ``t[-1]`` the position is held. The speed
+    is constant on each piece between breakpoints (the car, a UAV at the paper's constant speed, a
+    UAV's cruise) except on the pieces ``ramps`` marks (a UAV accelerating or braking): there the
+    position is only known to stay on the piece, and :func:`max_separation` bounds distances over
+    the piece's hull.
     """
 
     t: np.ndarray  # (n,) s
     xy: np.ndarray  # (n, 2) m
+    ramps: np.ndarray | None = None  # (n - 1,) bool: the piece is not flown at constant speed
 
     def at(self, times: np.ndarray | float) -> np.ndarray:
         """Positions (m, 2) at ``times``."""
@@ -50,10 +56,28 @@ def polyline_times(coords: Sequence[Point] | np.ndarray, speed: float, t0: float
     return t0 + np.concatenate([[0.0], np.cumsum(step)]) / speed
 
 
-def sortie_trajectory(sortie: Sortie, speed: float, t0: float = 0.0) -> Trajectory:
-    """The UAV's flight: take-off at ``t0``, along :meth:`Sortie.waypoints` at ``speed``."""
-    xy = np.array([p for p, _ in sortie.waypoints()], dtype=float)
-    return Trajectory(polyline_times(xy, speed, t0), xy)
+def uav_times(coords: Sequence[Point] | np.ndarray, fleet: Fleet, t0: float = 0.0) -> np.ndarray:
+    """Time (s) at every vertex of a UAV's flight from rest at ``t0`` to rest, under the fleet's
+    corner model (:func:`coverage_planner.core.kinematics.vertex_times`; SPEED throughout with
+    ACCELERATION 0)."""
+    if fleet.acceleration <= 0:
+        return polyline_times(coords, fleet.speed, t0)
+    return t0 + vertex_times(np.asarray(coords, dtype=float).reshape(-1, 2), fleet.motion)
+
+
+def sortie_trajectory(sortie: Sortie, fleet: Fleet, t0: float = 0.0) -> Trajectory:
+    """The UAV's flight: take-off at ``t0``, along :meth:`Sortie.waypoints` (:func:`uav_times`)."""
+    return uav_trajectory([p for p, _ in sortie.waypoints()], fleet, t0)
+
+
+def uav_trajectory(coords: Sequence[Point], fleet: Fleet, t0: float = 0.0) -> Trajectory:
+    """A UAV flying ``coords`` from rest at ``t0`` to rest under the fleet's corner model: the
+    cruise pieces at constant speed, the ramps (accelerating, braking) marked."""
+    xy = np.asarray(coords, dtype=float).reshape(-1, 2)
+    if fleet.acceleration <= 0:
+        return Trajectory(polyline_times(xy, fleet.speed, t0), xy)
+    pts, t, lin = profile_points(xy, fleet.motion)
+    return Trajectory(t0 + t, pts, ~lin)
 
 
 def car_trajectory(
@@ -76,15 +100,64 @@ def car_trajectory(
 
 
 def max_separation(a: Trajectory, b: Trajectory, t0: float, t1: float) -> tuple[float, float]:
-    """The largest distance (m) between ``a`` and ``b`` over [t0, t1], and when (s). Exact."""
+    """The largest distance (m) between ``a`` and ``b`` over [t0, t1], and when (s).
+
+    Exact when both move at constant speed between breakpoints. Over the pieces ``a.ramps`` marks
+    (a UAV accelerating or braking; ``b`` must have none), a bound never below the truth: the
+    largest distance from either end of the piece to where ``b`` is at the piece's start and end
+    times and at ``b``'s breakpoints between (distance is convex, so its largest value over the two
+    hulls is at their corners); the time returned is then that of the corner pair.
+    """
     if t1 < t0:
         t0, t1 = t1, t0
+    if b.ramps is not None and b.ramps.any():
+        raise ValueError("max_separation: only the first trajectory may have ramps")
+    d, when = _max_separation_linear(a, b, t0, t1)
+    if a.ramps is not None and a.ramps.any():
+        dh, wh = _max_separation_ramps(a, b, t0, t1)
+        if dh > d:
+            return dh, wh
+    return d, when
+
+
+def _max_separation_linear(a: Trajectory, b: Trajectory, t0: float, t1: float) -> tuple[float, float]:
     ts = np.concatenate([a.t, b.t])
     ts = ts[(ts > t0) & (ts < t1)]
     ts = np.concatenate([[t0, t1], ts])
     d = np.hypot(*(a.at(ts) - b.at(ts)).T)
     i = int(np.argmax(d))
     return float(d[i]), float(ts[i])
+
+
+def _max_separation_ramps(a: Trajectory, b: Trajectory, t0: float, t1: float) -> tuple[float, float]:
+    lo = np.clip(a.t[:-1], t0, t1)
+    hi = np.clip(a.t[1:], t0, t1)
+    seg = np.flatnonzero((hi > lo) & a.ramps)
+    if not len(seg):
+        return -1.0, t0
+    best, when = -1.0, t0
+    # b at every segment's ends, then b's breakpoints inside each segment's window
+    bl, bh = b.at(lo[seg]), b.at(hi[seg])
+    ends = (a.xy[seg], a.xy[seg + 1])
+    for bp, tt in ((bl, lo[seg]), (bh, hi[seg])):
+        for ap in ends:
+            d = np.hypot(*(ap - bp).T)
+            i = int(np.argmax(d))
+            if d[i] > best:
+                best, when = float(d[i]), float(tt[i])
+    inner = b.t[(b.t > t0) & (b.t < t1)]
+    if len(inner):
+        k = np.searchsorted(a.t, inner, side="right") - 1  # a's piece at each of b's breakpoints
+        k = np.clip(k, 0, len(a.t) - 2)
+        on_ramp = a.ramps[k]
+        inner, k = inner[on_ramp], k[on_ramp]
+        bp = b.at(inner)
+        for ap in ((a.xy[k], a.xy[k + 1]) if len(inner) else ()):
+            d = np.hypot(*(ap - bp).T)
+            i = int(np.argmax(d))
+            if d[i] > best:
+                best, when = float(d[i]), float(inner[i])
+    return best, when
 
 
 # ---------------------------------------------------------------------- mission
@@ -189,10 +262,10 @@ def mission_lower_bound(area_m2: float, fleet: Fleet, car: CarSpec, n_subareas: 
     return float(spray + max(n_subareas - 1, 0) * car.service_time * 60.0)
 
 
-def _timed_sortie(s: Sortie, speed: float, t0: float) -> TimedSortie:
+def _timed_sortie(s: Sortie, fleet: Fleet, t0: float) -> TimedSortie:
     wp = s.waypoints()
     coords = tuple((float(p[0]), float(p[1])) for p, _ in wp)
-    times = polyline_times(coords, speed, t0)
+    times = uav_times(coords, fleet, t0)
     return TimedSortie(
         s.subarea_id, s.uav, coords, tuple(bool(f) for _, f in wp), tuple(float(t) for t in times),
         s.length, s.spray_length,
@@ -263,10 +336,10 @@ def mission_timeline(
                         f"{p[1]:.1f}) but the car stops at ({q[0]:.1f}, {q[1]:.1f}): rebuild the "
                         "sorties with apply_stops()."
                     )
-            ts = _timed_sortie(s, fleet.speed, t_arr)
+            ts = _timed_sortie(s, fleet, t_arr)
             tks.append(ts)
-            trajs.append((s.uav, Trajectory(np.asarray(ts.times), np.asarray(ts.coords, dtype=float))))
-            for msg in fleet.sortie_violations(s.spray_length, s.length):
+            trajs.append((s.uav, uav_trajectory(ts.coords, fleet, ts.times[0])))
+            for msg in fleet.sortie_problems(s):
                 battery.append(f"sub-area {sid}, UAV {s.uav}: the sortie {msg}")
         timed.extend(tks)
         landings = [ts.landing_s for ts in tks] or [t_arr]

@@ -135,6 +135,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         ("TANK_VOLUME", "Tank volume (L)", False, "fleet"),
         ("APPLICATION_RATE", "Application rate (L/ha; 0 = off: a tank lasts the spraying time)", False, "fleet"),
         ("RESERVE", "Battery reserve never planned (% of the flight time)", False, "fleet"),
+        ("ACCELERATION", "UAV acceleration and braking (m/s²; 0 = constant speed, corners free)", False, "fleet"),
         ("CAR_SPEED", "Car speed (m/s)", False, "car"),
         ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", False, "car"),
         ("PARTITION_POPULATION", "Partition GA: population", True, "advanced"),
@@ -176,6 +177,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                 tank_volume=self.parameterAsDouble(parameters, "TANK_VOLUME", context),
                 application_rate=self.parameterAsDouble(parameters, "APPLICATION_RATE", context),
                 reserve=self.parameterAsDouble(parameters, "RESERVE", context),
+                acceleration=self.parameterAsDouble(parameters, "ACCELERATION", context),
             )
         except FleetError as e:
             raise QgsProcessingException(str(e)) from e

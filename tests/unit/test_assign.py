@@ -14,7 +14,7 @@ from coverage_planner.core.trails import offset_trails
 
 from .test_sorties import centre_trail, nested_loops
 
-FLEET = Fleet()
+FLEET = Fleet(acceleration=0.0)  # the paper's constant speed: these tests check metre arithmetic
 SMALL = dict(population=16, iterations=2, elites=3, solve_improvements=6, polish_improvements=40)
 
 
@@ -100,7 +100,7 @@ def test_tight_battery_is_met_exactly():
     # One UAV whose tank and battery barely allow the work (2,864 m of loops, 2,880 m of tank,
     # 3,078 m of battery): the plan meets the exact rule, decimetre rounding included.
     trails = nested_loops(0, 0, 150, 120, 6.5, 8)
-    fleet = Fleet(num_uavs=1, spray_time=8.0, flight_time=8.55)
+    fleet = Fleet(num_uavs=1, spray_time=8.0, flight_time=8.55, acceleration=0.0)
     assert fleet.spray_length - sum(t.length for t in trails) < 20.0
     plan = plan_subarea(trails, (-10.0, -10.0), (-10.0, -10.0), fleet, **SMALL)
     assert check_sorties(plan.sorties, trails, fleet) == []

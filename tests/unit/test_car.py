@@ -132,7 +132,7 @@ def assert_stops_hold(graph, plan, st, fleet, car):
     return new
 
 
-FLEET = Fleet()
+FLEET = Fleet(acceleration=0.0)  # the paper's constant speed: the dense check samples it
 CAR = CarSpec()
 
 
@@ -177,7 +177,7 @@ def _brute_feasible(g, plan, tn, ln, fleet, car, deps=40):
 
 
 def test_no_better_feasible_pair_exists_brute_force():
-    fleet = Fleet(comm_radius=300.0)
+    fleet = Fleet(comm_radius=300.0, acceleration=0.0)
     g = build_road_graph(ladder([-200.0, 330.0], span=(-400.0, 700.0)), max_spacing=60.0)
     w = on_node(g, (65.0, -50.0))
     _, plan = lanes_plan(1, 0.0, 0.0, at=w)
@@ -194,7 +194,7 @@ def test_no_better_feasible_pair_exists_brute_force():
 def test_battery_binds_the_choice():
     # UAVs 1-3 fly short lanes in the west; UAV 4 nearly a full battery in the east, ending
     # far north. The objective alone would put both stops west, which breaks UAV 4's battery.
-    fleet = Fleet(comm_radius=3000.0)
+    fleet = Fleet(comm_radius=3000.0, acceleration=0.0)
     g = build_road_graph([(LineString([(-500.0, -50.0), (2000.0, -50.0)]), "track")])
     sorties = []
     for u in range(3):
@@ -235,7 +235,7 @@ def test_no_road_in_radio_range():
 
 
 def test_road_in_range_but_no_stop_keeps_radio():
-    fleet = Fleet(comm_radius=200.0)
+    fleet = Fleet(comm_radius=200.0, acceleration=0.0)
     g = build_road_graph([(LineString([(-500.0, -150.0), (700.0, -150.0)]), "track")])
     _, plan = lanes_plan(3, 0.0, 0.0, at=(65.0, -150.0))
     msg = (r"sub-area 3: no road stops keep every UAV within the 200 m radio range"
@@ -423,7 +423,7 @@ def test_radio_margin_tightens_the_range():
     tight = choose_stops(g, plan, FLEET, CAR, radio_margin=100.0)
     assert loose.worst_separation_m > 400.0  # the free choice uses more than 400 m
     assert tight.worst_separation_m <= 400.0 + 1e-6
-    assert_stops_hold(g, plan, tight, Fleet(comm_radius=400.0), CAR)
+    assert_stops_hold(g, plan, tight, Fleet(comm_radius=400.0, acceleration=0.0), CAR)
     assert tight.objective >= loose.objective
     from coverage_planner.core.errors import InputError
 

@@ -68,7 +68,7 @@ def test_a_rate_whose_tank_cannot_spray_one_run_names_a_rate_that_works():
 
 
 def test_reserve_is_never_planned():
-    f = Fleet(reserve=20.0)  # 15 min at 6 m/s = 5,400 m, 20 % kept: 4,320 m
+    f = Fleet(reserve=20.0, acceleration=0.0)  # 15 min at 6 m/s = 5,400 m, 20 % kept: 4,320 m
     assert f.flight_length == pytest.approx(4320.0)
     assert Fleet().flight_length == 5400.0
     assert f.sortie_violations(1000.0, 4400.0) == ["flies 4,400 m but one battery flies 4,320 m"]

@@ -287,10 +287,10 @@ def test_checker_applies_the_exact_limits():
     spray = sum(t.length for t in trails[:2])
     flight = sorties[0].length
     # limits just under this sortie's figures: both are reported
-    tight = Fleet(spray_time=(spray - 1.0) / 360.0, flight_time=(flight - 1.0) / 360.0)
+    tight = Fleet(spray_time=(spray - 1.0) / 360.0, flight_time=(flight - 1.0) / 360.0, acceleration=0.0)
     msgs = check_sorties(sorties[:1], trails[:2], tight)
     assert any("one tank sprays" in m for m in msgs) and any("one battery flies" in m for m in msgs)
-    exact = Fleet(spray_time=spray / 360.0, flight_time=max(flight, spray) / 360.0)
+    exact = Fleet(spray_time=spray / 360.0, flight_time=max(flight, spray) / 360.0, acceleration=0.0)
     assert check_sorties(sorties[:1], trails[:2], exact) == []
 
 

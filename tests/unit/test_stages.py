@@ -253,7 +253,7 @@ def test_route_car_plan_holds_and_covers_the_mission(farm, car):
 
 
 def test_car_plan_check_fails_what_it_should(farm, car):
-    tight = Fleet(num_uavs=1, spray_time=5.0, flight_time=6.0)  # 1,800 m a tank, 2,160 m a battery
+    tight = Fleet(num_uavs=1, spray_time=5.0, flight_time=6.0, acceleration=0.0)  # 1,800 m a tank, 2,160 m a battery
     problems = stages.check_car_plan(car.plans, car.timeline, car.graph, tight)
     assert any("one tank sprays 1,800 m" in p for p in problems)
     assert any("one battery flies 2,160 m" in p for p in problems)

@@ -23,7 +23,7 @@ from coverage_planner.core.timeline import (
 )
 from tests.unit.test_car import W, ladder, lanes_plan, on_node
 
-FLEET = Fleet()
+FLEET = Fleet(acceleration=0.0)  # the paper's constant speed: times are hand-summed
 CAR = CarSpec()
 DEPOT = (-900.0, -45.0)
 
@@ -171,7 +171,7 @@ def test_violations_are_reported():
 
 def test_battery_violation_reported(mission):
     _, _, stops, tour, rebuilt, _ = mission
-    short = Fleet(flight_time=3.0, spray_time=3.0)  # 1,080 m: the lanes fit, lanes + car legs do not
+    short = Fleet(flight_time=3.0, spray_time=3.0, acceleration=0.0)  # 1,080 m: the lanes fit, lanes + car legs do not
     tl = mission_timeline(tour, stops, rebuilt, short, CAR)
     sorties = [s for p in rebuilt.values() for s in p.sorties]
     assert all(s.spray_length <= short.spray_length for s in sorties)
