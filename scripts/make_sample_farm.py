@@ -537,8 +537,34 @@ def _collection_text(features: list[dict]) -> str:
     return '{"features":[\n' + rows + '\n],"type":"FeatureCollection"}\n'
 
 
+def no_fly_areas(farm: Farm) -> list[tuple[Polygon, str]]:
+    """Buildings no UAV may cross (issue 10's NO_FLY), drawn from the layout, no random draw: the
+    village's houses (10 m x 8 m on a 32 m grid, at least 8 m inside the village and clear of the
+    village road), the farm yard's barn beside the depot, and a machine shed standing in the
+    largest paddy (which makes it a hole the trails go round)."""
+    out: list[tuple[Polygon, str]] = []
+    inner = farm.village.buffer(-8.0)
+    road = village_road().line.buffer(12.0)
+    minx, miny, maxx, maxy = farm.village.bounds
+    for u in np.arange(math.floor(minx / 32.0) * 32.0, maxx, 32.0):
+        for v in np.arange(math.floor(miny / 32.0) * 32.0, maxy, 32.0):
+            house = _rect(u - 5.0, v - 4.0, u + 5.0, v + 4.0)
+            if inner.contains(house) and not house.intersects(road):
+                out.append((house, "house"))
+    du, dv = YARD_UV
+    barn = _rect(du - 34.0, dv + 10.0, du - 16.0, dv + 22.0)  # west of the yard, off the road
+    if not any(barn.intersects(g) for g, _ in farm.fields) and not barn.intersects(village_road().line.buffer(6.0)):
+        out.append((barn, "barn"))
+    big = max((g for g, _ in farm.fields), key=lambda g: g.area)
+    c = big.representative_point()
+    shed = _rect(c.x - 8.0, c.y - 6.0, c.x + 8.0, c.y + 6.0)
+    if big.buffer(-15.0).contains(shed):
+        out.append((shed, "machine shed"))
+    return out
+
+
 def farm_features(farm: Farm) -> dict[str, list[dict]]:
-    """The four layers as GeoJSON feature lists (lon/lat)."""
+    """The five layers as GeoJSON feature lists (lon/lat)."""
     fields = farm.fields
     out = {
         "fields": [
@@ -549,6 +575,7 @@ def farm_features(farm: Farm) -> dict[str, list[dict]]:
         ],
         "roads": [],
         "depot": [_feature(uv_to_lonlat(Point(farm.depot)), {"fid": 1, "name": "Farm yard (car depot)"})],
+        "nofly": [_feature(uv_to_lonlat(g), {"fid": i, "kind": k}) for i, (g, k) in enumerate(no_fly_areas(farm), 1)],
     }
     for i, w in enumerate(farm.ways, 1):
         props = {"fid": 9_000_000 + i, "highway": w.highway}

@@ -224,11 +224,10 @@ class _Router:
         # Node 0: take-off, node 1: landing, node 2 + i: trail i.
         frm = np.vstack([pb.takeoff, pb.landing, exit_])
         to = np.vstack([pb.takeoff, pb.landing, entry])
-        dist = np.hypot(frm[:, None, 0] - to[None, :, 0], frm[:, None, 1] - to[None, :, 1])
-        # Flight metres, each leg and trail from rest to rest (equal to metres with ACCELERATION 0):
-        # never less than the sortie flown through, so a route within the cap holds the rule.
+        # Flight metres, each leg (round the no-fly areas) and trail from rest to rest (metres with
+        # ACCELERATION 0): never less than the sortie flown through, so a route within the cap holds the rule.
         service = np.concatenate([[0.0, 0.0], pb.trail_m])
-        flight_m = pb.fleet.leg_m(dist) + service[:, None]
+        flight_m = pb.fleet.transit_matrix(frm, to) + service[:, None]
         units = np.ceil(flight_m * UNITS_PER_M).astype(np.int64)
         np.fill_diagonal(units, 0)
 
@@ -317,15 +316,15 @@ def _eval_of(sorties: Sequence[Sortie], trails: Sequence[Trail], fleet: Fleet) -
     """The fitness of built sorties in the router's units: metres, or with ACCELERATION the flight
     metres of each leg and trail from rest to rest (:meth:`Fleet.leg_m`, :meth:`Fleet.trail_m`)."""
     _, routes = _keys_of(sorties, trails)
-    if fleet.acceleration <= 0:
+    if fleet.acceleration <= 0 and not fleet.has_no_fly:
         lens = [s.length for s in sorties]
     else:
         tm = {t.trail_id: fleet.trail_m(t) for t in trails}
         lens = []
         for s in sorties:
             pts = [s.takeoff] + [p for v in s.visits for p in (v.entry, v.exit)] + [s.landing]
-            legs = [math.dist(pts[k], pts[k + 1]) for k in range(0, len(pts), 2)]
-            lens.append(float(sum(fleet.leg_m(d) for d in legs)) + sum(tm[v.trail_id] for v in s.visits))
+            legs = [fleet.transit_m(pts[k], pts[k + 1]) for k in range(0, len(pts), 2)]
+            lens.append(float(sum(legs)) + sum(tm[v.trail_id] for v in s.visits))
     return _Eval(routes, max(lens), float(sum(lens)))
 
 

@@ -57,7 +57,8 @@ class _Flight:
 
     @staticmethod
     def of(s: Sortie, fleet: Fleet) -> _Flight:
-        wp = s.waypoints()
+        # first entry .. last exit as flown (legs between trails round the no-fly areas)
+        wp = fleet.flight_path(replace(s, takeoff=s.visits[0].entry, landing=s.visits[-1].exit))
         inner = np.array([p for p, _ in wp[1:-1]], dtype=float)
         step = np.hypot(*np.diff(inner, axis=0).T) if len(inner) > 1 else np.zeros(0)
         arc = np.concatenate([[0.0], np.cumsum(step)])
@@ -67,6 +68,8 @@ class _Flight:
             # flown from rest to rest between the car legs: with them from rest to rest too, never
             # less than the sortie flown through (Fleet.flown_m, which the exact check applies)
             fixed = fleet.path_m(inner)
+        elif fleet.has_no_fly:
+            fixed = float(arc[-1])
         else:
             fixed = s.length - math.dist(s.takeoff, s.visits[0].entry) - math.dist(s.visits[-1].exit, s.landing)
         return _Flight(s, inner, arc, e, x, fixed)

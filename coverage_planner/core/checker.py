@@ -98,6 +98,41 @@ def envelope_flight_s(coords, speed: float, acceleration: float) -> float:
     return float(np.sum(np.where(denom > 0, 2.0 * ds / np.where(denom > 0, denom, 1.0), 0.0)))
 
 
+#: The checker's margin (m): a UAV path must keep CLEARANCE less this from every NO_FLY area.
+NO_FLY_TOL = 0.1
+
+
+def _no_fly_items(fleet: Fleet, paths: list, timeline) -> list[CheckItem]:
+    """Every flown path and every stop keeps CLEARANCE (less :data:`NO_FLY_TOL`) from the NO_FLY
+    areas as drawn: measured here with shapely on the areas themselves, not on the planner's
+    grown areas or its search."""
+    areas = list(fleet.no_fly.areas)
+    tree = shapely.STRtree(areas)
+    keep = max(fleet.clearance - NO_FLY_TOL, 0.0)
+    bad = []
+    for k, xy in enumerate(paths):
+        line = LineString(xy) if len(xy) > 1 else shapely.Point(xy[0])
+        near = tree.query(line, predicate="dwithin", distance=keep) if keep > 0 else tree.query(
+            line, predicate="intersects")
+        for i in near:
+            d = float(shapely.distance(line, areas[int(i)]))
+            if d < keep or (keep == 0 and line.crosses(areas[int(i)])):
+                bad.append(f"sortie {k + 1} comes within {d:.2f} m of NO_FLY area {int(i) + 1}")
+    stops_bad = []
+    for st in timeline.stops:
+        d = float(min((shapely.distance(shapely.Point(st.point), areas[int(i)])
+                       for i in tree.query(shapely.Point(st.point), predicate="dwithin", distance=keep + 1.0)),
+                      default=math.inf))
+        if d < keep:
+            stops_bad.append(f"sub-area {st.subarea_id} {st.kind} stop {d:.2f} m from a NO_FLY area")
+    return [
+        CheckItem("no UAV path enters a NO_FLY area or its clearance", not bad, f"{len(bad)} path(s)",
+                  f"0 within {keep:g} m", "; ".join(bad[:5])),
+        CheckItem("no take-off or landing within the NO_FLY clearance", not stops_bad, f"{len(stops_bad)} stop(s)",
+                  "0", "; ".join(stops_bad[:5])),
+    ]
+
+
 def car_off_road(route_xy: np.ndarray, graph) -> tuple[float, int]:
     """Largest distance (m) of the car route (vertices and segment midpoints) from the roads."""
     u, v, _ = graph.edges()
@@ -160,10 +195,10 @@ def check_plan(
 
     n_sorties = sum(len(p.sorties) for p in plans.values())
     worst_spray = max((s.spray_length for p in plans.values() for s in p.sorties), default=0.0)
-    worst_flight = max((s.length for p in plans.values() for s in p.sorties), default=0.0)
+    paths = [[q for q, _ in fleet.flight_path(s)] for p in plans.values() for s in p.sorties]
+    worst_flight = max((float(LineString(xy).length) if len(xy) > 1 else 0.0 for xy in paths), default=0.0)
     battery_s = fleet.flight_length / fleet.speed
-    worst_s = max((envelope_flight_s([q for q, _ in s.waypoints()], fleet.speed, fleet.acceleration)
-                   for p in plans.values() for s in p.sorties), default=0.0)
+    worst_s = max((envelope_flight_s(xy, fleet.speed, fleet.acceleration) for xy in paths), default=0.0)
     items.append(CheckItem("longest spray of a sortie", worst_spray <= fleet.spray_length + LENGTH_TOL,
                            f"{worst_spray:,.0f} m", f"≤ {fleet.spray_length:,.0f} m (one tank)",
                            f"{n_sorties} sorties"))
@@ -176,6 +211,9 @@ def check_plan(
                                f"≤ {battery_s / 60:,.2f} min (one battery)",
                                f"the longest flies {worst_flight:,.0f} m at up to {fleet.speed:g} m/s, "
                                f"{fleet.acceleration:g} m/s² to speed up and slow down"))
+
+    if fleet.no_fly is not None and fleet.no_fly.areas:
+        items.extend(_no_fly_items(fleet, paths, timeline))
 
     worst_radio = max((r.worst_m for r in timeline.radio), default=0.0)
     bad_radio = [r for r in timeline.radio if not r.ok]

@@ -300,6 +300,7 @@ class Farm:
     fields: tuple[FieldArea, ...]
     obstacles: MultiPolygon  # local frame
     notes: tuple[str, ...] = ()  # repairs and other remarks for the user
+    no_fly: tuple[BaseGeometry, ...] = ()  # NO_FLY polygons, local frame, as drawn (not grown)
 
     @property
     def sprayable(self) -> MultiPolygon:
@@ -317,12 +318,16 @@ def prepare_farm(
     crs: str | CRS | None,
     fields_name: str = "FIELDS",
     obstacles_name: str = "OBSTACLES",
+    no_fly: Sequence[tuple[int | str, BaseGeometry | None]] = (),
+    no_fly_grow: float = 0.0,
+    no_fly_name: str = "NO_FLY",
 ) -> Farm:
     """Clean, project and subtract: the common first step of every stage.
 
-    ``fields`` and ``obstacles`` are (feature id, geometry in ``crs``) pairs. Invalid rings
-    are repaired and reported in ``notes``; unrepairable ones raise :class:`GeometryError`
-    naming the layer and feature. Multipart fields stay one field.
+    ``fields``, ``obstacles`` and ``no_fly`` are (feature id, geometry in ``crs``) pairs. Invalid
+    rings are repaired and reported in ``notes``; unrepairable ones raise :class:`GeometryError`
+    naming the layer and feature. Multipart fields stay one field. No-fly areas grown by
+    ``no_fly_grow`` m (CLEARANCE) are not sprayed either; unlike obstacles, no UAV flies over them.
     """
     if not fields:
         raise InputError(f"The {fields_name} layer has no features: add at least one field polygon.")
@@ -359,7 +364,16 @@ def prepare_farm(
                                            for (fid, _), o in zip(obstacles, obs)]))
         if obs else MultiPolygon()
     )
-    tree = shapely.STRtree(list(obs_local.geoms)) if obs else None
+    nf_local: list[BaseGeometry] = []
+    for fid, g in no_fly:
+        res = clean_polygon(g, f"{no_fly_name} feature {fid}")
+        if res.note:
+            notes.append(res.note)
+        nf_local.append(local(res.geometry, f"{no_fly_name} feature {fid}"))
+    blocks = list(obs_local.geoms) + [
+        p for g in nf_local for p in as_multipolygon(
+            g.buffer(no_fly_grow, join_style="mitre", mitre_limit=2.0) if no_fly_grow > 0 else g).geoms]
+    tree = shapely.STRtree(blocks) if blocks else None
     areas: list[FieldArea] = []
     for fid, g in cleaned:
         gl = local(g, f"{fields_name} feature {fid}")
@@ -369,4 +383,4 @@ def prepare_farm(
             if len(hits):
                 spray = as_multipolygon(gl.difference(shapely.union_all(tree.geometries.take(hits))))
         areas.append(FieldArea(fid, gl, spray))
-    return Farm(frame, tuple(areas), obs_local, tuple(notes))
+    return Farm(frame, tuple(areas), obs_local, tuple(notes), tuple(nf_local))

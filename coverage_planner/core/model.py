@@ -18,6 +18,8 @@ from typing import TYPE_CHECKING, Sequence
 if TYPE_CHECKING:
     import numpy as np
 
+    from .nofly import NoFlyAreas
+
 from .errors import FleetError
 from .kinematics import Motion, flight_time
 
@@ -80,6 +82,11 @@ class Fleet:
         turns by θ at no more than SPEED·max(0, cos θ) and accelerates and brakes at this rate
         between (:mod:`coverage_planner.core.kinematics`). Flight is then measured in *flight
         metres*: seconds of flight times SPEED, so that one battery is still ``flight_length``.
+    clearance : m kept from every NO_FLY area (CLEARANCE).
+    no_fly : the farm's no-fly areas in the local frame (:class:`coverage_planner.core.nofly.NoFlyAreas`,
+        grown by ``clearance``), or None. Every transit leg flies the shortest way around them
+        (:meth:`flight_path`); the GA, the car's screens, the battery, the radio check and the
+        outputs all read the flight through this model. Not part of equality or hashing.
     """
 
     num_uavs: int = 4
@@ -92,6 +99,8 @@ class Fleet:
     application_rate: float = 0.0
     reserve: float = 0.0
     acceleration: float = 2.5
+    clearance: float = 2.0
+    no_fly: NoFlyAreas | None = field(default=None, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         if not isinstance(self.num_uavs, int) or isinstance(self.num_uavs, bool) or self.num_uavs < 1:
@@ -121,6 +130,8 @@ class Fleet:
             raise FleetError(f"ACCELERATION must be 0 (the paper's constant speed) or a number of m/s² above 0 "
                              f"(got {self.acceleration!r}).")
         _at_most("ACCELERATION", self.acceleration)
+        if not (isinstance(self.clearance, (int, float)) and math.isfinite(self.clearance) and self.clearance >= 0):
+            raise FleetError(f"CLEARANCE must be 0 or more metres from the NO_FLY areas (got {self.clearance!r}).")
 
     @property
     def tank_spray_length(self) -> float:
@@ -198,11 +209,60 @@ class Fleet:
             return trail.length
         return self.path_m(trail.coords) + (self.stop_m if trail.closed else 0.0)
 
-    def flown_m(self, sortie: Sortie) -> float:
-        """Flight metres of the whole sortie flown take-off to landing: the battery's figure."""
-        if self.acceleration <= 0:
+    # -- the flight as flown: around the no-fly areas ------------------------------------
+    @property
+    def has_no_fly(self) -> bool:
+        return self.no_fly is not None and not self.no_fly.empty
+
+    def transit(self, a: Point, b: Point) -> tuple[Point, ...]:
+        """The transit leg from ``a`` to ``b``: straight, or the shortest way round the no-fly areas."""
+        if not self.has_no_fly:
+            return (tuple(a), tuple(b))
+        return self.no_fly.leg(a, b).path
+
+    def transit_m(self, a: Point, b: Point) -> float:
+        """Flight metres of the transit leg a → b flown from rest to rest (detours included)."""
+        if not self.has_no_fly or not self.no_fly.blocks(tuple(a), tuple(b)):
+            return self.leg_m(math.dist(a, b))
+        return self.path_m(self.no_fly.leg(a, b).path)
+
+    def transit_matrix(self, frm: np.ndarray, to: np.ndarray) -> np.ndarray:
+        """Flight metres of every transit leg ``frm[i]`` → ``to[j]`` from rest to rest (detours included)."""
+        import numpy as np
+
+        dist = np.hypot(frm[:, None, 0] - to[None, :, 0], frm[:, None, 1] - to[None, :, 1])
+        out = self.leg_m(dist)
+        if self.has_no_fly:
+            out = np.array(out, dtype=float, copy=True)
+            for i, j in self.no_fly.blocked_pairs(frm, to):
+                out[i, j] = self.path_m(self.no_fly.leg(tuple(frm[i]), tuple(to[j])).path)
+        return out
+
+    def flight_path(self, sortie: Sortie) -> list[tuple[Point, bool]]:
+        """The sortie as flown, as (point, spraying-from-here) pairs: :meth:`Sortie.waypoints` with
+        every transit leg routed round the no-fly areas (the same list when there are none)."""
+        wp = sortie.waypoints()
+        if not self.has_no_fly:
+            return wp
+        out: list[tuple[Point, bool]] = []
+        for (p, spraying), (q, _) in zip(wp[:-1], wp[1:]):
+            out.append((p, spraying))
+            if not spraying and p != q:
+                out.extend((r, False) for r in self.no_fly.leg(p, q).path[1:-1])
+        out.append(wp[-1])
+        return out
+
+    def flown_length(self, sortie: Sortie) -> float:
+        """Metres the sortie flies, detours included (:attr:`Sortie.length` when there are no no-fly areas)."""
+        if not self.has_no_fly:
             return sortie.length
-        return self.path_m([p for p, _ in sortie.waypoints()])
+        return polyline_length([p for p, _ in self.flight_path(sortie)])
+
+    def flown_m(self, sortie: Sortie) -> float:
+        """Flight metres of the whole sortie flown take-off to landing, detours included: the battery's figure."""
+        if self.acceleration <= 0:
+            return self.flown_length(sortie)
+        return self.path_m([p for p, _ in self.flight_path(sortie)])
 
     def flight_s(self, sortie: Sortie) -> float:
         """Seconds the sortie flies, take-off to landing."""

@@ -52,8 +52,18 @@ class NoFlyAreas:
 
     def __init__(self, areas: Sequence[BaseGeometry], clearance: float) -> None:
         self.clearance = float(clearance)
-        grown = [a.buffer(self.clearance, join_style="mitre", mitre_limit=2.0) for a in areas
-                 if a is not None and not a.is_empty]
+        self.areas: tuple[BaseGeometry, ...] = tuple(a for a in areas if a is not None and not a.is_empty)
+        self._build()
+
+    def __getstate__(self) -> dict:  # workers rebuild the trees (and start with an empty cache)
+        return {"clearance": self.clearance, "areas": self.areas}
+
+    def __setstate__(self, state: dict) -> None:
+        self.clearance, self.areas = state["clearance"], state["areas"]
+        self._build()
+
+    def _build(self) -> None:
+        grown = [a.buffer(self.clearance, join_style="mitre", mitre_limit=2.0) for a in self.areas]
         merged = shapely.union_all(grown) if grown else Polygon()
         self.parts: list[Polygon] = [p for p in getattr(merged, "geoms", [merged]) if not p.is_empty]
         # the inside, a millimetre in: a path may touch an edge (that is the clearance) but not cross it
@@ -76,6 +86,29 @@ class NoFlyAreas:
         if self._tree is None:
             return False
         return len(self._tree.query(Point(p), predicate="intersects")) > 0
+
+    def contains_many(self, xy: np.ndarray) -> np.ndarray:
+        """(n,) bool: which points lie inside a grown area."""
+        out = np.zeros(len(xy), dtype=bool)
+        if self._tree is not None and len(xy):
+            hit = self._tree.query(shapely.points(np.asarray(xy, dtype=float)), predicate="intersects")[0]
+            out[hit] = True
+        return out
+
+    def blocked_pairs(self, frm: np.ndarray, to: np.ndarray) -> list[tuple[int, int]]:
+        """The pairs (i, j) whose straight line ``frm[i]`` → ``to[j]`` enters a grown area (one bulk query)."""
+        if self._tree is None or not len(frm) or not len(to):
+            return []
+        n, m = len(frm), len(to)
+        a = np.repeat(np.asarray(frm, dtype=float), m, axis=0)
+        b = np.tile(np.asarray(to, dtype=float), (n, 1))
+        moving = np.any(a != b, axis=1)
+        idx = np.flatnonzero(moving)
+        if not len(idx):
+            return []
+        lines = shapely.linestrings(np.stack([a[idx], b[idx]], axis=1))
+        hit = self._tree.query(lines, predicate="intersects")[0]
+        return [(int(k // m), int(k % m)) for k in np.unique(idx[hit])]
 
     def blocks(self, a: XY, b: XY) -> bool:
         """Whether the straight line a-b enters a grown area."""

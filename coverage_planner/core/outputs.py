@@ -73,7 +73,7 @@ FLOWN_TRAILS = Layer(GeometryKind.LINESTRING, (
 #: planmission UAV_PATHS and routecar TIMED_UAV_PATHS: one sortie each, timed.
 TIMED_UAV_PATHS = Layer(GeometryKind.LINESTRING_M, (
     ("subarea_id", int), ("uav", int), ("start_s", float), ("end_s", float), ("length_m", float),
-    ("spray_m", float), ("litres", float)))
+    ("spray_m", float), ("litres", float), ("speed_mps", float)))
 #: planmission and routecar CAR_ROUTE: legs covering the whole mission in time order.
 CAR_ROUTE = Layer(GeometryKind.LINESTRING_M, (
     ("leg", int), ("from_subarea", int), ("to_subarea", int), ("length_m", float)))
@@ -152,21 +152,24 @@ def uav_path_rows(plans: Mapping[int, UavPlan], order: Iterable[int], frame: Loc
     rows: list[Row] = []
     for sid in order:
         for s in plans[sid].sorties:
-            xy = [p for p, _ in s.waypoints()]
+            xy = [p for p, _ in fleet.flight_path(s)]
+            flown = fleet.flown_length(s)
+            transit = s.transit_length if not fleet.has_no_fly else flown - s.spray_length
             rows.append(Row(LineString(frame.points_to_input(xy)), {
-                "subarea_id": sid, "uav": s.uav, "length_m": round(s.length, 3),
-                "spray_m": round(s.spray_length, 3), "transit_m": round(s.transit_length, 3),
+                "subarea_id": sid, "uav": s.uav, "length_m": round(flown, 3),
+                "spray_m": round(s.spray_length, 3), "transit_m": round(transit, 3),
                 "litres": round(fleet.litres(s.spray_length), 3)}))
     return rows
 
 
 def timed_uav_path_rows(timeline: MissionTimeline, frame: LocalFrame, fleet: Fleet) -> list[Row]:
-    """UAV_PATHS of planmission (TIMED_UAV_PATHS of routecar): one LineStringM per sortie."""
+    """UAV_PATHS of planmission (TIMED_UAV_PATHS of routecar): one LineStringM per sortie, M the seconds
+    since mission start under the corner model, ``speed_mps`` the cruise SPEED (a ground station's)."""
     return [Row(LineString(frame.points_to_input(ts.coords)), {
         "subarea_id": ts.subarea_id, "uav": ts.uav, "start_s": round(ts.times[0], 3),
         "end_s": round(ts.times[-1], 3), "length_m": round(ts.length, 3),
-        "spray_m": round(ts.spray_length, 3), "litres": round(fleet.litres(ts.spray_length), 3)},
-        m=tuple(ts.times)) for ts in timeline.sorties]
+        "spray_m": round(ts.spray_length, 3), "litres": round(fleet.litres(ts.spray_length), 3),
+        "speed_mps": fleet.speed}, m=tuple(ts.times)) for ts in timeline.sorties]
 
 
 @dataclass(frozen=True)

@@ -167,6 +167,7 @@ class Prepared:
     depot: Point  # the road node the car starts from
     candidates: np.ndarray  # (n, 2) parking nodes on the depot's piece of the road network
     warnings: tuple[str, ...]
+    settings: MissionSettings | None = None  # the settings with the farm's NO_FLY areas in the fleet
 
 
 @dataclass(frozen=True)
@@ -193,19 +194,42 @@ class MissionResult:
         return [t for sa in self.partition.subareas for t in sa.trails]
 
 
+def with_no_fly(farm: Farm, settings: MissionSettings) -> MissionSettings:
+    """The settings whose fleet flies round the farm's NO_FLY areas (grown by CLEARANCE)."""
+    from dataclasses import replace
+
+    from .nofly import NoFlyAreas
+
+    if not farm.no_fly:
+        return settings
+    # Only the areas a UAV could meet: within radio range of a field (the car parks within it too).
+    reach = farm.sprayable.convex_hull.buffer(2.0 * settings.fleet.comm_radius) if farm.area > 0 else None
+    areas = [a for a in farm.no_fly if reach is None or a.intersects(reach)]
+    if not areas:
+        return settings
+    fleet = replace(settings.fleet, no_fly=NoFlyAreas(areas, settings.fleet.clearance))
+    return replace(settings, fleet=fleet)
+
+
 def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn], roads: Sequence[RoadIn],
                     depot: BaseGeometry | None, *, crs: str, settings: MissionSettings,
-                    progress: Progress) -> Prepared:
+                    progress: Progress, no_fly: Sequence[FeatureIn] = ()) -> Prepared:
     """Fields and roads in the local frame, the depot on the roads, and the parking candidates.
+
+    ``no_fly`` (NO_FLY) areas grown by CLEARANCE are not sprayed, and the fleet of the returned
+    ``settings`` flies round them; road places inside them are no stops.
 
     Raises
     ------
-    InputError : nothing left to spray.
+    InputError : nothing left to spray; a field the NO_FLY areas cover whole; a DEPOT inside one.
     RoadError : no parking place on the depot's piece of the road network, or fields only
         roads on another piece reach (named).
     """
-    farm = prepare_farm(fields, obstacles, crs=crs)
+    farm = prepare_farm(fields, obstacles, crs=crs, no_fly=no_fly, no_fly_grow=settings.fleet.clearance)
+    settings = with_no_fly(farm, settings)
     warnings = list(farm.notes)
+    _check_no_fly_cover(farm, obstacles_only=prepare_farm(fields, obstacles, crs=crs) if farm.no_fly else None,
+                        clearance=settings.fleet.clearance)
     if farm.area <= 0:
         raise InputError("Nothing is left to spray: the obstacles cover every field.")
     check_tank_reach(farm, settings.fleet)
@@ -215,6 +239,11 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     check_canceled(progress)
     # The depot: given, or the road node nearest the farm's centre on the main road network.
     dxy = point_xy(farm.frame.to_local(depot)) if depot is not None and not depot.is_empty else None
+    if dxy is not None and settings.fleet.has_no_fly and settings.fleet.no_fly.contains(dxy):
+        raise InputError(
+            f"The DEPOT point lies within CLEARANCE ({settings.fleet.clearance:g} m) of a NO_FLY area, where no UAV "
+            "may take off or land: move DEPOT onto a road outside the NO_FLY areas, or lower CLEARANCE."
+        )
     c = farm.sprayable.centroid
     depot_xy = depot_point(graph, dxy, (c.x, c.y), warn_m=settings.depot_snap_warn_m, warnings=warnings,
                            progress=progress, centre_label="the farm's centre",
@@ -225,7 +254,22 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     if len(candidates) == 0:
         raise RoadError("The depot's piece of the road network has no place where the car may park.")
     _check_fields_reachable(farm, graph, comp, settings.fleet)
-    return Prepared(farm, graph, depot_xy, candidates, tuple(warnings))
+    return Prepared(farm, graph, depot_xy, candidates, tuple(warnings), settings)
+
+
+def _check_no_fly_cover(farm: Farm, *, obstacles_only: Farm | None, clearance: float) -> None:
+    """A field that the NO_FLY areas (grown by CLEARANCE) cover whole is refused by name."""
+    if obstacles_only is None:
+        return
+    gone = [fa.fid for fa, fo in zip(farm.fields, obstacles_only.fields)
+            if fa.sprayable.is_empty and not fo.sprayable.is_empty]
+    if gone:
+        names = ", ".join(f"FIELDS feature {fid}" for fid in gone[:10]) + (" and more" if len(gone) > 10 else "")
+        raise InputError(
+            f"{names}: the NO_FLY areas, grown by CLEARANCE ({clearance:g} m), cover the whole field, so no UAV may "
+            "spray it: leave it out of FIELDS, check that NO_FLY holds only buildings, woods and corridors (not "
+            "the fields), or lower CLEARANCE."
+        )
 
 
 def no_trail_message(farm: Farm, fleet: Fleet) -> str:
@@ -270,10 +314,12 @@ def plan_mission(
     crs: str,
     settings: MissionSettings | None = None,
     progress: Progress | None = None,
+    no_fly: Sequence[FeatureIn] = (),
 ) -> MissionResult:
     """The whole plan: prepare, partition, per sub-area UAV plan, car stops and tour, timeline, check.
 
     All geometry is in ``crs`` (the QGIS floor reprojects every layer into the FIELDS CRS).
+    ``no_fly``: the NO_FLY polygons (buildings, woods, corridors), flown round at CLEARANCE.
 
     Raises
     ------
@@ -289,8 +335,11 @@ def plan_mission(
     t_all = t = time.perf_counter()
 
     # 0. the farm and the roads in the local frame; the depot
-    prep = prepare_mission(fields, obstacles, roads, depot, crs=crs, settings=settings, progress=progress)
+    prep = prepare_mission(fields, obstacles, roads, depot, crs=crs, settings=settings, progress=progress,
+                           no_fly=no_fly)
     farm, graph = prep.farm, prep.graph
+    settings = prep.settings
+    fleet = settings.fleet
     timings["prepare_s"] = time.perf_counter() - t
 
     # 1. partition into sub-areas, each with its trails and a stop that proves it feasible

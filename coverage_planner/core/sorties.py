@@ -314,16 +314,16 @@ def _pack(
                     continue
                 for entry, exit_, key in ends[idx]:
                     leg = _d(cur, entry)
-                    if flown + fleet.leg_m(leg) + trail_m[idx] + fleet.leg_m(_d(exit_, landing)) > flight_cap:
+                    if flown + fleet.transit_m(cur, entry) + trail_m[idx] + fleet.transit_m(exit_, landing) > flight_cap:
                         continue
                     if best is None or leg < best[0]:
-                        best = (leg, idx, exit_, key)
+                        best = (leg, idx, exit_, key, entry)
             if best is None:
                 break
-            leg, idx, exit_, key = best
+            leg, idx, exit_, key, entry = best
             seq.append((idx, key))
             spray += trails[idx].length
-            flown += fleet.leg_m(leg) + trail_m[idx]
+            flown += fleet.transit_m(cur, entry) + trail_m[idx]
             cur = exit_
             left.remove(idx)
         if not seq:

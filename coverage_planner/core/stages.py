@@ -301,13 +301,15 @@ def subarea_trails(area: BaseGeometry, fleet: Fleet, *, subarea_id: int, first_i
     return tuple(split_long_trails(trails, fleet, first_id=next_id)), warnings
 
 
-def sortie_radio_m(sortie: Sortie, stops: Sequence[XY]) -> tuple[float, XY]:
-    """Farthest distance (m) of any point of the sortie from the car parked at any of ``stops``.
+def sortie_radio_m(sortie: Sortie, stops: Sequence[XY], fleet: Fleet | None = None) -> tuple[float, XY]:
+    """Farthest distance (m) of any point of the sortie (as ``fleet`` flies it, round the no-fly
+    areas) from the car parked at any of ``stops``.
 
     The sortie is a polyline, and the distance from a fixed point is largest at a vertex, so
     the vertices give the exact figure.
     """
-    pts = np.array([p for p, _ in sortie.waypoints()], dtype=float)
+    wp = fleet.flight_path(sortie) if fleet is not None else sortie.waypoints()
+    pts = np.array([p for p, _ in wp], dtype=float)
     return _farthest(pts, stops)
 
 
@@ -495,7 +497,7 @@ def _plan_from_stop(sid: int, trails: Sequence[Trail], takeoff: XY, landing: XY,
                              + "; ".join(bad[:5]))
     worst = 0.0
     for s in plan.sorties:
-        d, at = sortie_radio_m(s, car_at)
+        d, at = sortie_radio_m(s, car_at, fleet)
         if d > fleet.comm_radius + LENGTH_TOL:
             raise _radio_error(sid, d, at, fleet, frame, f"UAV {s.uav} flies")
         worst = max(worst, d)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any, Mapping, Sequence
 
 import numpy as np
@@ -36,7 +36,13 @@ def road_graph(roads: Sequence[RoadIn], frame: LocalFrame, settings: MissionSett
 
     local = [(frame.to_local(g) if g is not None and not g.is_empty else None, hw) for g, hw in roads]
     kw = {} if settings.drivable is None else {"drivable": settings.drivable}
-    return build_road_graph(local, **kw)
+    graph = build_road_graph(local, **kw)
+    fleet = settings.fleet
+    if fleet.has_no_fly:  # a forest road or a farmyard inside a NO_FLY area is no place to take off or land
+        inside = fleet.no_fly.contains_many(graph.xy)
+        if inside.any():
+            graph = replace(graph, parking=graph.parking & ~inside, _trees={})
+    return graph
 
 
 def main_parking(graph: RoadGraph) -> np.ndarray:

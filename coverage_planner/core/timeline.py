@@ -66,8 +66,8 @@ def uav_times(coords: Sequence[Point] | np.ndarray, fleet: Fleet, t0: float = 0.
 
 
 def sortie_trajectory(sortie: Sortie, fleet: Fleet, t0: float = 0.0) -> Trajectory:
-    """The UAV's flight: take-off at ``t0``, along :meth:`Sortie.waypoints` (:func:`uav_times`)."""
-    return uav_trajectory([p for p, _ in sortie.waypoints()], fleet, t0)
+    """The UAV's flight: take-off at ``t0``, along :meth:`Fleet.flight_path` (:func:`uav_times`)."""
+    return uav_trajectory([p for p, _ in fleet.flight_path(sortie)], fleet, t0)
 
 
 def uav_trajectory(coords: Sequence[Point], fleet: Fleet, t0: float = 0.0) -> Trajectory:
@@ -263,12 +263,12 @@ def mission_lower_bound(area_m2: float, fleet: Fleet, car: CarSpec, n_subareas: 
 
 
 def _timed_sortie(s: Sortie, fleet: Fleet, t0: float) -> TimedSortie:
-    wp = s.waypoints()
+    wp = fleet.flight_path(s)
     coords = tuple((float(p[0]), float(p[1])) for p, _ in wp)
     times = uav_times(coords, fleet, t0)
     return TimedSortie(
         s.subarea_id, s.uav, coords, tuple(bool(f) for _, f in wp), tuple(float(t) for t in times),
-        s.length, s.spray_length,
+        fleet.flown_length(s), s.spray_length,
     )
 
 

@@ -136,6 +136,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         ("APPLICATION_RATE", "Application rate (L/ha; 0 = off: a tank lasts the spraying time)", False, "fleet"),
         ("RESERVE", "Battery reserve never planned (% of the flight time)", False, "fleet"),
         ("ACCELERATION", "UAV acceleration and braking (m/s²; 0 = constant speed, corners free)", False, "fleet"),
+        ("CLEARANCE", "Clearance kept from the no-fly areas (m)", False, "fleet"),
         ("CAR_SPEED", "Car speed (m/s)", False, "car"),
         ("SERVICE_TIME", "Service time at the car per stop: batteries and tanks (min)", False, "car"),
         ("PARTITION_POPULATION", "Partition GA: population", True, "advanced"),
@@ -178,6 +179,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                 application_rate=self.parameterAsDouble(parameters, "APPLICATION_RATE", context),
                 reserve=self.parameterAsDouble(parameters, "RESERVE", context),
                 acceleration=self.parameterAsDouble(parameters, "ACCELERATION", context),
+                clearance=self.parameterAsDouble(parameters, "CLEARANCE", context),
             )
         except FleetError as e:
             raise QgsProcessingException(str(e)) from e

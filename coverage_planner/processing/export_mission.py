@@ -148,10 +148,13 @@ def read_layers(alg, parameters, context):
                      float(f["end_s"]) if f["end_s"] is not None else None, f.id())
         sorties.append(s)
         try:
-            dur = float(f["end_s"]) - float(f["start_s"])
-            if dur > 0 and f["length_m"]:
-                speeds.append(float(f["length_m"]) / dur)
-        except (TypeError, ValueError):
+            if f.fields().indexOf("speed_mps") >= 0 and f["speed_mps"]:
+                speeds.append(float(f["speed_mps"]))  # the cruise SPEED the plan was made with
+            else:  # an older layer, planned at constant speed: length over duration is SPEED
+                dur = float(f["end_s"]) - float(f["start_s"])
+                if dur > 0 and f["length_m"]:
+                    speeds.append(float(f["length_m"]) / dur)
+        except (TypeError, ValueError, KeyError):
             pass
     tsrc, tname = _source(alg, parameters, "TRAILS", context, QgsWkbTypes.GeometryType.LineGeometry, "line",
                           TRAIL_NEEDS)

@@ -74,6 +74,13 @@ def read_depot(alg: CoveragePlannerAlgorithm, parameters, context, crs, progress
     return pts[0]
 
 
+def add_no_fly_parameter(alg: CoveragePlannerAlgorithm) -> None:
+    """NO_FLY: buildings, woods, power-line corridors no UAV may cross (CLEARANCE is kept from them)."""
+    alg.addParameter(QgsProcessingParameterFeatureSource(
+        "NO_FLY", alg.tr("No-fly areas (buildings, woods, power lines: flown round at the clearance, not sprayed)"),
+        [QgsProcessing.SourceType.TypeVectorPolygon], optional=True))
+
+
 def add_roads_parameters(alg: CoveragePlannerAlgorithm, *, optional: bool = False) -> None:
     alg.addParameter(QgsProcessingParameterFeatureSource(
         "ROADS", alg.tr("Roads (e.g. OSM lines with a highway attribute)"),
@@ -115,6 +122,7 @@ class PlanMission(CoveragePlannerAlgorithm):
             "FIELDS", self.tr("Fields"), [QgsProcessing.SourceType.TypeVectorPolygon]))
         self.addParameter(QgsProcessingParameterFeatureSource(
             "OBSTACLES", self.tr("No-spray obstacles"), [QgsProcessing.SourceType.TypeVectorPolygon], optional=True))
+        add_no_fly_parameter(self)
         add_roads_parameters(self)
         self.addParameter(QgsProcessingParameterFeatureSource(
             "DEPOT", self.tr("Depot (car start and end; default: the road nearest the farm's centre)"),
@@ -147,13 +155,15 @@ class PlanMission(CoveragePlannerAlgorithm):
             raise QgsProcessingException(self.tr(
                 "FIELDS ('{}') has no features: add at least one field polygon.").format(fields_name))
         obstacles, _, _ = self.read_polygons(parameters, "OBSTACLES", context, dest_crs=crs, optional=True)
+        no_fly, _, _ = self.read_polygons(parameters, "NO_FLY", context, dest_crs=crs, optional=True)
         roads, drivable, _ = read_roads(self, parameters, context, crs)
         depot = read_depot(self, parameters, context, crs, progress)
         settings = MissionParameters.settings(self, parameters, context, drivable=drivable)
         from .export_mission import PlanExport
 
         export = PlanExport.from_parameters(self, parameters, context)  # checks EXPORT_FOLDER before planning
-        res = plan_mission(fields, obstacles, roads, depot, crs=crs_string(crs), settings=settings, progress=progress)
+        res = plan_mission(fields, obstacles, roads, depot, crs=crs_string(crs), settings=settings, progress=progress,
+                           no_fly=no_fly)
         rows = mission_rows(res)
         summary = mission_summary(res)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
