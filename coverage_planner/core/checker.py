@@ -66,7 +66,7 @@ def envelope_flight_s(coords, speed: float, acceleration: float) -> float:
     The fastest speed profile allowed by the corner model is the lower envelope of one cone per
     vertex: ``v(s)² = min(SPEED², min_j u_j² + 2·a·|s − s_j|)`` with ``u_j`` the vertex's corner
     limit (0 at both ends, ``SPEED·max(0, cos θ)`` between). It is sampled every
-    :data:`PROFILE_STEP_M` and at every vertex, and ``∫ ds / v`` is summed with ``v²`` linear on
+    :data:`PROFILE_STEP_M` (16 times a segment at least) and at every vertex, and ``∫ ds / v`` is summed with ``v²`` linear on
     each step, exact there. With ``acceleration == 0`` this is the length over SPEED.
     """
     xy = np.asarray(coords, dtype=float).reshape(-1, 2)
@@ -85,7 +85,7 @@ def envelope_flight_s(coords, speed: float, acceleration: float) -> float:
         din, dout = xy[1:-1] - xy[:-2], xy[2:] - xy[1:-1]
         cos = np.einsum("ij,ij->i", din, dout) / (np.hypot(*din.T) * np.hypot(*dout.T))
         u[1:-1] = speed * np.clip(cos, 0.0, 1.0)
-    n_steps = np.maximum(1, np.ceil(seg / PROFILE_STEP_M).astype(int))
+    n_steps = np.maximum(16, np.ceil(seg / PROFILE_STEP_M).astype(int))  # 16 a segment at least: short ones too
     s = np.concatenate([s_v[i] + seg[i] * np.arange(k) / k for i, k in enumerate(n_steps)] + [s_v[-1:]])
     v2 = np.full(len(s), float(speed) ** 2)
     reach = (speed * speed - u * u) / (2.0 * acceleration)  # how far each cone is below SPEED²

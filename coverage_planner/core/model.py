@@ -185,9 +185,11 @@ class Fleet:
         """
         if self.acceleration <= 0:
             return d
+        a, v = self.acceleration, self.speed
+        if isinstance(d, (int, float)):  # the scalar path stays in Python (the greedy calls it per candidate)
+            return d + v * v / a if d >= v * v / a else 2.0 * v * math.sqrt(max(d, 0.0) / a)
         import numpy as np
 
-        a, v = self.acceleration, self.speed
         dd = np.asarray(d, dtype=float)
         out = np.where(dd >= v * v / a, dd + v * v / a, 2.0 * v * np.sqrt(np.maximum(dd, 0.0) / a))
         return float(out) if out.ndim == 0 else out
@@ -221,13 +223,22 @@ class Fleet:
         return self.no_fly.leg(a, b).path
 
     def transit_m(self, a: Point, b: Point) -> float:
-        """Flight metres of the transit leg a → b flown from rest to rest (detours included)."""
+        """Flight metres of the transit leg a → b flown from rest to rest (detours included); inf
+        when the no-fly areas close every way between."""
         if not self.has_no_fly or not self.no_fly.blocks(tuple(a), tuple(b)):
             return self.leg_m(math.dist(a, b))
-        return self.path_m(self.no_fly.leg(a, b).path)
+        from .errors import InfeasibleError
+
+        try:
+            return self.path_m(self.no_fly.leg(a, b).path)
+        except InfeasibleError:
+            return math.inf
 
     def transit_matrix(self, frm: np.ndarray, to: np.ndarray) -> np.ndarray:
-        """Flight metres of every transit leg ``frm[i]`` → ``to[j]`` from rest to rest (detours included)."""
+        """Flight metres of every transit leg ``frm[i]`` → ``to[j]`` from rest to rest (detours included).
+
+        A leg the no-fly areas close gets ten batteries' worth: finite (the routing solver works in
+        integers) and never within one battery."""
         import numpy as np
 
         dist = np.hypot(frm[:, None, 0] - to[None, :, 0], frm[:, None, 1] - to[None, :, 1])
@@ -235,7 +246,7 @@ class Fleet:
         if self.has_no_fly:
             out = np.array(out, dtype=float, copy=True)
             for i, j in self.no_fly.blocked_pairs(frm, to):
-                out[i, j] = self.path_m(self.no_fly.leg(tuple(frm[i]), tuple(to[j])).path)
+                out[i, j] = min(self.transit_m(tuple(frm[i]), tuple(to[j])), 10.0 * self.flight_length)
         return out
 
     def flight_path(self, sortie: Sortie) -> list[tuple[Point, bool]]:

@@ -30,12 +30,14 @@ from .roads import RoadGraph
 from .steps import (
     RoadIn,
     SubAreaPlan,
+    check_stop_clear,
     check_tank_reach,
     depot_point,
     plan_car,
     plan_uavs,
     point_xy,
     road_graph,
+    with_no_fly,
 )
 from .timeline import MissionTimeline
 
@@ -194,21 +196,11 @@ class MissionResult:
         return [t for sa in self.partition.subareas for t in sa.trails]
 
 
-def with_no_fly(farm: Farm, settings: MissionSettings) -> MissionSettings:
+def with_farm_no_fly(farm: Farm, settings: MissionSettings) -> MissionSettings:
     """The settings whose fleet flies round the farm's NO_FLY areas (grown by CLEARANCE)."""
-    from dataclasses import replace
-
-    from .nofly import NoFlyAreas
-
     if not farm.no_fly:
         return settings
-    # Only the areas a UAV could meet: within radio range of a field (the car parks within it too).
-    reach = farm.sprayable.convex_hull.buffer(2.0 * settings.fleet.comm_radius) if farm.area > 0 else None
-    areas = [a for a in farm.no_fly if reach is None or a.intersects(reach)]
-    if not areas:
-        return settings
-    fleet = replace(settings.fleet, no_fly=NoFlyAreas(areas, settings.fleet.clearance))
-    return replace(settings, fleet=fleet)
+    return with_no_fly(farm.no_fly, settings, farm.sprayable if farm.area > 0 else None)
 
 
 def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn], roads: Sequence[RoadIn],
@@ -226,7 +218,7 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
         roads on another piece reach (named).
     """
     farm = prepare_farm(fields, obstacles, crs=crs, no_fly=no_fly, no_fly_grow=settings.fleet.clearance)
-    settings = with_no_fly(farm, settings)
+    settings = with_farm_no_fly(farm, settings)
     warnings = list(farm.notes)
     _check_no_fly_cover(farm, obstacles_only=prepare_farm(fields, obstacles, crs=crs) if farm.no_fly else None,
                         clearance=settings.fleet.clearance)
@@ -239,11 +231,8 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     check_canceled(progress)
     # The depot: given, or the road node nearest the farm's centre on the main road network.
     dxy = point_xy(farm.frame.to_local(depot)) if depot is not None and not depot.is_empty else None
-    if dxy is not None and settings.fleet.has_no_fly and settings.fleet.no_fly.contains(dxy):
-        raise InputError(
-            f"The DEPOT point lies within CLEARANCE ({settings.fleet.clearance:g} m) of a NO_FLY area, where no UAV "
-            "may take off or land: move DEPOT onto a road outside the NO_FLY areas, or lower CLEARANCE."
-        )
+    if dxy is not None:
+        check_stop_clear(settings.fleet, dxy, "The DEPOT point")
     c = farm.sprayable.centroid
     depot_xy = depot_point(graph, dxy, (c.x, c.y), warn_m=settings.depot_snap_warn_m, warnings=warnings,
                            progress=progress, centre_label="the farm's centre",
@@ -254,7 +243,39 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     if len(candidates) == 0:
         raise RoadError("The depot's piece of the road network has no place where the car may park.")
     _check_fields_reachable(farm, graph, comp, settings.fleet)
+    check_ways_in(farm, settings.fleet, candidates)
     return Prepared(farm, graph, depot_xy, candidates, tuple(warnings), settings)
+
+
+def check_ways_in(farm: Farm, fleet: Fleet, candidates: np.ndarray) -> None:
+    """A field the NO_FLY areas wall in (no way from any place the car may park) is refused by name.
+
+    The free air is the farm's reach less the grown no-fly areas; a field part must share a piece
+    of it with at least one parking place.
+    """
+    import shapely
+
+    if not fleet.has_no_fly or farm.area <= 0 or not len(candidates):
+        return
+    reach = shapely.box(*farm.sprayable.buffer(2.0 * fleet.comm_radius).bounds)
+    free = reach.difference(fleet.no_fly.union)
+    pieces = list(getattr(free, "geoms", [free]))
+    tree = shapely.STRtree(pieces)
+    with_car = set(int(i) for i in tree.query(shapely.points(candidates), predicate="intersects")[1])
+    walled = []
+    for fa in farm.fields:
+        for part in fa.sprayable.geoms:
+            hit = set(int(i) for i in tree.query(part.representative_point(), predicate="intersects"))
+            if hit and not hit & with_car:
+                walled.append(fa.fid)
+                break
+    if walled:
+        names = ", ".join(f"FIELDS feature {fid}" for fid in walled[:10]) + (" and more" if len(walled) > 10 else "")
+        raise InputError(
+            f"{names}: the NO_FLY areas, grown by CLEARANCE ({fleet.clearance:g} m), close every way into the field "
+            "from the roads where the car may park, so no UAV can reach it: check NO_FLY (a wood drawn round the "
+            "field, a gap narrower than twice CLEARANCE), lower CLEARANCE, or leave the field out."
+        )
 
 
 def _check_no_fly_cover(farm: Farm, *, obstacles_only: Farm | None, clearance: float) -> None:

@@ -30,6 +30,7 @@ from dataclasses import dataclass, field
 from typing import Any, Mapping, Sequence
 
 import numpy as np
+import shapely
 from shapely.geometry import LineString, MultiPoint
 from shapely.geometry.base import BaseGeometry
 
@@ -46,13 +47,16 @@ from .roads import RoadGraph
 from .sorties import dedupe_path
 from .steps import (
     RoadIn,
+    check_stop_clear,
     check_tank_reach,
     depot_point,
+    local_no_fly,
     main_parking,
     plan_car,
     plan_uavs,
     point_xy,
     road_graph,
+    with_no_fly,
 )
 from .timeline import MissionTimeline
 
@@ -120,6 +124,7 @@ def run_partition(
     settings: MissionSettings | None = None,
     weights: Sequence[float] = (1.0, 1.0, 1.0),
     progress: Progress | None = None,
+    no_fly: Sequence[FeatureIn] = (),
 ) -> PartitionStageResult:
     """Sub-areas of the farm, each with the car stop that proves it feasible (paper Section IV).
 
@@ -155,11 +160,12 @@ def run_partition(
         raise InputError("W1, W2 and W3 are all 0: at least one weight of the fitness must be above 0.")
     timings: dict[str, float] = {}
     t = time.perf_counter()
-    farm = prepare_farm(fields, obstacles, crs=crs)
+    farm = prepare_farm(fields, obstacles, crs=crs, no_fly=no_fly, no_fly_grow=settings.fleet.clearance)
+    settings = with_no_fly(farm.no_fly, settings, farm.sprayable if farm.area > 0 else None)
     check_tank_reach(farm, settings.fleet)
     warnings = list(farm.notes)
     if farm.area <= 0:
-        raise InputError("Nothing is left to spray: the obstacles cover every field.")
+        raise InputError("Nothing is left to spray: the obstacles and NO_FLY areas cover every field.")
     for fa in farm.fields:
         if fa.sprayable.is_empty:
             warnings.append(f"FIELDS feature {fa.fid}: the obstacles cover it, so it has nothing to spray.")
@@ -359,6 +365,7 @@ def run_uav_paths(
     subarea_ids: Sequence[Any] | None = None,
     settings: MissionSettings | None = None,
     progress: Progress | None = None,
+    no_fly: Sequence[FeatureIn] = (),
 ) -> UavStageResult:
     """Trails and UAV sorties for each sub-area, from one car stop (paper Sections V-VI).
 
@@ -395,11 +402,17 @@ def run_uav_paths(
     ids = _subarea_ids(subareas, subarea_ids)
     timings: dict[str, float] = {"trails_s": 0.0, "ga_s": 0.0, "miqp_s": 0.0}
     t_all = time.perf_counter()
-    farm = prepare_farm(subareas, obstacles, crs=crs, fields_name="SUBAREAS")
+    farm = prepare_farm(subareas, obstacles, crs=crs, fields_name="SUBAREAS", no_fly=no_fly,
+                        no_fly_grow=fleet.clearance)
+    settings = with_no_fly(farm.no_fly, settings, farm.sprayable if farm.area > 0 else None)
+    fleet = settings.fleet
     check_tank_reach(farm, settings.fleet, "SUBAREAS")
     frame = farm.frame
     warnings = list(farm.notes)
     given = _stops_by_subarea(stops, frame, set(ids), warnings) if stops is not None else {}
+    for sid, (tk, ld) in sorted(given.items()):
+        check_stop_clear(fleet, tk, f"The STOPS take-off of sub-area {sid}")
+        check_stop_clear(fleet, ld, f"The STOPS landing of sub-area {sid}")
     graph = parking = None
     if roads is not None:
         graph = road_graph(roads, frame, settings)
@@ -539,6 +552,7 @@ def rebuild_plans(
     frame: LocalFrame,
     *,
     tol: float = 0.01,
+    fleet: Fleet | None = None,
 ) -> dict[int, UavPlan]:
     """The sorties behind planuavpaths' TRAILS and UAV_PATHS layers (local frame).
 
@@ -583,7 +597,7 @@ def rebuild_plans(
                 raise GeometryError(f"TRAILS feature {tfid} (trail {tid}) has fewer than two distinct points.")
             visits.append(Visit(tid, xy[0], xy[-1], tuple(xy)))
         s = Sortie(sid, uav, path[0], path[-1], tuple(visits))
-        flown = dedupe_path([p for p, _ in s.waypoints()])
+        flown = dedupe_path([p for p, _ in (fleet.flight_path(s) if fleet is not None else s.waypoints())])
         dev = math.inf if len(flown) != len(path) else max(math.dist(a, b) for a, b in zip(flown, path))
         if dev > tol:
             raise InputError(
@@ -626,6 +640,7 @@ def run_route_car(
     crs: str,
     settings: MissionSettings | None = None,
     progress: Progress | None = None,
+    no_fly: Sequence[FeatureIn] = (),
 ) -> CarStageResult:
     """The car for sorties read back from planuavpaths' layers (paper Section VII).
 
@@ -660,14 +675,20 @@ def run_route_car(
     timings: dict[str, float] = {}
     t_all = time.perf_counter()
     frame = local_frame(crs, [g for _, g, _ in uav_paths])
-    plans = rebuild_plans(trails, uav_paths, frame)
+    if no_fly:
+        lines = shapely.union_all([frame.to_local(g) for _, g, _ in uav_paths if g is not None])
+        settings = with_no_fly(local_no_fly(no_fly, frame), settings, lines)
+        fleet = settings.fleet
+    plans = rebuild_plans(trails, uav_paths, frame, fleet=fleet)
     warnings: list[str] = []
     graph = road_graph(roads, frame, settings)
     check_canceled(progress)
     pts = np.array([p for plan in plans.values() for s in plan.sorties for p, _ in s.waypoints()], dtype=float)
     c = MultiPoint(pts).convex_hull.centroid
-    depot_xy = depot_point(graph, point_xy(frame.to_local(depot)) if depot is not None and not depot.is_empty
-                           else None, (float(c.x), float(c.y)), warn_m=settings.depot_snap_warn_m,
+    dxy = point_xy(frame.to_local(depot)) if depot is not None and not depot.is_empty else None
+    if dxy is not None:
+        check_stop_clear(fleet, dxy, "The DEPOT point")
+    depot_xy = depot_point(graph, dxy, (float(c.x), float(c.y)), warn_m=settings.depot_snap_warn_m,
                            warnings=warnings, progress=progress)
     timings["prepare_s"] = time.perf_counter() - t_all
     witnesses = {sid: p.sorties[0].takeoff for sid, p in plans.items()}

@@ -45,6 +45,46 @@ def road_graph(roads: Sequence[RoadIn], frame: LocalFrame, settings: MissionSett
     return graph
 
 
+def with_no_fly(areas: Sequence[BaseGeometry], settings: MissionSettings,
+                near: BaseGeometry | None = None) -> MissionSettings:
+    """The settings whose fleet flies round ``areas`` (NO_FLY, local frame) at CLEARANCE.
+
+    Only the areas a UAV could meet are kept: those within twice COMM_RADIUS of ``near`` (the
+    fields or the flights; every UAV stays within COMM_RADIUS of a car that parks near them).
+    """
+    from .nofly import NoFlyAreas
+
+    if near is not None and not near.is_empty:
+        reach = near.convex_hull.buffer(2.0 * settings.fleet.comm_radius)
+        areas = [a for a in areas if a.intersects(reach)]
+    if not areas:
+        return settings
+    fleet = replace(settings.fleet, no_fly=NoFlyAreas(list(areas), settings.fleet.clearance))
+    return replace(settings, fleet=fleet)
+
+
+def local_no_fly(no_fly: Sequence[tuple[Any, BaseGeometry | None]], frame: LocalFrame,
+                 name: str = "NO_FLY") -> list[BaseGeometry]:
+    """NO_FLY features (input CRS) cleaned and in the local frame (repairs as for fields)."""
+    import shapely
+
+    from .geometry import as_multipolygon, clean_polygon
+
+    out = []
+    for fid, g in no_fly:
+        res = clean_polygon(g, f"{name} feature {fid}")
+        loc = frame.to_local(res.geometry)
+        out.append(as_multipolygon(loc if loc.is_valid else shapely.make_valid(loc)))
+    return [g for g in out if not g.is_empty]
+
+
+def check_stop_clear(fleet: Fleet, xy: Point, what: str) -> None:
+    """A take-off or landing point the user gave must not lie within CLEARANCE of a NO_FLY area."""
+    if fleet.has_no_fly and fleet.no_fly.contains(xy):
+        raise InputError(f"{what} lies within CLEARANCE ({fleet.clearance:g} m) of a NO_FLY area, where no UAV may "
+                         "take off or land: move it onto a road outside the NO_FLY areas, or lower CLEARANCE.")
+
+
 def main_parking(graph: RoadGraph) -> np.ndarray:
     """Node ids where the car may park on the largest piece of the road network.
 

@@ -9,7 +9,7 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm, crs_string
-from .plan_mission import MissionParameters, add_roads_parameters, read_roads
+from .plan_mission import MissionParameters, add_no_fly_parameter, add_roads_parameters, read_roads
 
 
 class PartitionFarm(CoveragePlannerAlgorithm):
@@ -22,6 +22,7 @@ class PartitionFarm(CoveragePlannerAlgorithm):
             "FIELDS", self.tr("Fields"), [QgsProcessing.SourceType.TypeVectorPolygon]))
         self.addParameter(QgsProcessingParameterFeatureSource(
             "OBSTACLES", self.tr("No-spray obstacles"), [QgsProcessing.SourceType.TypeVectorPolygon], optional=True))
+        add_no_fly_parameter(self)
         add_roads_parameters(self, optional=True)
         self.add_fleet_parameters()
         self.add_seed_parameter()
@@ -44,6 +45,7 @@ class PartitionFarm(CoveragePlannerAlgorithm):
                 "FIELDS ('{}') has no features: add at least one field polygon (or untick 'Selected features "
                 "only').").format(fields_name))
         obstacles, _, _ = self.read_polygons(parameters, "OBSTACLES", context, dest_crs=crs, optional=True)
+        no_fly, _, _ = self.read_polygons(parameters, "NO_FLY", context, dest_crs=crs, optional=True)
         roads, drivable, _ = read_roads(self, parameters, context, crs, optional=True)
         if roads is None:
             progress.info(self.tr("No ROADS: the car may park anywhere; each sub-area's stop is the centre of its "
@@ -52,7 +54,7 @@ class PartitionFarm(CoveragePlannerAlgorithm):
                                               drivable=drivable)
         weights = tuple(self.parameterAsDouble(parameters, f"W{k}", context) for k in (1, 2, 3))
         res = run_partition(fields, obstacles, roads, crs=crs_string(crs), settings=settings, weights=weights,
-                            progress=progress)
+                            progress=progress, no_fly=no_fly)
         # Everything is computed: only now write, so a failure leaves nothing half-written.
         out = {
             "SUBAREAS": self.write_rows(parameters, "SUBAREAS", context, PARTITION_SUBAREAS.fields,

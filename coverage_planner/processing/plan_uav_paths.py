@@ -10,7 +10,7 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm, crs_string
-from .plan_mission import REQUIRED_ALL, MissionParameters, add_roads_parameters, read_roads
+from .plan_mission import REQUIRED_ALL, MissionParameters, add_no_fly_parameter, add_roads_parameters, read_roads
 
 
 def read_polygons_with_ids(alg: CoveragePlannerAlgorithm, parameters, name: str, context, *, id_field: str,
@@ -39,6 +39,7 @@ class PlanUavPaths(CoveragePlannerAlgorithm):
             [QgsProcessing.SourceType.TypeVectorPolygon]))
         self.addParameter(QgsProcessingParameterFeatureSource(
             "OBSTACLES", self.tr("No-spray obstacles"), [QgsProcessing.SourceType.TypeVectorPolygon], optional=True))
+        add_no_fly_parameter(self)
         self.addParameter(QgsProcessingParameterFeatureSource(
             "STOPS", self.tr("Car stops (subarea_id, kind; e.g. partitionfarm's)"),
             [QgsProcessing.SourceType.TypeVectorPoint], optional=True))
@@ -64,6 +65,7 @@ class PlanUavPaths(CoveragePlannerAlgorithm):
         if ids is None:
             progress.info(self.tr("SUBAREAS has no subarea_id field: the feature ids number the sub-areas."))
         obstacles, _, _ = self.read_polygons(parameters, "OBSTACLES", context, dest_crs=crs, optional=True)
+        no_fly, _, _ = self.read_polygons(parameters, "NO_FLY", context, dest_crs=crs, optional=True)
         stop_feats, stops_crs, _ = self.read_features(
             parameters, "STOPS", context, want=QgsWkbTypes.GeometryType.PointGeometry, want_label="point",
             dest_crs=crs, attributes=("subarea_id", "kind"), optional=True)
@@ -74,7 +76,7 @@ class PlanUavPaths(CoveragePlannerAlgorithm):
         settings = MissionParameters.settings(self, parameters, context, self.ADVANCED, car=False,
                                               drivable=drivable)
         res = run_uav_paths(subareas, obstacles, stops, roads, crs=crs_string(crs), subarea_ids=ids,
-                            settings=settings, progress=progress)
+                            settings=settings, progress=progress, no_fly=no_fly)
         # Everything is computed and checked: only now write, so a failure leaves nothing half-written.
         out = {
             "TRAILS": self.write_rows(parameters, "TRAILS", context, FLOWN_TRAILS.fields, wkb_type(FLOWN_TRAILS),

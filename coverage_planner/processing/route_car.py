@@ -10,7 +10,7 @@ from qgis.core import (
 )
 
 from .base import REQUIRED, CoveragePlannerAlgorithm, crs_string
-from .plan_mission import MissionParameters, add_roads_parameters, read_depot, read_roads
+from .plan_mission import MissionParameters, add_no_fly_parameter, add_roads_parameters, read_depot, read_roads
 
 
 class RouteCar(CoveragePlannerAlgorithm):
@@ -23,6 +23,7 @@ class RouteCar(CoveragePlannerAlgorithm):
             "TRAILS", self.tr("Trails (planuavpaths' TRAILS)"), [QgsProcessing.SourceType.TypeVectorLine]))
         self.addParameter(QgsProcessingParameterFeatureSource(
             "UAV_PATHS", self.tr("UAV paths (planuavpaths' UAV_PATHS)"), [QgsProcessing.SourceType.TypeVectorLine]))
+        add_no_fly_parameter(self)
         add_roads_parameters(self)
         self.addParameter(QgsProcessingParameterFeatureSource(
             "DEPOT", self.tr("Depot (car start and end; default: the road nearest the sub-areas' centre)"),
@@ -52,9 +53,11 @@ class RouteCar(CoveragePlannerAlgorithm):
             raise QgsProcessingException(self.tr(
                 "TRAILS ('{}') has no features: run planuavpaths first.").format(trails_name))
         roads, drivable, _ = read_roads(self, parameters, context, crs)
+        no_fly, _, _ = self.read_polygons(parameters, "NO_FLY", context, dest_crs=crs, optional=True)
         depot = read_depot(self, parameters, context, crs, progress)
         settings = MissionParameters.settings(self, parameters, context, (), car=True, drivable=drivable)
-        res = run_route_car(trails, paths, roads, depot, crs=crs_string(crs), settings=settings, progress=progress)
+        res = run_route_car(trails, paths, roads, depot, crs=crs_string(crs), settings=settings, progress=progress,
+                            no_fly=no_fly)
         # All computed and checked: only now write, so a failure leaves nothing half-written.
         out = {
             "CAR_ROUTE": self.write_rows(parameters, "CAR_ROUTE", context, CAR_ROUTE.fields, wkb_type(CAR_ROUTE),
