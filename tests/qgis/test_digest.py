@@ -1,4 +1,4 @@
-"""The sample farm's plan (`make demo`: planmission, seed 0, default settings) is kept byte for byte.
+"""The sample farm's plan (`make demo`: planmission, seed 0, default settings, its NO_FLY layer) is kept byte for byte.
 
 A change of code that is not meant to change plans (a refactor) must keep these digests; a change
 that is meant to change plans updates them here, and says so in its commit. The digests are of
@@ -20,31 +20,32 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from plan_digest import layer_digest  # noqa: E402
 
 DEMO_DIGESTS = {
-    # Since the corner model (issue 10, item 3: ACCELERATION 2.5 m/s² by default) every layer is new: the
-    # partition, the sorties and the times all count braking for corners. PAPER_DIGESTS below keeps the
-    # plan of before, with ACCELERATION 0.
-    "SUBAREAS": "f8a41173aaa3752e (8 features)",
-    "TRAILS": "ff4b6df02d53950a (488 features)",
-    "UAV_PATHS": "6c4106cc2e9504ce (32 features)",
-    "CAR_ROUTE": "4bab8960dccb388b (17 features)",
-    "STOPS": "83bdcd9ddd567aa3 (16 features)",
+    # Since issue 10 (items 2 and 3) every layer is new: braking for corners (ACCELERATION 2.5 m/s² by default)
+    # changes the partition, the sorties and the times; the sample farm's NO_FLY layer (village houses, a barn, a
+    # shed in the largest paddy) changes the trails and the transit. PAPER_DIGESTS keeps the plan of before.
+    "SUBAREAS": "d5363fde8b1b192b (8 features)",
+    "TRAILS": "0f741d0a3eb2a16e (486 features)",
+    "UAV_PATHS": "bc28a6d78469fa32 (32 features)",
+    "CAR_ROUTE": "38ddbd319e71e147 (17 features)",
+    "STOPS": "8b956e0ae43affa6 (16 features)",
 }
 
 
-#: The same farm under the paper's fleet model (ACCELERATION 0: constant speed, corners free): the
-#: plan of before the corner model (issue 10, item 3), byte for byte.
+#: The same farm under the paper's fleet model (ACCELERATION 0: constant speed, corners free) and without
+#: NO_FLY: the plan of before issue 10's items 2 and 3, byte for byte, except that UAV_PATHS gained
+#: speed_mps (e05e5befc04adc25 before; the same digest with that field dropped by ogr2ogr -select).
 PAPER_DIGESTS = {
     "SUBAREAS": "ebcf823cde23edf0 (8 features)",
     "TRAILS": "df3f8b5023b90b56 (488 features)",
-    "UAV_PATHS": "e05e5befc04adc25 (32 features)",
+    "UAV_PATHS": "e9a0eda4e3aef4a4 (32 features)",
     "CAR_ROUTE": "cbbe95d34f08d3d4 (17 features)",
     "STOPS": "01d0796637a6f252 (16 features)",
 }
 
 
-def _digests(run_alg, tmp_path, **extra):
-    params = {k: QgsVectorLayer(str(FARM / f"{k.lower()}.geojson"), k.lower(), "ogr")
-              for k in ("FIELDS", "OBSTACLES", "ROADS", "DEPOT")}
+def _digests(run_alg, tmp_path, layers=("FIELDS", "OBSTACLES", "ROADS", "DEPOT", "NO_FLY"), **extra):
+    files = {"NO_FLY": "nofly"}
+    params = {k: QgsVectorLayer(str(FARM / f"{files.get(k, k.lower())}.geojson"), k.lower(), "ogr") for k in layers}
     outs = {k: str(tmp_path / f"{k.lower()}.gpkg") for k in DEMO_DIGESTS}
     run_alg("planmission", {**params, "SEED": 0, **outs, **extra})
     return {k: layer_digest(p) for k, p in outs.items()}
@@ -57,4 +58,4 @@ def test_make_demo_plan_is_unchanged(run_alg, tmp_path):
 
 @pytest.mark.skipif(not (FARM / "fields.geojson").exists(), reason="sample farm not generated")
 def test_the_papers_model_plans_as_before(run_alg, tmp_path):
-    assert _digests(run_alg, tmp_path, ACCELERATION=0.0) == PAPER_DIGESTS
+    assert _digests(run_alg, tmp_path, ("FIELDS", "OBSTACLES", "ROADS", "DEPOT"), ACCELERATION=0.0) == PAPER_DIGESTS
