@@ -24,7 +24,8 @@ ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "resources" / "models" / "coverage_mission.model3"
 
 #: Fleet and car numbers the model asks for, passed on to every child that has them.
-FLEET = ("NUM_UAVS", "SPEED", "SWATH_WIDTH", "SPRAY_TIME", "FLIGHT_TIME", "COMM_RADIUS")
+FLEET = ("NUM_UAVS", "SPEED", "SWATH_WIDTH", "SPRAY_TIME", "FLIGHT_TIME", "COMM_RADIUS", "TANK_VOLUME",
+         "APPLICATION_RATE", "RESERVE", "ACCELERATION", "CLEARANCE")
 CAR = ("CAR_SPEED", "SERVICE_TIME")
 #: Solver knobs the model exposes (advanced), so a quick run can use small settings.
 KNOBS = ("PARTITION_POPULATION", "PARTITION_ITERATIONS", "UAV_POPULATION", "UAV_ITERATIONS",
@@ -93,6 +94,8 @@ def build_model():
                          QgsProcessing.SourceType.TypeVectorPoint)
     add_input(QgsProcessingParameterFeatureSource("FIELDS", "Fields", [poly]), 120, 60)
     add_input(QgsProcessingParameterFeatureSource("OBSTACLES", "No-spray obstacles", [poly], optional=True), 320, 60)
+    add_input(QgsProcessingParameterFeatureSource("NO_FLY", "No-fly areas (buildings, woods, power lines)", [poly],
+                                                  optional=True), 420, 20)
     add_input(QgsProcessingParameterFeatureSource("ROADS", "Roads (lines with a highway attribute)", [line]), 520, 60)
     add_input(QgsProcessingParameterFeatureSource("DEPOT", "Depot (car start and end)", [point], optional=True),
               720, 60)
@@ -142,15 +145,16 @@ def build_model():
         return QgsProcessingModelChildParameterSource.fromChildOutput(child_id, name)
 
     child(part_alg, "partitionfarm", 320, 260,
-          {"FIELDS": param("FIELDS"), "OBSTACLES": param("OBSTACLES"), "ROADS": param("ROADS")},
+          {"FIELDS": param("FIELDS"), "OBSTACLES": param("OBSTACLES"), "ROADS": param("ROADS"),
+           "NO_FLY": param("NO_FLY")},
           {"SUBAREAS": ("SUBAREAS", "Sub-areas")})
     child(uav_alg, "planuavpaths", 520, 420,
           {"SUBAREAS": output_of("partitionfarm", "SUBAREAS"), "OBSTACLES": param("OBSTACLES"),
-           "STOPS": output_of("partitionfarm", "STOPS"), "ROADS": param("ROADS")},
+           "STOPS": output_of("partitionfarm", "STOPS"), "ROADS": param("ROADS"), "NO_FLY": param("NO_FLY")},
           {"TRAILS": ("TRAILS", "Trails")})
     child(car_alg, "routecar", 720, 580,
           {"TRAILS": output_of("planuavpaths", "TRAILS"), "UAV_PATHS": output_of("planuavpaths", "UAV_PATHS"),
-           "ROADS": param("ROADS"), "DEPOT": param("DEPOT")},
+           "ROADS": param("ROADS"), "DEPOT": param("DEPOT"), "NO_FLY": param("NO_FLY")},
           {"UAV_PATHS": ("TIMED_UAV_PATHS", "UAV paths (M = s since start)"),
            "CAR_ROUTE": ("CAR_ROUTE", "Car route (M = s since start)"),
            "STOPS": ("STOPS", "Car stops")})

@@ -20,7 +20,7 @@ OUTS = ("SUBAREAS", "TRAILS", "UAV_PATHS", "CAR_ROUTE", "STOPS")
 CONTRACT = {
     "SUBAREAS": ["subarea_id", "visit_order", "area_m2", "n_trails"],
     "TRAILS": ["trail_id", "subarea_id", "uav", "seq", "length_m"],
-    "UAV_PATHS": ["subarea_id", "uav", "start_s", "end_s", "length_m", "spray_m", "litres"],
+    "UAV_PATHS": ["subarea_id", "uav", "start_s", "end_s", "length_m", "spray_m", "litres", "speed_mps"],
     "CAR_ROUTE": ["leg", "from_subarea", "to_subarea", "length_m"],
     "STOPS": ["subarea_id", "kind", "arrive_s", "depart_s"],
 }
