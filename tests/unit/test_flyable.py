@@ -289,3 +289,13 @@ def test_road_places_inside_a_no_fly_area_are_never_stops():
     near = np.hypot(g.xy[:, 0] - 100, g.xy[:, 1]) < 1
     assert near.any() and not g.parking[near].any()
     assert g.parking[~near].all()
+
+
+def test_a_stops_point_inside_a_no_fly_area_is_refused():
+    from coverage_planner.core.stages import run_uav_paths
+
+    sub = box(0, 0, 120, 90)
+    stops = [(1, "takeoff", Point(60, -30)), (1, "landing", Point(60, -30))]
+    with pytest.raises(InputError, match=r"The STOPS take-off of sub-area 1 lies within CLEARANCE \(2 m\) of a NO_FLY"):
+        run_uav_paths([(1, sub)], [], stops, None, crs="EPSG:32654", subarea_ids=[1],
+                      no_fly=[(4, box(50, -40, 70, -20))])
