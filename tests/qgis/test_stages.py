@@ -12,6 +12,8 @@ import os
 
 import numpy as np
 import pytest
+
+from coverage_planner.core.checker import envelope_flight_s
 from qgis.core import QgsProcessingException, QgsProcessingFeedback, QgsVectorLayer, QgsWkbTypes
 from shapely import wkt as shapely_wkt
 from shapely.geometry import Point
@@ -362,7 +364,7 @@ def check_car_plan(res, roads, uav_paths_in=None, *, depot=None):
     stops = read(res["STOPS"])
     assert names(route) == ["leg", "from_subarea", "to_subarea", "length_m"]
     assert names(stops) == ["subarea_id", "kind", "arrive_s", "depart_s"]
-    assert names(timed) == ["subarea_id", "uav", "start_s", "end_s", "length_m", "spray_m", "litres"]
+    assert names(timed) == ["subarea_id", "uav", "start_s", "end_s", "length_m", "spray_m", "litres", "speed_mps"]
     assert QgsWkbTypes.hasM(route.wkbType()) and QgsWkbTypes.hasM(timed.wkbType())
     assert route.crs().authid() == "EPSG:4326"
     # the car: legs back to back in time, from the depot and back, on the drivable roads
@@ -392,7 +394,11 @@ def check_car_plan(res, roads, uav_paths_in=None, *, depot=None):
     for f in timed.getFeatures():
         xy = xytm(f)
         assert f["spray_m"] <= SPRAY_M and f["length_m"] <= FLIGHT_M
-        assert (xy[-1, 2] - xy[0, 2]) * 6.0 == pytest.approx(f["length_m"], rel=1e-6)
+        # M follows the corner model (ACCELERATION 2.5 m/s²): the checker's own envelope gives the same
+        # duration, slower than constant speed, within one battery
+        dur = xy[-1, 2] - xy[0, 2]
+        assert dur == pytest.approx(envelope_flight_s(xy[:, :2], 6.0, 2.5), abs=0.5)
+        assert dur * 6.0 >= f["length_m"] - 1e-6 and dur <= FLIGHT_M / 6.0 + 0.05
         assert Point(xy[0, :2]).distance(stop_at[(f["subarea_id"], "takeoff")]) < 0.01
         assert Point(xy[-1, :2]).distance(stop_at[(f["subarea_id"], "landing")]) < 0.01
         after[(f["subarea_id"], f["uav"])] = f["spray_m"]
