@@ -92,12 +92,13 @@ def test_sample_farm_every_trail_once_and_every_sortie_within_limits(sample_plan
         assert f["spray_m"] == pytest.approx(spray, abs=0.01)
         assert f["spray_m"] <= 10 * 60 * 6 + 1e-6
         assert f["length_m"] <= 15 * 60 * 6 + 1e-6
-        # M is seconds since mission start, increasing along the sortie, at 6 m/s
+        # M is seconds since mission start, increasing along the sortie, braking for corners at 2.5 m/s²
+        # (the default ACCELERATION): slower than 6 m/s throughout, within one battery
         line = f.geometry().constGet()
         ms = [line.mAt(i) for i in range(line.numPoints())]
         assert ms == sorted(ms) and ms[0] == pytest.approx(f["start_s"], abs=1e-3)
         assert ms[-1] == pytest.approx(f["end_s"], abs=1e-3)
-        assert (ms[-1] - ms[0]) * 6.0 == pytest.approx(f["length_m"], rel=1e-6)
+        assert f["length_m"] / 6.0 < ms[-1] - ms[0] <= 15 * 60 + 0.05
     assert not per_sortie, "trails assigned to a sortie that has no UAV path"
 
 
