@@ -388,8 +388,8 @@ def build_missions(plans: Sequence[SortiePlan], settings: ExportSettings,
     """One :class:`SortieMission` per sortie.
 
     The geofence of a sortie holds its whole sub-area (the convex hull of every sortie of the
-    sub-area and its car stops) grown by FENCE_MARGIN. ``no_fly`` (rings in lon/lat) is the hook
-    for a NO_FLY layer: those near the fence become exclusion polygons (none exist yet)."""
+    sub-area and its car stops) grown by FENCE_MARGIN. ``no_fly`` (NO_FLY outer rings in lon/lat):
+    those that meet the fence become its exclusion polygons."""
     check_settings(settings)
     by_sub: dict[int, list[LonLat]] = {}
     for p in plans:

@@ -81,6 +81,20 @@ def _lonlat(tr, xy):
     return tuple(out)
 
 
+def no_fly_rings(features, crs, context) -> tuple[tuple[tuple[float, float], ...], ...]:
+    """The outer rings (WGS 84 lon/lat) of NO_FLY polygons given as (fid, shapely geometry in ``crs``):
+    the exclusion polygons of the geofences (those near a sortie's fence are kept)."""
+    tr = _transform(crs, context)
+    rings = []
+    for _, g in features:
+        if g is None or g.is_empty:
+            continue
+        for part in getattr(g, "geoms", [g]):
+            if part.geom_type == "Polygon" and not part.is_empty:
+                rings.append(_lonlat(tr, list(part.exterior.coords)[:-1]))
+    return tuple(rings)
+
+
 def _line_vertices(geom):
     """(x, y, m) of a LineString(M) geometry (a multi-line of one part is accepted), or None."""
     if geom is None or geom.isNull() or geom.isEmpty():
@@ -444,14 +458,13 @@ def write_kml(path: Path, missions, legs, stops, start: _dt.datetime) -> None:
 
 
 def export_all(sorties, trails, stops, legs, settings, start, folder: Path, *, overwrite: bool,
-               name: str = "OUTPUT_FOLDER", feedback=None):
-    """Checks, builds and writes every file; returns (summary, missions)."""
+               name: str = "OUTPUT_FOLDER", feedback=None, no_fly=()):
+    """Checks, builds and writes every file; returns (summary, missions). ``no_fly``: NO_FLY outer rings
+    (WGS 84 lon/lat); those near a sortie's fence become exclusion polygons of its geofence."""
     from ..core.export import build_missions, match_plan
 
     plans = match_plan(sorties, trails, stops)
-    # NO_FLY hook: once a NO_FLY polygon layer exists, read it here (rings in WGS 84 lon/lat) and pass
-    # it as build_missions(..., no_fly=rings): those near a sortie's fence become exclusion polygons.
-    missions = build_missions(plans, settings, no_fly=())
+    missions = build_missions(plans, settings, no_fly=no_fly)
     summary = write_export(folder, missions, sorties, legs, stops, start, overwrite=overwrite, name=name,
                            feedback=feedback)
     return summary, missions
@@ -476,6 +489,9 @@ class ExportMission(CoveragePlannerAlgorithm):
         self.addParameter(QgsProcessingParameterFeatureSource(
             "CAR_ROUTE", self.tr("Car route (planmission's CAR_ROUTE), for GPX and KML"),
             [QgsProcessing.SourceType.TypeVectorLine], optional=True))
+        self.addParameter(QgsProcessingParameterFeatureSource(
+            "NO_FLY", self.tr("No-fly areas (the plan's NO_FLY): exclusion polygons of the geofences"),
+            [QgsProcessing.SourceType.TypeVectorPolygon], optional=True))
         self.add_number("SPRAY_ALTITUDE", "Spray altitude (m above the take-off point)", 3.0)
         p = QgsProcessingParameterNumber("TRANSIT_ALTITUDE", self.tr(
             "Transit altitude (m above the take-off point; empty: the spray altitude)"),
@@ -499,6 +515,8 @@ class ExportMission(CoveragePlannerAlgorithm):
         settings = settings_from(self, parameters, context)
         start = start_time(self, parameters, context)
         sorties, trails, stops, legs, speed = read_layers(self, parameters, context)
+        nf, nf_crs, _ = self.read_polygons(parameters, "NO_FLY", context, optional=True)
+        rings = no_fly_rings(nf, nf_crs, context) if nf_crs is not None else ()
         import dataclasses
 
         settings = dataclasses.replace(settings, speed=round(speed, 3))
@@ -506,7 +524,7 @@ class ExportMission(CoveragePlannerAlgorithm):
         overwrite = self.parameterAsBool(parameters, "OVERWRITE", context)
         try:
             summary, missions = export_all(sorties, trails, stops, legs, settings, start, folder,
-                                           overwrite=overwrite, feedback=feedback)
+                                           overwrite=overwrite, feedback=feedback, no_fly=rings)
         except ExportError as e:
             raise QgsProcessingException(str(e)) from e
         items = [len(m.items) for m in missions]
@@ -578,12 +596,13 @@ class PlanExport:
         text = alg.parameterAsString(parameters, "EXPORT_FOLDER", context)
         return cls(check_folder(text, "EXPORT_FOLDER")) if text else None
 
-    def prepare(self, rows, crs, context, speed: float):
+    def prepare(self, rows, crs, context, speed: float, no_fly=()):
         from ..core.export import ExportError, ExportSettings, build_missions, match_plan, plan_digest, summary_of
 
         sorties, trails, stops, legs = inputs_from_rows(rows, crs, context)
+        rings = no_fly_rings(no_fly, crs, context) if no_fly else ()
         try:
-            missions = build_missions(match_plan(sorties, trails, stops), ExportSettings(speed=speed))
+            missions = build_missions(match_plan(sorties, trails, stops), ExportSettings(speed=speed), no_fly=rings)
         except ExportError as e:
             raise QgsProcessingException(str(e)) from e
         check_existing(self.folder, plan_digest(sorties), False, "EXPORT_FOLDER")

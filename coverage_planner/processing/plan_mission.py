@@ -169,7 +169,7 @@ class PlanMission(CoveragePlannerAlgorithm):
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         from .render import plan_map_png
 
-        exports = export.prepare(rows, crs, context, settings.fleet.speed) if export else None
+        exports = export.prepare(rows, crs, context, settings.fleet.speed, no_fly) if export else None
         html = mission_report(res, inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description()},
                               map_png=plan_map_png(rows, crs) if report_path else None, exports=exports)
         # All computed and checked: only now write, so a failure leaves nothing half-written.

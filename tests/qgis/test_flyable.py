@@ -125,3 +125,23 @@ def test_a_field_walled_in_is_refused_by_name(run_alg, tmp_path):
     with pytest.raises(QgsProcessingException, match=r"FIELDS feature 1: the NO_FLY areas.*close every way"):
         run_alg("planmission", _params(tmp_path, no_fly=[ring]))
     assert not any(tmp_path.iterdir())
+
+
+def test_the_geofences_exclude_the_no_fly_areas(run_alg, tmp_path):
+    import json
+
+    res, _ = run_alg("planmission", _params(tmp_path, EXPORT_FOLDER=str(tmp_path / "gcs")))
+    plans = sorted((tmp_path / "gcs").glob("*.plan"))
+    assert plans
+    excluded = 0
+    for p in plans:
+        doc = json.loads(p.read_text())  # QGroundControl's JSON, read with json
+        polys = doc["geoFence"]["polygons"]
+        assert sum(1 for q in polys if q["inclusion"]) == 1
+        for q in polys:
+            if not q["inclusion"]:
+                ring = shapely.Polygon([(lon, lat) for lat, lon in q["polygon"]])
+                assert any(ring.equals_exact(shapely.Polygon(a.exterior.coords), 1e-7) or
+                           ring.symmetric_difference(a).area < 1e-12 for a in NO_FLY)
+                excluded += 1
+    assert excluded >= 1
