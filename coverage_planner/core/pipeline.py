@@ -243,39 +243,54 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     if len(candidates) == 0:
         raise RoadError("The depot's piece of the road network has no place where the car may park.")
     _check_fields_reachable(farm, graph, comp, settings.fleet)
-    check_ways_in(farm, settings.fleet, candidates)
+    farm, left_out = leave_out_walled(farm, settings.fleet, candidates)
+    warnings.extend(left_out)
     return Prepared(farm, graph, depot_xy, candidates, tuple(warnings), settings)
 
 
-def check_ways_in(farm: Farm, fleet: Fleet, candidates: np.ndarray) -> None:
-    """A field the NO_FLY areas wall in (no way from any place the car may park) is refused by name.
+def leave_out_walled(farm: Farm, fleet: Fleet, candidates: np.ndarray) -> tuple[Farm, list[str]]:
+    """Field parts the NO_FLY areas wall in (no way from any place the car may park) are left out,
+    each named in a warning; when nothing is left, a named error.
 
-    The free air is the farm's reach less the grown no-fly areas; a field part must share a piece
-    of it with at least one parking place.
+    The free air is the farm's reach less the grown no-fly areas; a field part must share a piece of
+    it with at least one parking place (a clearing inside a wood, with its track inside the wood, has none).
+
+    Raises
+    ------
+    InputError : every field is walled in.
     """
+    from dataclasses import replace
+
     import shapely
+    from shapely.geometry import MultiPolygon
 
     if not fleet.has_no_fly or farm.area <= 0 or not len(candidates):
-        return
+        return farm, []
     reach = shapely.box(*farm.sprayable.buffer(2.0 * fleet.comm_radius).bounds)
     free = reach.difference(fleet.no_fly.union)
     pieces = list(getattr(free, "geoms", [free]))
     tree = shapely.STRtree(pieces)
     with_car = set(int(i) for i in tree.query(shapely.points(candidates), predicate="intersects")[1])
-    walled = []
+    fields, walled = [], []
     for fa in farm.fields:
+        keep = []
         for part in fa.sprayable.geoms:
             hit = set(int(i) for i in tree.query(part.representative_point(), predicate="intersects"))
-            if hit and not hit & with_car:
+            if not hit or hit & with_car:
+                keep.append(part)
+            else:
                 walled.append(fa.fid)
-                break
-    if walled:
+        fields.append(fa if len(keep) == len(fa.sprayable.geoms) else replace(fa, sprayable=MultiPolygon(keep)))
+    why = (f"the NO_FLY areas, grown by CLEARANCE ({fleet.clearance:g} m), close every way into it from the roads "
+           "where the car may park")
+    hint = ("check NO_FLY (a wood drawn round the field, a gap narrower than twice CLEARANCE), lower CLEARANCE, "
+            "or leave the field out")
+    walled = list(dict.fromkeys(walled))
+    if walled and all(f.sprayable.is_empty for f in fields):
         names = ", ".join(f"FIELDS feature {fid}" for fid in walled[:10]) + (" and more" if len(walled) > 10 else "")
-        raise InputError(
-            f"{names}: the NO_FLY areas, grown by CLEARANCE ({fleet.clearance:g} m), close every way into the field "
-            "from the roads where the car may park, so no UAV can reach it: check NO_FLY (a wood drawn round the "
-            "field, a gap narrower than twice CLEARANCE), lower CLEARANCE, or leave the field out."
-        )
+        raise InputError(f"{names}: {why.replace('into it', 'into the field')}, so no UAV can reach it: {hint}.")
+    notes = [f"FIELDS feature {fid} is left out (all or part of it): {why}; {hint}." for fid in walled]
+    return replace(farm, fields=tuple(fields)), notes
 
 
 def _check_no_fly_cover(farm: Farm, *, obstacles_only: Farm | None, clearance: float) -> None:

@@ -120,11 +120,17 @@ def test_a_depot_inside_a_no_fly_area_is_refused(run_alg, tmp_path):
     assert not any(tmp_path.iterdir())
 
 
-def test_a_field_walled_in_is_refused_by_name(run_alg, tmp_path):
+def test_a_field_walled_in_is_left_out_by_name(run_alg, tmp_path):
     ring = ll_box(-10, -3, 100, 85).difference(ll_box(-6, 2, 96, 80))  # a wood all round field 1
-    with pytest.raises(QgsProcessingException, match=r"FIELDS feature 1: the NO_FLY areas.*close every way"):
-        run_alg("planmission", _params(tmp_path, no_fly=[ring]))
-    assert not any(tmp_path.iterdir())
+    res, fb = run_alg("planmission", _params(tmp_path, no_fly=[ring]))
+    assert any("left out" in w and "close every way into it" in w for w in fb.warnings)
+    field1 = _utm(ll_box(0, 5, 90, 75))
+    ds = ogr.Open(res["TRAILS"])
+    assert ds.GetLayer(0).GetFeatureCount() > 0
+    for f in ds.GetLayer(0):
+        g = f.GetGeometryRef()
+        line = shapely.LineString([UTM.transform(*g.GetPoint_2D(i)) for i in range(g.GetPointCount())])
+        assert not line.intersects(field1)
 
 
 def test_the_geofences_exclude_the_no_fly_areas(run_alg, tmp_path):

@@ -249,13 +249,19 @@ def _ring_farm():
     return plan_mission, field, other, road
 
 
-def test_a_field_walled_in_by_woods_is_refused_by_name():
+def test_a_field_walled_in_by_woods_is_left_out_by_name_and_alone_refused():
     plan_mission, field, other, road = _ring_farm()
     ring = box(-20, -20, 140, 110).difference(box(-12, -12, 132, 102))
     with pytest.raises(InputError, match=r"FIELDS feature 1: the NO_FLY areas, grown by CLEARANCE \(2 m\), close "
                                          r"every way into the field"):
-        plan_mission([(1, field), (2, other)], [], [(road, "track")], None, crs="EPSG:32654",
-                     no_fly=[(1, ring)])
+        plan_mission([(1, field)], [], [(road, "track")], None, crs="EPSG:32654", no_fly=[(1, ring)])
+    from coverage_planner.core.model import MissionSettings
+
+    quick = MissionSettings(partition_population=20, partition_iterations=3, uav_population=8, uav_iterations=1)
+    res = plan_mission([(1, field), (2, other)], [], [(road, "track")], None, crs="EPSG:32654",
+                       no_fly=[(1, ring)], settings=quick)
+    assert any(w.startswith("FIELDS feature 1 is left out") and "close every way into it" in w for w in res.warnings)
+    assert not any(t.field_id == 1 for t in res.trails) and any(t.field_id == 2 for t in res.trails)
 
 
 def test_a_field_the_no_fly_areas_cover_is_refused_by_name():
