@@ -50,6 +50,37 @@ class EngineMissing(PlanningError):
 
 
 @dataclass(frozen=True)
+class Execution:
+    """Where the independent tasks of a plan run: WORKERS, ENGINE and DASK_SCHEDULER.
+
+    ``workers`` 0 means every core this process may use; 1 plans in this process, in order.
+    ``scheduler`` is a Dask scheduler's address (empty: a LocalCluster of ``workers`` processes).
+    Never a part of the plan: the same inputs and SEED give the same plan whatever these are.
+    """
+
+    workers: int = 0
+    engine: str = "local"
+    scheduler: str = ""
+
+    def __post_init__(self) -> None:
+        if isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 0:
+            raise PlanningError(f"WORKERS must be a whole number of at least 0 (0 = every core; got {self.workers!r}).")
+        if self.engine not in ENGINES:
+            raise PlanningError(f"ENGINE must be one of {', '.join(ENGINES)} (got {self.engine!r}).")
+
+    @property
+    def in_process(self) -> bool:
+        """True when tasks run here, one after the other (one worker, local engine)."""
+        return self.engine == "local" and default_workers(self.workers) == 1
+
+    def run(self, fn: Callable[[Any], Any], args: Sequence[Any], *, progress: Progress | None = None,
+            on_done: Callable[[int, Outcome], None] | None = None) -> list[Outcome]:
+        """:func:`run_tasks` with these settings."""
+        return run_tasks(fn, args, workers=self.workers, engine=self.engine, scheduler=self.scheduler,
+                         progress=progress, on_done=on_done)
+
+
+@dataclass(frozen=True)
 class Outcome:
     """What one task gave: its result, or the planning error it raised (never both)."""
 
@@ -94,7 +125,8 @@ def _call(fn: Callable[[Any], Any], arg: Any) -> Outcome:
 
 
 def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1, engine: str = "local",
-              scheduler: str = "", progress: Progress | None = None) -> list[Outcome]:
+              scheduler: str = "", progress: Progress | None = None,
+              on_done: Callable[[int, Outcome], None] | None = None) -> list[Outcome]:
     """``fn(arg)`` for every arg, in order of ``args``.
 
     Parameters
@@ -105,6 +137,8 @@ def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1
     engine : ``"local"`` or ``"dask"``.
     scheduler : the Dask scheduler's address; empty starts a LocalCluster.
     progress : the fraction of tasks done; cancel is honoured within :data:`POLL_S`.
+    on_done : called in this process with (task index, outcome) as each task finishes, in
+        the order they finish (for progress messages; never for results).
 
     Raises
     ------
@@ -112,40 +146,48 @@ def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1
     EngineMissing : ``engine="dask"`` and dask is not installed.
     """
     progress = progress or NullProgress()
+    done = on_done or _ignore
     if engine not in ENGINES:
         raise PlanningError(f"ENGINE must be one of {', '.join(ENGINES)} (got {engine!r}).")
     n = default_workers(workers)
     if engine == "dask":
-        return _run_dask(fn, args, n, scheduler, progress)
+        return _run_dask(fn, args, n, scheduler, progress, done)
     if n == 1 or len(args) <= 1:
         out = []
         for k, a in enumerate(args):
             if progress.canceled():
                 raise Canceled("Canceled.")
             out.append(_call(fn, a))
+            done(k, out[-1])
             progress.set_fraction((k + 1) / len(args))
         return out
-    return _run_local(fn, args, min(n, len(args)), progress)
+    return _run_local(fn, args, min(n, len(args)), progress, done)
 
 
-def _run_local(fn: Callable[[Any], Any], args: Sequence[Any], n: int, progress: Progress) -> list[Outcome]:
+def _ignore(k: int, outcome: Outcome) -> None:
+    """The default ``on_done``."""
+
+
+def _run_local(fn: Callable[[Any], Any], args: Sequence[Any], n: int, progress: Progress,
+               done: Callable[[int, Outcome], None]) -> list[Outcome]:
     import multiprocessing
 
     ctx = multiprocessing.get_context("spawn")
     ctx.set_executable(python_executable())
     results: dict[int, Outcome] = {}
-    broken = _pool_pass(fn, args, list(range(len(args))), n, ctx, results, progress)
+    broken = _pool_pass(fn, args, list(range(len(args))), n, ctx, results, progress, done)
     # A dead worker breaks the whole pool, so which task killed it is unknown: every task the pool
     # lost runs again in a worker of its own, and a task whose own worker dies is retried once more.
     for k in broken:
-        if _pool_pass(fn, args, [k], 1, ctx, results, progress) and _pool_pass(fn, args, [k], 1, ctx, results,
-                                                                                 progress):
+        if _pool_pass(fn, args, [k], 1, ctx, results, progress, done) and _pool_pass(fn, args, [k], 1, ctx, results,
+                                                                                       progress, done):
             results[k] = Outcome(error=WorkerLost(f"task {k + 1}: its worker process died on every try."))
+            done(k, results[k])
     return [results[k] for k in range(len(args))]
 
 
 def _pool_pass(fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], n: int, ctx,
-               results: dict[int, Outcome], progress: Progress) -> list[int]:
+               results: dict[int, Outcome], progress: Progress, done_cb: Callable[[int, Outcome], None]) -> list[int]:
     """Runs ``todo`` in a spawn pool of ``n``; fills ``results``; returns the tasks a dead worker broke."""
     from concurrent.futures import ProcessPoolExecutor
     from concurrent.futures.process import BrokenProcessPool
@@ -165,6 +207,8 @@ def _pool_pass(fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], n
                     results[futures[f]] = f.result()
                 except BrokenProcessPool:
                     broken.append(futures[f])
+                    continue
+                done_cb(futures[f], results[futures[f]])
             progress.set_fraction(len(results) / len(args))
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
@@ -182,7 +226,7 @@ def _terminate(pool) -> None:
 
 
 def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: str,
-              progress: Progress) -> list[Outcome]:
+              progress: Progress, done: Callable[[int, Outcome], None]) -> list[Outcome]:
     try:
         from distributed import Client, LocalCluster, as_completed
     except ImportError as e:
@@ -216,6 +260,7 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
                     results[k] = f.result()
                 except Exception as e:  # the worker died (after the retry) or the task could not run
                     results[k] = Outcome(error=WorkerLost(f"task {k + 1} failed on the Dask cluster: {e}"))
+                done(k, results[k])
             progress.set_fraction(len(results) / len(args))
         return [results[k] for k in range(len(args))]
     finally:
@@ -224,5 +269,5 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
             cluster.close()
 
 
-__all__ = ["ENGINES", "EngineMissing", "Outcome", "WorkerLost", "default_workers", "python_executable",
+__all__ = ["ENGINES", "EngineMissing", "Execution", "Outcome", "WorkerLost", "default_workers", "python_executable",
            "run_tasks"]

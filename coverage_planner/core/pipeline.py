@@ -21,9 +21,11 @@ from . import outputs
 from .access import RefineReport
 from .checker import PlanCheck, check_plan
 from .errors import InputError, PlanCheckError, RoadError
+from .fanout import plan_subareas
 from .geometry import Farm, prepare_farm
 from .model import NARROW_MODES, PATTERNS, CarTour, Fleet, MissionSettings, Point, SubAreaStops, Trail, UavPlan
 from .outputs import CarRouteLeg, Row
+from .parallel import Execution
 from .partition import PartitionResult
 from .progress import NullProgress, Progress, SubProgress, check_canceled
 from .roads import RoadGraph
@@ -33,7 +35,6 @@ from .steps import (
     check_tank_reach,
     depot_point,
     plan_car,
-    plan_uavs,
     point_xy,
     road_graph,
 )
@@ -270,10 +271,13 @@ def plan_mission(
     crs: str,
     settings: MissionSettings | None = None,
     progress: Progress | None = None,
+    execution: Execution | None = None,
 ) -> MissionResult:
     """The whole plan: prepare, partition, per sub-area UAV plan, car stops and tour, timeline, check.
 
     All geometry is in ``crs`` (the QGIS floor reprojects every layer into the FIELDS CRS).
+    ``execution`` (WORKERS, ENGINE; default one worker, here) is where the sub-areas' UAV
+    plans run; the plan is the same whatever it is.
 
     Raises
     ------
@@ -307,14 +311,12 @@ def plan_mission(
     progress.info(f"Partition: {part.n_final} sub-areas (the paper's count {part.n_initial}) in "
                   f"{timings['partition_s']:.1f} s.")
 
-    # 2. per sub-area: UAV plan from the witness stop (RKGA + OR-Tools), then the access-point MIQP
+    # 2. per sub-area: UAV plan from the witness stop (RKGA + OR-Tools), then the access-point MIQP,
+    #    on as many workers as `execution` gives (each sub-area seeded from SEED and its id)
     t = time.perf_counter()
-    uav: dict[int, SubAreaPlan] = {}
-    n = len(part.subareas)
-    for i, (sa, stop) in enumerate(zip(part.subareas, part.stops)):
-        check_canceled(progress)
-        uav[sa.subarea_id] = plan_uavs(sa.trails, stop, stop, settings, subarea_id=sa.subarea_id,
-                                       progress=SubProgress(progress, 0.3 + 0.5 * i / n, 0.3 + 0.5 * (i + 1) / n))
+    uav: dict[int, SubAreaPlan] = plan_subareas(
+        [(sa.subarea_id, sa.trails, stop) for sa, stop in zip(part.subareas, part.stops)], settings,
+        execution or Execution(workers=1), SubProgress(progress, 0.3, 0.8))
     timings["uav_s"] = time.perf_counter() - t
 
     # 3. the car: stops under radio range and battery, the tour over sub-areas, the timeline
