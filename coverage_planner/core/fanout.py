@@ -61,13 +61,15 @@ def plan_uavs_task(task: UavTask) -> tuple[SubAreaPlan, TaskLog]:
 
 def run_in_order(fn: Callable[[Any], tuple[Any, TaskLog]], tasks: Sequence[Any], labels: Sequence[str],
                  execution: Execution, progress: Progress,
-                 in_process: Callable[[Any, Progress], Any] | None = None) -> list[Any]:
+                 in_process: Callable[[Any, Progress], Any] | None = None,
+                 costs: Sequence[float] | None = None) -> list[Any]:
     """``fn(task)`` for every task through ``execution``, results in task order.
 
     Each task's log is replayed in task order after all have finished (a worker cannot talk
     to QGIS); a line per finished task says which one, as it finishes. With one worker and
     ``in_process`` given, ``in_process(task, progress)`` runs here instead, with the fine
-    progress and cancel of the caller's own Progress.
+    progress and cancel of the caller's own Progress. ``costs`` (an estimate per task) send
+    the largest tasks first, so the last one to finish is a small one; results stay in task order.
 
     Raises
     ------
@@ -81,14 +83,18 @@ def run_in_order(fn: Callable[[Any], tuple[Any, TaskLog]], tasks: Sequence[Any],
             out.append(in_process(t, SubProgress(progress, k / len(tasks), (k + 1) / len(tasks))))
         return out
     n = len(tasks)
+    order = sorted(range(n), key=lambda k: -costs[k]) if costs is not None else list(range(n))
     finished: list[int] = []
 
-    def done(k: int, o: Outcome) -> None:
-        finished.append(k)
+    def done(j: int, o: Outcome) -> None:
+        finished.append(order[j])
         state = "failed" if o.error is not None else "done"
-        progress.info(f"{labels[k]}: {state} ({len(finished)} of {n}).")
+        progress.info(f"{labels[order[j]]}: {state} ({len(finished)} of {n}).")
 
-    outcomes = execution.run(fn, tasks, progress=progress, on_done=done)
+    sent = execution.run(fn, [tasks[k] for k in order], progress=progress, on_done=done)
+    outcomes: list[Outcome] = [Outcome()] * n
+    for j, o in enumerate(sent):
+        outcomes[order[j]] = o
     results = []
     for o in outcomes:
         if o.error is not None:
@@ -119,7 +125,7 @@ def plan_subareas(subareas: Sequence[tuple[int, Sequence[Trail], Point]], settin
         return plan_uavs(t.trails, t.takeoff, t.landing, t.settings, subarea_id=t.subarea_id, progress=p)
 
     plans = run_in_order(plan_uavs_task, tasks, [f"sub-area {t.subarea_id}" for t in tasks], execution, progress,
-                         in_process=here)
+                         in_process=here, costs=[sum(tr.length for tr in t.trails) for t in tasks])
     return {t.subarea_id: p for t, p in zip(tasks, plans)}
 
 

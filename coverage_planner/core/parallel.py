@@ -39,6 +39,9 @@ from .progress import NullProgress, Progress
 #: Seconds between two looks at the cancel flag while tasks run.
 POLL_S = 0.2
 ENGINES = ("local", "dask")
+#: How to get ENGINE=dask's optional packages (the pin of requirements.txt).
+DASK_INSTALL = ("install them into the Python that runs QGIS: python3 -m pip install 'dask[distributed]==2026.8.0' "
+                "(in this project: .venv/bin/python -m pip install 'dask[distributed]==2026.8.0').")
 
 
 class WorkerLost(PlanningError):
@@ -231,9 +234,7 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
         from distributed import Client, LocalCluster, as_completed
     except ImportError as e:
         raise EngineMissing(
-            "ENGINE=dask needs the Python packages dask and distributed: install them into the Python that runs "
-            "QGIS (in this project: .venv/bin/python -m pip install 'dask[distributed]==2026.8.0'), or use "
-            "ENGINE=local."
+            f"ENGINE=dask needs the Python packages dask and distributed: {DASK_INSTALL} Or use ENGINE=local."
         ) from e
     cluster = None
     if scheduler:
@@ -269,5 +270,5 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
             cluster.close()
 
 
-__all__ = ["ENGINES", "EngineMissing", "Execution", "Outcome", "WorkerLost", "default_workers", "python_executable",
-           "run_tasks"]
+__all__ = ["DASK_INSTALL", "ENGINES", "EngineMissing", "Execution", "Outcome", "WorkerLost", "default_workers",
+           "python_executable", "run_tasks"]

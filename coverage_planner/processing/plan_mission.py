@@ -14,6 +14,7 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm, crs_string
+from .parallel_params import add_parallel_parameters, execution_from
 
 REQUIRED_ALL = ("numpy", "shapely", "pyclipper", "scipy", "pyproj", "ortools", "cvxpy", "pyscipopt")
 
@@ -122,6 +123,7 @@ class PlanMission(CoveragePlannerAlgorithm):
         self.add_fleet_parameters(car=True)
         self.add_seed_parameter()
         MissionParameters.add_advanced(self)
+        add_parallel_parameters(self)
         for name, label, typ in (
             ("SUBAREAS", "Sub-areas", QgsProcessing.SourceType.TypeVectorPolygon),
             ("TRAILS", "Trails", QgsProcessing.SourceType.TypeVectorLine),
@@ -153,7 +155,9 @@ class PlanMission(CoveragePlannerAlgorithm):
         from .export_mission import PlanExport
 
         export = PlanExport.from_parameters(self, parameters, context)  # checks EXPORT_FOLDER before planning
-        res = plan_mission(fields, obstacles, roads, depot, crs=crs_string(crs), settings=settings, progress=progress)
+        execution = execution_from(self, parameters, context)
+        res = plan_mission(fields, obstacles, roads, depot, crs=crs_string(crs), settings=settings, progress=progress,
+                           execution=execution)
         rows = mission_rows(res)
         summary = mission_summary(res)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
