@@ -44,7 +44,7 @@ class TaskLog:
             progress.warn(w)
 
 
-class _Recorder(NullProgress):
+class Recorder(NullProgress):
     """A worker's Progress: keeps what the task said, in order, for :class:`TaskLog`."""
 
     def log(self) -> TaskLog:
@@ -53,7 +53,7 @@ class _Recorder(NullProgress):
 
 def plan_uavs_task(task: UavTask) -> tuple[SubAreaPlan, TaskLog]:
     """:func:`steps.plan_uavs` of one sub-area in a worker (a top-level function: workers import it)."""
-    rec = _Recorder()
+    rec = Recorder()
     plan = plan_uavs(task.trails, task.takeoff, task.landing, task.settings, subarea_id=task.subarea_id,
                      progress=rec)
     return plan, rec.log()
@@ -129,4 +129,4 @@ def plan_subareas(subareas: Sequence[tuple[int, Sequence[Trail], Point]], settin
     return {t.subarea_id: p for t, p in zip(tasks, plans)}
 
 
-__all__ = ["TaskLog", "UavTask", "plan_subareas", "plan_uavs_task", "run_in_order"]
+__all__ = ["Recorder", "TaskLog", "UavTask", "plan_subareas", "plan_uavs_task", "run_in_order"]

@@ -36,12 +36,14 @@ from shapely.geometry.base import BaseGeometry
 from . import outputs
 from .checker import check_car_plan
 from .errors import GeometryError, InfeasibleError, InputError, PlanCheckError, RoadError
+from .fanout import Recorder, TaskLog, run_in_order
 from .geometry import Farm, LocalFrame, hull_points, local_frame, min_enclosing_circle, polygon_parts, prepare_farm
 from .model import LENGTH_TOL, CarTour, Fleet, MissionSettings, Sortie, SubAreaStops, Trail, UavPlan, Visit
 from .outputs import STOP_KINDS, Row
+from .parallel import Execution
 from .partition import PartitionResult
 from .pipeline import FeatureIn
-from .progress import NullProgress, Progress, SubProgress, check_canceled
+from .progress import NullProgress, Progress, check_canceled
 from .roads import RoadGraph
 from .sorties import dedupe_path
 from .steps import (
@@ -357,6 +359,7 @@ def run_uav_paths(
     subarea_ids: Sequence[Any] | None = None,
     settings: MissionSettings | None = None,
     progress: Progress | None = None,
+    execution: Execution | None = None,
 ) -> UavStageResult:
     """Trails and UAV sorties for each sub-area, from one car stop (paper Sections V-VI).
 
@@ -372,6 +375,8 @@ def run_uav_paths(
     subarea_ids : the sub-area id of each feature (default: the feature ids).
     settings : fleet, seed, ``uav_population``, ``uav_iterations``, ``solve_time_limit_ms``,
         ``miqp_time_limit_s`` (as in :class:`pipeline.MissionSettings`).
+    execution : WORKERS / ENGINE for the sub-areas' plans (default one worker, here); the plans
+        are the same whatever it is.
 
     Raises
     ------
@@ -412,14 +417,12 @@ def run_uav_paths(
         if fa.sprayable.is_empty:
             raise InputError(f"SUBAREAS feature {fa.fid} (sub-area {ids[i]}) has nothing to spray: the obstacles "
                              "cover it. Delete it from SUBAREAS or redraw it.")
-    plans: dict[int, UavPlan] = {}
-    trails_of: dict[int, tuple[Trail, ...]] = {}
-    stop_of: dict[int, tuple[XY, XY]] = {}
+    # Trails and stop candidates in sub-area order (trail ids run on over the sub-areas), then the
+    # sub-areas' plans on the workers `execution` gives: the same plans whatever it is.
+    tasks: list[StageUavTask] = []
     source_of: dict[int, str] = {}
-    radio_of: dict[int, float] = {}
     next_id = 1
-    n = len(order)
-    for k, i in enumerate(order):
+    for i in order:
         check_canceled(progress)
         sid, fa = ids[i], farm.fields[i]
         t = time.perf_counter()
@@ -432,21 +435,22 @@ def run_uav_paths(
             continue
         next_id = max(int(tr.trail_id) for tr in trails) + 1
         candidates, source_of[sid] = _stop_candidates(sid, fa.sprayable, given, graph, parking)
-        for attempt, (takeoff, landing) in enumerate(candidates):
-            try:
-                plans[sid], trails_of[sid], radio_of[sid] = _plan_from_stop(
-                    sid, trails, takeoff, landing, settings, frame, timings,
-                    SubProgress(progress, k / n, (k + 1) / n))
-            except InfeasibleError:
-                if attempt + 1 == len(candidates):
-                    raise
-                continue
-            stop_of[sid] = (takeoff, landing)
-            break
+        tasks.append(StageUavTask(sid, tuple(trails), tuple(candidates), settings, frame))
+    done = run_in_order(plan_stage_uav_task, tasks, [f"sub-area {t.subarea_id}" for t in tasks],
+                        execution or Execution(workers=1), progress, in_process=_plan_stage_uav,
+                        costs=[sum(tr.length for tr in t.trails) for t in tasks])
+    plans: dict[int, UavPlan] = {}
+    trails_of: dict[int, tuple[Trail, ...]] = {}
+    stop_of: dict[int, tuple[XY, XY]] = {}
+    radio_of: dict[int, float] = {}
+    for task, got in zip(tasks, done):
+        sid = task.subarea_id
+        plans[sid], trails_of[sid], radio_of[sid], stop_of[sid] = got.plan, got.trails, got.radio, got.stop
+        timings["ga_s"] += got.ga_s
+        timings["miqp_s"] += got.miqp_s
         if source_of[sid] != "STOPS":
-            where = _stop_phrase(source_of[sid], stop_of[sid][0] == candidates[0][0])
+            where = _stop_phrase(source_of[sid], stop_of[sid][0] == task.candidates[0][0])
             progress.info(f"sub-area {sid}: take-off and landing at {where}, {_where(frame, stop_of[sid][0])}.")
-        progress.set_fraction((k + 1) / n)
     if not plans:
         raise InputError("No sub-area has a trail: every sub-area is narrower than one swath.")
     trail_rows, path_rows = uav_rows(plans, frame, fleet)
@@ -454,6 +458,55 @@ def run_uav_paths(
     progress.set_fraction(1.0)
     return UavStageResult(trail_rows, path_rows, plans, trails_of, stop_of, source_of, radio_of, frame,
                           tuple(warnings), timings)
+
+
+@dataclass(frozen=True)
+class StageUavTask:
+    """One sub-area of planuavpaths: its trails and the stops to try, best first (picklable)."""
+
+    subarea_id: int
+    trails: tuple[Trail, ...]
+    candidates: tuple[tuple[XY, XY], ...]  # (take-off, landing)
+    settings: MissionSettings
+    frame: LocalFrame  # for the coordinates in messages
+
+
+@dataclass(frozen=True)
+class StageUavPlan:
+    """What :func:`_plan_stage_uav` made of one sub-area."""
+
+    plan: UavPlan
+    trails: tuple[Trail, ...]
+    radio: float
+    stop: tuple[XY, XY]
+    ga_s: float
+    miqp_s: float
+
+
+def _plan_stage_uav(task: StageUavTask, progress: Progress) -> StageUavPlan:
+    """The sub-area planned from the first of its stops that gives a feasible plan.
+
+    Raises
+    ------
+    InfeasibleError : from the last stop tried (named by sub-area).
+    """
+    timings = {"ga_s": 0.0, "miqp_s": 0.0}
+    for attempt, (takeoff, landing) in enumerate(task.candidates):
+        try:
+            plan, trails, radio = _plan_from_stop(task.subarea_id, task.trails, takeoff, landing, task.settings,
+                                                  task.frame, timings, progress)
+        except InfeasibleError:
+            if attempt + 1 == len(task.candidates):
+                raise
+            continue
+        return StageUavPlan(plan, trails, radio, (takeoff, landing), timings["ga_s"], timings["miqp_s"])
+    raise InputError(f"sub-area {task.subarea_id}: no stop to plan it from.")  # candidates is never empty
+
+
+def plan_stage_uav_task(task: StageUavTask) -> tuple[StageUavPlan, TaskLog]:
+    """:func:`_plan_stage_uav` in a worker (top-level: workers import it by name)."""
+    rec = Recorder()
+    return _plan_stage_uav(task, rec), rec.log()
 
 
 def free_stop_candidates(area: BaseGeometry) -> list[XY]:

@@ -10,6 +10,7 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm, crs_string
+from .parallel_params import add_parallel_parameters, execution_from
 from .plan_mission import REQUIRED_ALL, MissionParameters, add_roads_parameters, read_roads
 
 
@@ -46,6 +47,7 @@ class PlanUavPaths(CoveragePlannerAlgorithm):
         self.add_fleet_parameters()
         self.add_seed_parameter()
         MissionParameters.add_advanced(self, self.ADVANCED)
+        add_parallel_parameters(self)
         self.add_sink("TRAILS", "Trails (as flown, from the access point)", QgsProcessing.SourceType.TypeVectorLine)
         self.add_sink("UAV_PATHS", "UAV paths (one per sortie, car to car)", QgsProcessing.SourceType.TypeVectorLine,
                       main=True)
@@ -74,7 +76,7 @@ class PlanUavPaths(CoveragePlannerAlgorithm):
         settings = MissionParameters.settings(self, parameters, context, self.ADVANCED, car=False,
                                               drivable=drivable)
         res = run_uav_paths(subareas, obstacles, stops, roads, crs=crs_string(crs), subarea_ids=ids,
-                            settings=settings, progress=progress)
+                            settings=settings, progress=progress, execution=execution_from(self, parameters, context))
         # Everything is computed and checked: only now write, so a failure leaves nothing half-written.
         out = {
             "TRAILS": self.write_rows(parameters, "TRAILS", context, FLOWN_TRAILS.fields, wkb_type(FLOWN_TRAILS),
