@@ -240,6 +240,10 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
     if scheduler:
         client = Client(scheduler, timeout="10s")
     else:
+        import multiprocessing
+
+        # The LocalCluster's nannies spawn their workers with this Python too (never QGIS's binary).
+        multiprocessing.get_context("spawn").set_executable(python_executable())
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
         client = Client(cluster)
     try:

@@ -111,3 +111,12 @@ def test_a_scheduler_without_engine_dask_is_refused_naming_both(run_alg, tmp_pat
     with pytest.raises(QgsProcessingException, match="DASK_SCHEDULER.*ENGINE"):
         run_alg("planmission", {**_layers(), "DASK_SCHEDULER": "tcp://10.0.0.1:8786",
                                 "UAV_PATHS": str(tmp_path / "u.gpkg")})
+
+
+@needs_farm
+def test_engine_dask_local_cluster_of_two_workers_gives_the_pinned_digests(run_alg, tmp_path):
+    pytest.importorskip("distributed", reason="dask[distributed] is in requirements.txt; run make setup")
+    outs = {k: str(tmp_path / f"{k.lower()}.gpkg") for k in DEMO_DIGESTS}
+    _, fb = run_alg("planmission", {**_layers(), "SEED": 0, "WORKERS": 2, "ENGINE": "dask", **outs})
+    assert {k: layer_digest(p) for k, p in outs.items()} == DEMO_DIGESTS
+    assert len([m for m in fb.infos if ": done (" in m]) == 8

@@ -87,3 +87,13 @@ def test_the_dask_install_command_is_the_pin_of_requirements():
     req = (Path(__file__).resolve().parents[2] / "requirements.txt").read_text(encoding="utf-8")
     pin = re.search(r"^dask\[distributed\]==\S+", req, re.M).group(0)
     assert f"pip install '{pin}'" in DASK_INSTALL
+
+
+def test_dask_local_cluster_of_two_workers_gives_the_same_plan():
+    pytest.importorskip("distributed", reason="dask[distributed] is in requirements.txt; run make setup")
+    fields, obstacles, roads, depot = mini_farm(6)
+    got = []
+    for ex in (Execution(workers=1), Execution(workers=2, engine="dask")):
+        res = plan_mission(fields, obstacles, roads, depot, crs=CRS, settings=FAST, execution=ex)
+        got.append({k: rows_key(v) for k, v in mission_rows(res).items()})
+    assert got[0] == got[1]
