@@ -14,6 +14,7 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm, crs_string
+from .farms import add_farm_parameter, add_farms_output, compute_farms
 from .parallel_params import add_parallel_parameters, execution_from
 
 REQUIRED_ALL = ("numpy", "shapely", "pyclipper", "scipy", "pyproj", "ortools", "cvxpy", "pyscipopt")
@@ -120,6 +121,7 @@ class PlanMission(CoveragePlannerAlgorithm):
         self.addParameter(QgsProcessingParameterFeatureSource(
             "DEPOT", self.tr("Depot (car start and end; default: the road nearest the farm's centre)"),
             [QgsProcessing.SourceType.TypeVectorPoint], optional=True))
+        add_farm_parameter(self)  # issue 12: one mission per farm
         self.add_fleet_parameters(car=True)
         self.add_seed_parameter()
         MissionParameters.add_advanced(self)
@@ -132,6 +134,7 @@ class PlanMission(CoveragePlannerAlgorithm):
             ("STOPS", "Car stops", QgsProcessing.SourceType.TypeVectorPoint),
         ):
             self.add_sink(name, label, typ, main=name == "UAV_PATHS")
+        add_farms_output(self)
         self.addParameter(QgsProcessingParameterFileDestination(
             "REPORT", self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
         from .export_mission import add_export_folder_parameter
@@ -144,6 +147,9 @@ class PlanMission(CoveragePlannerAlgorithm):
         from ..core.report import mission_report
         from .convert import wkb_type
 
+        farm_field = self.parameterAsString(parameters, "FARM_FIELD", context)
+        if farm_field:
+            return compute_farms(self, parameters, context, feedback, progress, farm_field)
         fields, crs, fields_name = self.read_polygons(parameters, "FIELDS", context, feedback=feedback)
         if not fields:
             raise QgsProcessingException(self.tr(
