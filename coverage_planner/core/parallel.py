@@ -254,6 +254,8 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
         while len(results) < len(args):
             if progress.canceled():
                 client.cancel(futures)
+                if cluster is not None:
+                    _kill_local_workers(client)
                 raise Canceled("Canceled.")
             batch = it.next_batch(block=False)
             if not batch:
@@ -272,6 +274,23 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
         client.close()
         if cluster is not None:
             cluster.close()
+
+
+def _kill_local_workers(client) -> None:
+    """Kills the worker processes of our own LocalCluster now: Dask cannot stop a running task, and
+    its nannies wait 4 s before they kill a busy worker. (A remote cluster finishes its running
+    tasks on its own; their results are dropped.)"""
+    import signal
+
+    try:
+        pids = client.run(os.getpid, wait=True)  # runs on each worker's event loop, not its busy thread
+    except Exception:  # a worker already gone
+        return
+    for pid in pids.values():
+        try:
+            os.kill(pid, signal.SIGKILL if hasattr(signal, "SIGKILL") else signal.SIGTERM)
+        except OSError:
+            pass
 
 
 __all__ = ["DASK_INSTALL", "ENGINES", "EngineMissing", "Execution", "Outcome", "WorkerLost", "default_workers",

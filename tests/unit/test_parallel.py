@@ -60,3 +60,27 @@ def test_dask_local_cluster_gives_the_same_results():
     assert [o.result for o in out] == [x * x for x in range(6)]
     out = run_tasks(tasks.refuse_odd, range(3), workers=2, engine="dask")
     assert isinstance(out[1].error, InfeasibleError)
+
+
+def test_cancel_on_a_dask_local_cluster_kills_its_busy_workers_within_two_seconds():
+    pytest.importorskip("distributed", reason="dask[distributed] is in requirements.txt; run make setup")
+    import multiprocessing
+
+    class CancelWhenRunning(NullProgress):
+        """Cancels 8 s in: the LocalCluster is up and its workers are busy in `slow` (30 s each)."""
+
+        def __init__(self) -> None:
+            super().__init__()
+            self.asked: float | None = None
+            self.t0 = time.perf_counter()
+
+        def canceled(self) -> bool:
+            if self.asked is None and time.perf_counter() - self.t0 > 8.0:
+                self.asked = time.perf_counter()
+            return self.asked is not None
+
+    p = CancelWhenRunning()
+    with pytest.raises(Canceled):
+        run_tasks(tasks.slow, range(4), workers=2, engine="dask", progress=p)
+    assert time.perf_counter() - p.asked < 2.0  # Dask's own nannies wait 4 s before killing a busy worker
+    assert not multiprocessing.active_children()
