@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
 from .model import MissionSettings, Point, Trail
-from .parallel import Execution, Outcome
+from .parallel import WORKER_LOST, Execution, Outcome, WorkerLost
 from .progress import NullProgress, Progress, SubProgress, check_canceled
 from .steps import SubAreaPlan, plan_uavs
 
@@ -96,7 +96,9 @@ def run_in_order(fn: Callable[[Any], tuple[Any, TaskLog]], tasks: Sequence[Any],
     for j, o in enumerate(sent):
         outcomes[order[j]] = o
     results = []
-    for o in outcomes:
+    for k, o in enumerate(outcomes):
+        if isinstance(o.error, WorkerLost):
+            raise WorkerLost(f"{labels[k]}: {WORKER_LOST}")
         if o.error is not None:
             raise o.error
         result, log = o.result

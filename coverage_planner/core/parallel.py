@@ -48,6 +48,11 @@ class WorkerLost(PlanningError):
     """A worker process died twice on the same task."""
 
 
+#: What a task whose worker died twice says, after its name.
+WORKER_LOST = ("the worker process planning it died on both tries (out of memory, or a crash in a solver): plan it "
+               "again with fewer WORKERS, or alone.")
+
+
 class EngineMissing(PlanningError):
     """ENGINE=dask without the dask and distributed packages."""
 
@@ -293,5 +298,5 @@ def _kill_local_workers(client) -> None:
             pass
 
 
-__all__ = ["DASK_INSTALL", "ENGINES", "EngineMissing", "Execution", "Outcome", "WorkerLost", "default_workers",
-           "python_executable", "run_tasks"]
+__all__ = ["DASK_INSTALL", "ENGINES", "WORKER_LOST", "EngineMissing", "Execution", "Outcome", "WorkerLost",
+           "default_workers", "python_executable", "run_tasks"]

@@ -23,7 +23,7 @@ from .errors import Canceled, InputError, PlanningError
 from .fanout import Recorder, TaskLog
 from .model import MissionSettings
 from .outputs import GeometryKind, Layer, Row
-from .parallel import Execution, Outcome
+from .parallel import WORKER_LOST, Execution, Outcome, WorkerLost
 from .pipeline import FeatureIn, MissionResult, mission_rows, mission_summary, plan_mission
 from .progress import Progress, SubProgress, check_canceled
 from .steps import RoadIn
@@ -203,7 +203,9 @@ def plan_farms(tasks: Sequence[FarmTask], execution: Execution, progress: Progre
     plans: list[FarmPlan | None] = [None] * len(tasks)
     for j, o in enumerate(sent):
         t = tasks[order[j]]
-        if o.error is not None:
+        if isinstance(o.error, WorkerLost):
+            plans[order[j]] = FarmPlan(t, None, WORKER_LOST)
+        elif o.error is not None:
             plans[order[j]] = FarmPlan(t, None, str(o.error))
         else:
             res, log = o.result

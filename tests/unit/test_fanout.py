@@ -97,3 +97,12 @@ def test_dask_local_cluster_of_two_workers_gives_the_same_plan():
         res = plan_mission(fields, obstacles, roads, depot, crs=CRS, settings=FAST, execution=ex)
         got.append({k: rows_key(v) for k, v in mission_rows(res).items()})
     assert got[0] == got[1]
+
+
+def test_a_subarea_whose_worker_dies_twice_is_named():
+    from coverage_planner.core.fanout import run_in_order
+    from coverage_planner.core.parallel import WorkerLost
+    from tests.unit import parallel_tasks as tasks
+
+    with pytest.raises(WorkerLost, match=r"^sub-area 4: the worker process planning it died on both tries"):
+        run_in_order(tasks.die_always, [1, 2], ["sub-area 4", "sub-area 9"], Execution(workers=2), NullProgress())
