@@ -41,7 +41,8 @@ SEASON_CRS = "EPSG:32632"  # Bayreuth's UTM zone (tests/datasets.bayreuth_farmla
 # ---------------------------------------------------------------------------- 1. WORKERS 1 vs 2
 
 
-def part_workers(quick: bool) -> None:
+def part_workers(quick: bool) -> dict[str, float]:
+    """The table; returns each case's PLANNING_TIME_S with one worker."""
     from plan_digest import layer_digest
 
     from bench.bench_mission import md_table, mission_cases, run_planmission
@@ -72,12 +73,14 @@ def part_workers(quick: bool) -> None:
                         "yes" if r[1][3] == r[2][3] else "NO"])
     print("\n(peak MB: ru_maxrss of the largest process qgis_process started, workers included; target ratio "
           "≤ 0.6)")
+    return {r[0]: r[1][1] for r in rows if len(r) == 3}
 
 
 # ---------------------------------------------------------------------------- 2. where the time goes
 
 
-def part_breakdown() -> None:
+def part_breakdown() -> tuple[float, float]:
+    """The table; returns the sample farm's sprayable area (m²) and its planning time with one worker."""
     from bench.bench_uav import sample_farm_layers
     from coverage_planner.core.parallel import Execution
     from coverage_planner.core.pipeline import MissionSettings, plan_mission
@@ -87,11 +90,15 @@ def part_breakdown() -> None:
     keys = ("prepare_s", "partition_s", "uav_s", "car_s", "check_s", "total_s")
     print("WORKERS | " + " | ".join(k[:-2] for k in keys))
     print(" | ".join("---" for _ in range(len(keys) + 1)))
+    one = (0.0, 0.0)
     for w in (1, 2):
         res = plan_mission(fields, obstacles, roads, depot, crs="EPSG:4326", settings=MissionSettings(seed=0),
                            execution=Execution(workers=w))
         print(f"{w} | " + " | ".join(f"{res.timings[k]:.1f}" for k in keys))
+        if w == 1:
+            one = (res.farm.area, res.timings["total_s"])
     print("\n(only `uav` runs on the workers; the partition's GA, the car and the checker run in one process)")
+    return one
 
 
 # ---------------------------------------------------------------------------- 3. a season
@@ -184,14 +191,17 @@ def part_season() -> list[dict]:
 # ---------------------------------------------------------------------------- 4. growth
 
 
-def part_growth(runs: list[dict]) -> None:
+def part_growth(runs: list[dict], whole: list[tuple[str, float, float]]) -> None:
+    """``whole``: (farm, area m², planning s with one worker) of parts 1-2, fitted with the season's farms."""
     import numpy as np
 
     print("\n## 4. Growth: planning time (one core, per farm) against sprayable area\n")
     if not runs:
         print("(no season run)")
         return
-    per = runs[0]["per_farm"]
+    per = runs[0]["per_farm"] + [w for w in whole if w[2] > 0]
+    for name, a, t in whole:
+        print(f"- whole farm in the fit: {name}, {a / 1e6:.2f} km², {t:.1f} s with one worker")
     area = np.array([a for _, a, _ in per]) / 1e6
     secs = np.array([s for _, _, s in per])
     keep = (area > 0) & (secs > 0)
@@ -217,10 +227,14 @@ def part_growth(runs: list[dict]) -> None:
 def main() -> None:
     sys.path.insert(0, str(ROOT / "scripts"))
     quick = bool(os.environ.get("PARALLEL_QUICK"))
-    part_workers(quick)
-    part_breakdown()
+    planning = part_workers(quick)
+    area, secs = part_breakdown()
+    whole = [("sample farm (core)", area, secs)]
+    bay = [t for name, t in planning.items() if name.startswith("Bayreuth")]
+    if bay:  # its field area (shared/data/README.md: 5.84 km²), planning time through qgis_process
+        whole.append(("Bayreuth, 162 fields (qgis_process)", 5.84e6, bay[0]))
     runs = part_season()
-    part_growth(runs)
+    part_growth(runs, whole)
 
 
 if __name__ == "__main__":
