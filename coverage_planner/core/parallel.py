@@ -49,8 +49,8 @@ class WorkerLost(PlanningError):
 
 
 #: What a task whose worker died twice says, after its name.
-WORKER_LOST = ("the worker process planning it died on both tries (out of memory, or a crash in a solver): plan it "
-               "again with fewer WORKERS, or alone.")
+WORKER_LOST = ("the worker process planning it died on both tries (out of memory, a crash in a solver, or a worker "
+               "Python that cannot load the planner's packages): plan it again with fewer WORKERS, or WORKERS=1.")
 
 
 class EngineMissing(PlanningError):

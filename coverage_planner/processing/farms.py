@@ -21,9 +21,20 @@ def add_farm_parameter(alg: CoveragePlannerAlgorithm) -> None:
 
 
 def add_farms_output(alg: CoveragePlannerAlgorithm) -> None:
-    """FARMS: one polygon per farm, planned or failed (written only with FARM_FIELD)."""
+    """FARMS: one polygon per farm, planned or failed (without FARM_FIELD: the one farm)."""
     alg.add_sink("FARMS", "Farms (one per farm value: planned or failed, and why)",
                  QgsProcessing.SourceType.TypeVectorPolygon)
+
+
+def write_one_farm(alg: CoveragePlannerAlgorithm, parameters, context, fields_name: str, fields, crs, res):
+    """FARMS without FARM_FIELD: the one farm planned (``farm_id`` = the FIELDS layer's name), when
+    FARMS was given a destination; returns it (None when skipped)."""
+    from ..core.season import FARMS, FarmPlan, FarmTask, farm_rows
+    from .convert import wkb_type
+
+    task = FarmTask(fields_name, tuple(fields), (), (), None, crs_string(crs), res.settings)
+    return alg.write_rows(parameters, "FARMS", context, FARMS.fields, wkb_type(FARMS), crs,
+                          farm_rows([FarmPlan(task, res)]))
 
 
 def _has_field(alg, parameters, name: str, context, field: str) -> bool:
@@ -33,6 +44,7 @@ def _has_field(alg, parameters, name: str, context, field: str) -> bool:
 
 def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, progress, farm_field: str) -> dict:
     """The whole run with FARM_FIELD: read, split into farms, plan them, write every layer with farm_id."""
+    from ..core.errors import PlanningError
     from ..core.outputs import MISSION_LAYERS
     from ..core.report import mission_report
     from ..core.season import (
@@ -78,8 +90,6 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
     depots_by_farm = depot_crs is not None and _has_field(alg, parameters, "DEPOT", context, farm_field)
     settings = MissionParameters.settings(alg, parameters, context, drivable=drivable)
     execution = execution_from(alg, parameters, context)
-    from ..core.errors import PlanningError
-
     try:
         tasks = split_farms([(fid, g, a.get(farm_field)) for fid, g, a in feats], obstacles,
                             [(g, hw, v) for (g, hw), v in zip(roads, road_farms)],
@@ -134,4 +144,4 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
     return out
 
 
-__all__ = ["add_farm_parameter", "add_farms_output", "compute_farms"]
+__all__ = ["add_farm_parameter", "add_farms_output", "compute_farms", "write_one_farm"]

@@ -14,7 +14,7 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm, crs_string
-from .farms import add_farm_parameter, add_farms_output, compute_farms
+from .farms import add_farm_parameter, add_farms_output, compute_farms, write_one_farm
 from .parallel_params import add_parallel_parameters, execution_from
 
 REQUIRED_ALL = ("numpy", "shapely", "pyclipper", "scipy", "pyproj", "ortools", "cvxpy", "pyscipopt")
@@ -175,6 +175,7 @@ class PlanMission(CoveragePlannerAlgorithm):
         # All computed and checked: only now write, so a failure leaves nothing half-written.
         out = {name: self.write_rows(parameters, name, context, layer.fields, wkb_type(layer), crs, rows[name])
                for name, layer in MISSION_LAYERS.items()}
+        out["FARMS"] = write_one_farm(self, parameters, context, fields_name, fields, crs, res)
         if export:
             out["EXPORT_FOLDER"] = export.write(feedback)
         if report_path:

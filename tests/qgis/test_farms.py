@@ -148,3 +148,14 @@ def test_when_every_farm_fails_nothing_is_written_and_each_is_named(run_alg, tmp
     assert_fails_writing_nothing(run_alg, "planmission", {**layers(far, o, r, d), **FAST, "FARM_FIELD": "farm"},
                                  outs, r"No farm could be planned, so nothing was written: farm far: .*; farm far2: ")
 
+
+
+def test_without_farm_field_farms_holds_the_one_farm_named_after_fields(run_alg, tmp_path):
+    f, o, r, d = season()
+    west = [x for x in f if x[1] == "west"], o, [x for x in r if x[2] == "west"], [x for x in d if x[1] == "west"]
+    outs = {"FARMS": str(tmp_path / "farms.gpkg"), "UAV_PATHS": str(tmp_path / "u.gpkg")}
+    res, _ = run_alg("planmission", {**layers(*west, farm_attrs=False), **FAST, "WORKERS": 1, **outs})
+    (only,) = [a for _, a in features(outs["FARMS"])]
+    assert only["farm_id"] == "season_fields" and only["status"] == "planned"
+    assert only["sorties"] == res["SORTIE_COUNT"] and only["n_fields"] == 3
+    assert "farm_id" not in features(outs["UAV_PATHS"])[0][1]  # the other layers keep their contract
