@@ -32,11 +32,13 @@ from .roads import RoadGraph
 from .steps import (
     RoadIn,
     SubAreaPlan,
+    check_stop_clear,
     check_tank_reach,
     depot_point,
     plan_car,
     point_xy,
     road_graph,
+    with_no_fly,
 )
 from .timeline import MissionTimeline
 
@@ -168,6 +170,7 @@ class Prepared:
     depot: Point  # the road node the car starts from
     candidates: np.ndarray  # (n, 2) parking nodes on the depot's piece of the road network
     warnings: tuple[str, ...]
+    settings: MissionSettings | None = None  # the settings with the farm's NO_FLY areas in the fleet
 
 
 @dataclass(frozen=True)
@@ -194,19 +197,32 @@ class MissionResult:
         return [t for sa in self.partition.subareas for t in sa.trails]
 
 
+def with_farm_no_fly(farm: Farm, settings: MissionSettings) -> MissionSettings:
+    """The settings whose fleet flies round the farm's NO_FLY areas (grown by CLEARANCE)."""
+    if not farm.no_fly:
+        return settings
+    return with_no_fly(farm.no_fly, settings, farm.sprayable if farm.area > 0 else None)
+
+
 def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn], roads: Sequence[RoadIn],
                     depot: BaseGeometry | None, *, crs: str, settings: MissionSettings,
-                    progress: Progress) -> Prepared:
+                    progress: Progress, no_fly: Sequence[FeatureIn] = ()) -> Prepared:
     """Fields and roads in the local frame, the depot on the roads, and the parking candidates.
+
+    ``no_fly`` (NO_FLY) areas grown by CLEARANCE are not sprayed, and the fleet of the returned
+    ``settings`` flies round them; road places inside them are no stops.
 
     Raises
     ------
-    InputError : nothing left to spray.
+    InputError : nothing left to spray; a field the NO_FLY areas cover whole; a DEPOT inside one.
     RoadError : no parking place on the depot's piece of the road network, or fields only
         roads on another piece reach (named).
     """
-    farm = prepare_farm(fields, obstacles, crs=crs)
+    farm = prepare_farm(fields, obstacles, crs=crs, no_fly=no_fly, no_fly_grow=settings.fleet.clearance)
+    settings = with_farm_no_fly(farm, settings)
     warnings = list(farm.notes)
+    _check_no_fly_cover(farm, obstacles_only=prepare_farm(fields, obstacles, crs=crs) if farm.no_fly else None,
+                        clearance=settings.fleet.clearance)
     if farm.area <= 0:
         raise InputError("Nothing is left to spray: the obstacles cover every field.")
     check_tank_reach(farm, settings.fleet)
@@ -216,6 +232,8 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     check_canceled(progress)
     # The depot: given, or the road node nearest the farm's centre on the main road network.
     dxy = point_xy(farm.frame.to_local(depot)) if depot is not None and not depot.is_empty else None
+    if dxy is not None:
+        check_stop_clear(settings.fleet, dxy, "The DEPOT point")
     c = farm.sprayable.centroid
     depot_xy = depot_point(graph, dxy, (c.x, c.y), warn_m=settings.depot_snap_warn_m, warnings=warnings,
                            progress=progress, centre_label="the farm's centre",
@@ -226,7 +244,54 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     if len(candidates) == 0:
         raise RoadError("The depot's piece of the road network has no place where the car may park.")
     _check_fields_reachable(farm, graph, comp, settings.fleet)
-    return Prepared(farm, graph, depot_xy, candidates, tuple(warnings))
+    check_ways_in(farm, settings.fleet, candidates)
+    return Prepared(farm, graph, depot_xy, candidates, tuple(warnings), settings)
+
+
+def check_ways_in(farm: Farm, fleet: Fleet, candidates: np.ndarray) -> None:
+    """A field the NO_FLY areas wall in (no way from any place the car may park) is refused by name.
+
+    The free air is the farm's reach less the grown no-fly areas; a field part must share a piece
+    of it with at least one parking place.
+    """
+    import shapely
+
+    if not fleet.has_no_fly or farm.area <= 0 or not len(candidates):
+        return
+    reach = shapely.box(*farm.sprayable.buffer(2.0 * fleet.comm_radius).bounds)
+    free = reach.difference(fleet.no_fly.union)
+    pieces = list(getattr(free, "geoms", [free]))
+    tree = shapely.STRtree(pieces)
+    with_car = set(int(i) for i in tree.query(shapely.points(candidates), predicate="intersects")[1])
+    walled = []
+    for fa in farm.fields:
+        for part in fa.sprayable.geoms:
+            hit = set(int(i) for i in tree.query(part.representative_point(), predicate="intersects"))
+            if hit and not hit & with_car:
+                walled.append(fa.fid)
+                break
+    if walled:
+        names = ", ".join(f"FIELDS feature {fid}" for fid in walled[:10]) + (" and more" if len(walled) > 10 else "")
+        raise InputError(
+            f"{names}: the NO_FLY areas, grown by CLEARANCE ({fleet.clearance:g} m), close every way into the field "
+            "from the roads where the car may park, so no UAV can reach it: check NO_FLY (a wood drawn round the "
+            "field, a gap narrower than twice CLEARANCE), lower CLEARANCE, or leave the field out."
+        )
+
+
+def _check_no_fly_cover(farm: Farm, *, obstacles_only: Farm | None, clearance: float) -> None:
+    """A field that the NO_FLY areas (grown by CLEARANCE) cover whole is refused by name."""
+    if obstacles_only is None:
+        return
+    gone = [fa.fid for fa, fo in zip(farm.fields, obstacles_only.fields)
+            if fa.sprayable.is_empty and not fo.sprayable.is_empty]
+    if gone:
+        names = ", ".join(f"FIELDS feature {fid}" for fid in gone[:10]) + (" and more" if len(gone) > 10 else "")
+        raise InputError(
+            f"{names}: the NO_FLY areas, grown by CLEARANCE ({clearance:g} m), cover the whole field, so no UAV may "
+            "spray it: leave it out of FIELDS, check that NO_FLY holds only buildings, woods and corridors (not "
+            "the fields), or lower CLEARANCE."
+        )
 
 
 def no_trail_message(farm: Farm, fleet: Fleet) -> str:
@@ -271,11 +336,13 @@ def plan_mission(
     crs: str,
     settings: MissionSettings | None = None,
     progress: Progress | None = None,
+    no_fly: Sequence[FeatureIn] = (),
     execution: Execution | None = None,
 ) -> MissionResult:
     """The whole plan: prepare, partition, per sub-area UAV plan, car stops and tour, timeline, check.
 
     All geometry is in ``crs`` (the QGIS floor reprojects every layer into the FIELDS CRS).
+    ``no_fly``: the NO_FLY polygons (buildings, woods, corridors), flown round at CLEARANCE.
     ``execution`` (WORKERS, ENGINE; default one worker, here) is where the sub-areas' UAV
     plans run; the plan is the same whatever it is.
 
@@ -293,8 +360,11 @@ def plan_mission(
     t_all = t = time.perf_counter()
 
     # 0. the farm and the roads in the local frame; the depot
-    prep = prepare_mission(fields, obstacles, roads, depot, crs=crs, settings=settings, progress=progress)
+    prep = prepare_mission(fields, obstacles, roads, depot, crs=crs, settings=settings, progress=progress,
+                           no_fly=no_fly)
     farm, graph = prep.farm, prep.graph
+    settings = prep.settings
+    fleet = settings.fleet
     timings["prepare_s"] = time.perf_counter() - t
 
     # 1. partition into sub-areas, each with its trails and a stop that proves it feasible

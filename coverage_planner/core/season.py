@@ -60,6 +60,7 @@ class FarmTask:
     depot: BaseGeometry | None
     crs: str
     settings: MissionSettings
+    no_fly: tuple[FeatureIn, ...] = ()  # the whole NO_FLY layer: legs are flown round it outside the fields too
 
     @property
     def area(self) -> float:
@@ -93,7 +94,7 @@ def farm_key(value: Any) -> str | None:
 
 def split_farms(fields: Sequence[FarmFeatureIn], obstacles: Sequence[FeatureIn], roads: Sequence[FarmRoadIn],
                 depots: Sequence[FarmDepotIn], *, farm_field: str, crs: str, settings: MissionSettings,
-                roads_by_farm: bool, depots_by_farm: bool) -> list[FarmTask]:
+                roads_by_farm: bool, depots_by_farm: bool, no_fly: Sequence[FeatureIn] = ()) -> list[FarmTask]:
     """The farms of FIELDS, in the order of their ids (numbers numerically, then text).
 
     Parameters
@@ -103,6 +104,7 @@ def split_farms(fields: Sequence[FarmFeatureIn], obstacles: Sequence[FeatureIn],
         value and those with none (shared roads), else every road.
     depots : (point, farm value); with ``depots_by_farm`` a farm's depot is the point with its
         value (none: the road nearest the farm), else the DEPOT point nearest the farm's fields.
+    no_fly : NO_FLY, given whole to every farm (a farm's legs and car stops reach beyond its fields).
 
     Raises
     ------
@@ -148,7 +150,7 @@ def split_farms(fields: Sequence[FarmFeatureIn], obstacles: Sequence[FeatureIn],
             depot = min(points, key=lambda p: p.distance(c))
         else:
             depot = None
-        tasks.append(FarmTask(key, tuple(feats), obs, rds, depot, crs, settings))
+        tasks.append(FarmTask(key, tuple(feats), obs, rds, depot, crs, settings, tuple(no_fly)))
     return tasks
 
 
@@ -163,7 +165,7 @@ def plan_farm_task(task: FarmTask) -> tuple[MissionResult, TaskLog]:
     """One farm's mission in a worker (top-level: workers import it by name); its sub-areas in turn."""
     rec = Recorder()
     res = plan_mission(task.fields, task.obstacles, task.roads, task.depot, crs=task.crs, settings=task.settings,
-                       progress=rec, execution=Execution(workers=1))
+                       progress=rec, no_fly=task.no_fly, execution=Execution(workers=1))
     return res, rec.log()
 
 
@@ -183,7 +185,7 @@ def plan_farms(tasks: Sequence[FarmTask], execution: Execution, progress: Progre
             sub = SubProgress(rec, k / len(tasks), (k + 1) / len(tasks))
             try:
                 res = plan_mission(t.fields, t.obstacles, t.roads, t.depot, crs=t.crs, settings=t.settings,
-                                   progress=sub, execution=execution)
+                                   progress=sub, no_fly=t.no_fly, execution=execution)
                 plans.append(FarmPlan(t, res, log=rec.log()))
             except Canceled:
                 raise

@@ -77,6 +77,7 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
         raise QgsProcessingException(alg.tr(
             "FIELDS ('{}') has no features: add at least one field polygon.").format(fields_name))
     obstacles, _, _ = alg.read_polygons(parameters, "OBSTACLES", context, dest_crs=crs, optional=True)
+    no_fly, _, _ = alg.read_polygons(parameters, "NO_FLY", context, dest_crs=crs, optional=True)
     roads, drivable, _ = read_roads(alg, parameters, context, crs)
     roads_by_farm = _has_field(alg, parameters, "ROADS", context, farm_field)
     road_farms = [None] * len(roads)
@@ -95,7 +96,7 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
                             [(g, hw, v) for (g, hw), v in zip(roads, road_farms)],
                             [(g, a.get(farm_field)) for _, g, a in depot_feats], farm_field=farm_field,
                             crs=crs_string(crs), settings=settings, roads_by_farm=roads_by_farm,
-                            depots_by_farm=depots_by_farm)
+                            depots_by_farm=depots_by_farm, no_fly=no_fly)
     except PlanningError as e:
         raise QgsProcessingException(str(e)) from None
     progress.info(alg.tr("{} farms in FIELDS ('{}' by {}): {}.").format(

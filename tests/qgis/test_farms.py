@@ -159,3 +159,17 @@ def test_without_farm_field_farms_holds_the_one_farm_named_after_fields(run_alg,
     assert only["farm_id"] == "season_fields" and only["status"] == "planned"
     assert only["sorties"] == res["SORTIE_COUNT"] and only["n_fields"] == 3
     assert "farm_id" not in features(outs["UAV_PATHS"])[0][1]  # the other layers keep their contract
+
+
+def test_no_fly_reaches_every_farm(run_alg, tmp_path):
+    f, o, r, d = season()
+    f = [x for x in f if x[1] != "far"]
+    east_depot = d[1][0]
+    shed = east_depot.buffer(0.0002)  # a no-fly area over the east farm's yard (about 20 m round it)
+    lay = {**layers(f, o, r, d), "NO_FLY": memory_layer("Polygon", "EPSG:4326", [shed.wkt], name="sheds_no_fly")}
+    res, fb = run_alg("planmission", {**lay, **FAST, "FARM_FIELD": "farm", "WORKERS": 2,
+                                      "FARMS": str(tmp_path / "farms.gpkg")})
+    assert res["FARMS_PLANNED"] == 1 and res["FARMS_FAILED"] == "east"
+    farms = {a["farm_id"]: a for _, a in features(str(tmp_path / "farms.gpkg"))}
+    assert "The DEPOT point lies within CLEARANCE" in farms["east"]["message"]
+    assert farms["west"]["status"] == "planned"

@@ -20,7 +20,8 @@ pytestmark = [pytest.mark.qgis, pytest.mark.slow]
 sys.path.insert(0, str(ROOT / "scripts"))
 from plan_digest import layer_digest  # noqa: E402
 
-FILES = {k: str(FARM / f"{k.lower()}.geojson") for k in ("FIELDS", "OBSTACLES", "ROADS", "DEPOT")}
+FILES = {**{k: str(FARM / f"{k.lower()}.geojson") for k in ("FIELDS", "OBSTACLES", "ROADS", "DEPOT")},
+         "NO_FLY": str(FARM / "nofly.geojson")}  # the demo's layers (test_digest.DEMO_DIGESTS)
 needs_farm = pytest.mark.skipif(not (FARM / "fields.geojson").exists(), reason="sample farm not generated")
 
 
