@@ -72,7 +72,7 @@ def part_workers(quick: bool) -> dict[str, float]:
                         f"{r[2][1]:.1f}", f"{r[2][1] / r[1][1]:.2f}", f"{r[1][2]:.0f} / {r[2][2]:.0f}",
                         "yes" if r[1][3] == r[2][3] else "NO"])
     print("\n(peak MB: ru_maxrss of the largest process qgis_process started, workers included; target ratio "
-          "≤ 0.6)")
+          f"≤ 0.6; now {load()})")
     return {r[0]: r[1][1] for r in rows if len(r) == 3}
 
 
@@ -97,7 +97,8 @@ def part_breakdown() -> tuple[float, float]:
         print(f"{w} | " + " | ".join(f"{res.timings[k]:.1f}" for k in keys))
         if w == 1:
             one = (res.farm.area, res.timings["total_s"])
-    print("\n(only `uav` runs on the workers; the partition's GA, the car and the checker run in one process)")
+    print("\n(only `uav` runs on the workers; the partition's GA, the car and the checker run in one process; "
+          f"now {load()})")
     return one
 
 
@@ -214,7 +215,8 @@ def part_growth(runs: list[dict], whole: list[tuple[str, float, float]]) -> None
         m = keep & (area >= lo) & (area < hi)
         if m.any():
             print(f"{lo:g}–{hi:g} | {m.sum()} | {np.median(secs[m]):.1f} | {secs[m].sum() / area[m].sum():.1f}")
-    mean_s = float(secs.mean())
+    season_s = [s for _, _, s in runs[0]["per_farm"]]
+    mean_s = sum(season_s) / len(season_s)  # the season's farms only (the whole farms above are bigger)
     peak = max(r["peak_worker_mb"] for r in runs)
     print(f"\nOn paper, 1,000 farms like these ({mean_s:.1f} s of one core each, {peak:.0f} MB per worker), "
           "ignoring the scheduler's overhead and the farms' spread:")
@@ -224,8 +226,15 @@ def part_growth(runs: list[dict], whole: list[tuple[str, float, float]]) -> None
         print(f"{n} | {1000 * mean_s / n / 3600:.2f} | {n * peak / 1024:.1f}")
 
 
+def load() -> str:
+    """The machine's load averages: a ratio of wall times means little on a machine others load too."""
+    one, five, _ = os.getloadavg()
+    return f"load average {one:.1f} (1 min), {five:.1f} (5 min) on {os.cpu_count()} cores"
+
+
 def main() -> None:
     sys.path.insert(0, str(ROOT / "scripts"))
+    print(f"(before: {load()})")
     quick = bool(os.environ.get("PARALLEL_QUICK"))
     planning = part_workers(quick)
     area, secs = part_breakdown()
@@ -235,6 +244,7 @@ def main() -> None:
         whole.append(("Bayreuth, 162 fields (qgis_process)", 5.84e6, bay[0]))
     runs = part_season()
     part_growth(runs, whole)
+    print(f"\n(after: {load()})")
 
 
 if __name__ == "__main__":

@@ -200,7 +200,7 @@ def _pool_pass(fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], n
     from concurrent.futures import ProcessPoolExecutor
     from concurrent.futures.process import BrokenProcessPool
 
-    pool = ProcessPoolExecutor(max_workers=n, mp_context=ctx)
+    pool = ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=one_thread_per_worker)
     futures: dict[Future, int] = {pool.submit(_call, fn, args[k]): k for k in todo}
     broken: list[int] = []
     try:
@@ -221,6 +221,17 @@ def _pool_pass(fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], n
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
     return sorted(broken)
+
+
+#: Thread pools of numerical libraries a worker keeps to one thread (Dask's nannies set the same):
+#: one worker per core, so a BLAS thread per core and worker would only contend.
+ONE_THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def one_thread_per_worker() -> None:
+    """A local worker's initializer: runs before it imports numpy (spawn starts a fresh interpreter)."""
+    for name in ONE_THREAD_ENV:
+        os.environ.setdefault(name, "1")
 
 
 def _terminate(pool) -> None:

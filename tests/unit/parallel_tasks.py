@@ -36,3 +36,8 @@ def die_once(marker: str) -> str:
 
 def die_always(_: object) -> None:
     os._exit(4)
+
+
+def thread_env(_: object) -> tuple[str | None, ...]:
+    """What a worker's numerical libraries were told (before numpy was imported)."""
+    return tuple(os.environ.get(k) for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"))

@@ -84,3 +84,8 @@ def test_cancel_on_a_dask_local_cluster_kills_its_busy_workers_within_two_second
         run_tasks(tasks.slow, range(4), workers=2, engine="dask", progress=p)
     assert time.perf_counter() - p.asked < 2.0  # Dask's own nannies wait 4 s before killing a busy worker
     assert not multiprocessing.active_children()
+
+
+def test_local_workers_keep_numerical_libraries_to_one_thread():
+    out = run_tasks(tasks.thread_env, [0, 1], workers=2)
+    assert [o.result for o in out] == [("1", "1", "1")] * 2
