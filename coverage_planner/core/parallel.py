@@ -235,8 +235,16 @@ def one_thread_per_worker() -> None:
 
 
 def _terminate(pool) -> None:
-    """Stops a local pool now: pending tasks dropped, running workers killed."""
+    """Stops a local pool now: pending tasks dropped, running workers killed.
+
+    The pool's feeder thread may be blocked writing a queued task (a sub-area's trails, the
+    fleet's no-fly areas: more than a pipe holds) to workers that will never read it; the pool's
+    manager thread would then wait for it for ever, and Python waits for the manager at exit. So
+    the call queue is told first not to wait for its feeder (a daemon thread, gone at exit)."""
     procs = list((getattr(pool, "_processes", None) or {}).values())
+    queue = getattr(pool, "_call_queue", None)
+    if queue is not None:
+        queue.cancel_join_thread()
     pool.shutdown(wait=False, cancel_futures=True)
     for p in procs:
         p.terminate()

@@ -41,3 +41,9 @@ def die_always(_: object) -> None:
 def thread_env(_: object) -> tuple[str | None, ...]:
     """What a worker's numerical libraries were told (before numpy was imported)."""
     return tuple(os.environ.get(k) for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"))
+
+
+def slow_big(payload: bytes) -> int:
+    """30 s on a task whose argument is bigger than a pipe holds (queued ones block the pool's feeder)."""
+    time.sleep(30)
+    return len(payload)

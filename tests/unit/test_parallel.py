@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import time
 
 import pytest
@@ -89,3 +90,30 @@ def test_cancel_on_a_dask_local_cluster_kills_its_busy_workers_within_two_second
 def test_local_workers_keep_numerical_libraries_to_one_thread():
     out = run_tasks(tasks.thread_env, [0, 1], workers=2)
     assert [o.result for o in out] == [("1", "1", "1")] * 2
+
+
+def test_python_exits_after_a_cancel_with_big_tasks_queued(tmp_path):
+    """A cancelled pool must not keep Python from exiting: its feeder thread was blocked writing a
+    queued 2 MB task to killed workers, and Python waited at exit for the pool's manager for ever."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = tmp_path / "cancel_exit.py"
+    script.write_text(
+        "import time\n"
+        "from coverage_planner.core.errors import Canceled\n"
+        "from coverage_planner.core.parallel import run_tasks\n"
+        "from tests.unit import parallel_tasks as tasks\n"
+        "from tests.unit.test_parallel import CancelAfter\n"
+        "if __name__ == '__main__':\n"
+        "    try:\n"
+        "        run_tasks(tasks.slow_big, [bytes(2_000_000)] * 6, workers=2, progress=CancelAfter(4.0))\n"
+        "    except Canceled:\n"
+        "        print('canceled', flush=True)\n")
+    root = Path(__file__).resolve().parents[2]
+    t = time.perf_counter()
+    proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120, cwd=root,
+                          env={**os.environ, "PYTHONPATH": str(root)})
+    assert proc.stdout.strip() == "canceled", proc.stderr[-2000:]
+    assert time.perf_counter() - t < 4.0 + 20.0  # cancel at 4 s, then exit (spawn and imports included)
