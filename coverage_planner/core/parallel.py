@@ -39,14 +39,53 @@ from .progress import NullProgress, Progress
 #: Seconds between two looks at the cancel flag while tasks run.
 POLL_S = 0.2
 ENGINES = ("local", "dask")
+#: How to get ENGINE=dask's optional packages (the pin of requirements.txt).
+DASK_INSTALL = ("install them into the Python that runs QGIS: python3 -m pip install 'dask[distributed]==2026.8.0' "
+                "(in this project: .venv/bin/python -m pip install 'dask[distributed]==2026.8.0').")
 
 
 class WorkerLost(PlanningError):
     """A worker process died twice on the same task."""
 
 
+#: What a task whose worker died twice says, after its name.
+WORKER_LOST = ("the worker process planning it died on both tries (out of memory, a crash in a solver, or a worker "
+               "Python that cannot load the planner's packages): plan it again with fewer WORKERS, or WORKERS=1.")
+
+
 class EngineMissing(PlanningError):
     """ENGINE=dask without the dask and distributed packages."""
+
+
+@dataclass(frozen=True)
+class Execution:
+    """Where the independent tasks of a plan run: WORKERS, ENGINE and DASK_SCHEDULER.
+
+    ``workers`` 0 means every core this process may use; 1 plans in this process, in order.
+    ``scheduler`` is a Dask scheduler's address (empty: a LocalCluster of ``workers`` processes).
+    Never a part of the plan: the same inputs and SEED give the same plan whatever these are.
+    """
+
+    workers: int = 0
+    engine: str = "local"
+    scheduler: str = ""
+
+    def __post_init__(self) -> None:
+        if isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 0:
+            raise PlanningError(f"WORKERS must be a whole number of at least 0 (0 = every core; got {self.workers!r}).")
+        if self.engine not in ENGINES:
+            raise PlanningError(f"ENGINE must be one of {', '.join(ENGINES)} (got {self.engine!r}).")
+
+    @property
+    def in_process(self) -> bool:
+        """True when tasks run here, one after the other (one worker, local engine)."""
+        return self.engine == "local" and default_workers(self.workers) == 1
+
+    def run(self, fn: Callable[[Any], Any], args: Sequence[Any], *, progress: Progress | None = None,
+            on_done: Callable[[int, Outcome], None] | None = None) -> list[Outcome]:
+        """:func:`run_tasks` with these settings."""
+        return run_tasks(fn, args, workers=self.workers, engine=self.engine, scheduler=self.scheduler,
+                         progress=progress, on_done=on_done)
 
 
 @dataclass(frozen=True)
@@ -94,7 +133,8 @@ def _call(fn: Callable[[Any], Any], arg: Any) -> Outcome:
 
 
 def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1, engine: str = "local",
-              scheduler: str = "", progress: Progress | None = None) -> list[Outcome]:
+              scheduler: str = "", progress: Progress | None = None,
+              on_done: Callable[[int, Outcome], None] | None = None) -> list[Outcome]:
     """``fn(arg)`` for every arg, in order of ``args``.
 
     Parameters
@@ -105,6 +145,8 @@ def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1
     engine : ``"local"`` or ``"dask"``.
     scheduler : the Dask scheduler's address; empty starts a LocalCluster.
     progress : the fraction of tasks done; cancel is honoured within :data:`POLL_S`.
+    on_done : called in this process with (task index, outcome) as each task finishes, in
+        the order they finish (for progress messages; never for results).
 
     Raises
     ------
@@ -112,45 +154,53 @@ def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1
     EngineMissing : ``engine="dask"`` and dask is not installed.
     """
     progress = progress or NullProgress()
+    done = on_done or _ignore
     if engine not in ENGINES:
         raise PlanningError(f"ENGINE must be one of {', '.join(ENGINES)} (got {engine!r}).")
     n = default_workers(workers)
     if engine == "dask":
-        return _run_dask(fn, args, n, scheduler, progress)
+        return _run_dask(fn, args, n, scheduler, progress, done)
     if n == 1 or len(args) <= 1:
         out = []
         for k, a in enumerate(args):
             if progress.canceled():
                 raise Canceled("Canceled.")
             out.append(_call(fn, a))
+            done(k, out[-1])
             progress.set_fraction((k + 1) / len(args))
         return out
-    return _run_local(fn, args, min(n, len(args)), progress)
+    return _run_local(fn, args, min(n, len(args)), progress, done)
 
 
-def _run_local(fn: Callable[[Any], Any], args: Sequence[Any], n: int, progress: Progress) -> list[Outcome]:
+def _ignore(k: int, outcome: Outcome) -> None:
+    """The default ``on_done``."""
+
+
+def _run_local(fn: Callable[[Any], Any], args: Sequence[Any], n: int, progress: Progress,
+               done: Callable[[int, Outcome], None]) -> list[Outcome]:
     import multiprocessing
 
     ctx = multiprocessing.get_context("spawn")
     ctx.set_executable(python_executable())
     results: dict[int, Outcome] = {}
-    broken = _pool_pass(fn, args, list(range(len(args))), n, ctx, results, progress)
+    broken = _pool_pass(fn, args, list(range(len(args))), n, ctx, results, progress, done)
     # A dead worker breaks the whole pool, so which task killed it is unknown: every task the pool
     # lost runs again in a worker of its own, and a task whose own worker dies is retried once more.
     for k in broken:
-        if _pool_pass(fn, args, [k], 1, ctx, results, progress) and _pool_pass(fn, args, [k], 1, ctx, results,
-                                                                                 progress):
+        if _pool_pass(fn, args, [k], 1, ctx, results, progress, done) and _pool_pass(fn, args, [k], 1, ctx, results,
+                                                                                       progress, done):
             results[k] = Outcome(error=WorkerLost(f"task {k + 1}: its worker process died on every try."))
+            done(k, results[k])
     return [results[k] for k in range(len(args))]
 
 
 def _pool_pass(fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], n: int, ctx,
-               results: dict[int, Outcome], progress: Progress) -> list[int]:
+               results: dict[int, Outcome], progress: Progress, done_cb: Callable[[int, Outcome], None]) -> list[int]:
     """Runs ``todo`` in a spawn pool of ``n``; fills ``results``; returns the tasks a dead worker broke."""
     from concurrent.futures import ProcessPoolExecutor
     from concurrent.futures.process import BrokenProcessPool
 
-    pool = ProcessPoolExecutor(max_workers=n, mp_context=ctx)
+    pool = ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=one_thread_per_worker)
     futures: dict[Future, int] = {pool.submit(_call, fn, args[k]): k for k in todo}
     broken: list[int] = []
     try:
@@ -165,15 +215,36 @@ def _pool_pass(fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], n
                     results[futures[f]] = f.result()
                 except BrokenProcessPool:
                     broken.append(futures[f])
+                    continue
+                done_cb(futures[f], results[futures[f]])
             progress.set_fraction(len(results) / len(args))
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
     return sorted(broken)
 
 
+#: Thread pools of numerical libraries a worker keeps to one thread (Dask's nannies set the same):
+#: one worker per core, so a BLAS thread per core and worker would only contend.
+ONE_THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def one_thread_per_worker() -> None:
+    """A local worker's initializer: runs before it imports numpy (spawn starts a fresh interpreter)."""
+    for name in ONE_THREAD_ENV:
+        os.environ.setdefault(name, "1")
+
+
 def _terminate(pool) -> None:
-    """Stops a local pool now: pending tasks dropped, running workers killed."""
+    """Stops a local pool now: pending tasks dropped, running workers killed.
+
+    The pool's feeder thread may be blocked writing a queued task (a sub-area's trails, the
+    fleet's no-fly areas: more than a pipe holds) to workers that will never read it; the pool's
+    manager thread would then wait for it for ever, and Python waits for the manager at exit. So
+    the call queue is told first not to wait for its feeder (a daemon thread, gone at exit)."""
     procs = list((getattr(pool, "_processes", None) or {}).values())
+    queue = getattr(pool, "_call_queue", None)
+    if queue is not None:
+        queue.cancel_join_thread()
     pool.shutdown(wait=False, cancel_futures=True)
     for p in procs:
         p.terminate()
@@ -182,19 +253,21 @@ def _terminate(pool) -> None:
 
 
 def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: str,
-              progress: Progress) -> list[Outcome]:
+              progress: Progress, done: Callable[[int, Outcome], None]) -> list[Outcome]:
     try:
         from distributed import Client, LocalCluster, as_completed
     except ImportError as e:
         raise EngineMissing(
-            "ENGINE=dask needs the Python packages dask and distributed: install them into the Python that runs "
-            "QGIS (in this project: .venv/bin/python -m pip install 'dask[distributed]==2026.8.0'), or use "
-            "ENGINE=local."
+            f"ENGINE=dask needs the Python packages dask and distributed: {DASK_INSTALL} Or use ENGINE=local."
         ) from e
     cluster = None
     if scheduler:
         client = Client(scheduler, timeout="10s")
     else:
+        import multiprocessing
+
+        # The LocalCluster's nannies spawn their workers with this Python too (never QGIS's binary).
+        multiprocessing.get_context("spawn").set_executable(python_executable())
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
         client = Client(cluster)
     try:
@@ -205,6 +278,8 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
         while len(results) < len(args):
             if progress.canceled():
                 client.cancel(futures)
+                if cluster is not None:
+                    _kill_local_workers(client)
                 raise Canceled("Canceled.")
             batch = it.next_batch(block=False)
             if not batch:
@@ -216,6 +291,7 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
                     results[k] = f.result()
                 except Exception as e:  # the worker died (after the retry) or the task could not run
                     results[k] = Outcome(error=WorkerLost(f"task {k + 1} failed on the Dask cluster: {e}"))
+                done(k, results[k])
             progress.set_fraction(len(results) / len(args))
         return [results[k] for k in range(len(args))]
     finally:
@@ -224,5 +300,22 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
             cluster.close()
 
 
-__all__ = ["ENGINES", "EngineMissing", "Outcome", "WorkerLost", "default_workers", "python_executable",
-           "run_tasks"]
+def _kill_local_workers(client) -> None:
+    """Kills the worker processes of our own LocalCluster now: Dask cannot stop a running task, and
+    its nannies wait 4 s before they kill a busy worker. (A remote cluster finishes its running
+    tasks on its own; their results are dropped.)"""
+    import signal
+
+    try:
+        pids = client.run(os.getpid, wait=True)  # runs on each worker's event loop, not its busy thread
+    except Exception:  # a worker already gone
+        return
+    for pid in pids.values():
+        try:
+            os.kill(pid, signal.SIGKILL if hasattr(signal, "SIGKILL") else signal.SIGTERM)
+        except OSError:
+            pass
+
+
+__all__ = ["DASK_INSTALL", "ENGINES", "WORKER_LOST", "EngineMissing", "Execution", "Outcome", "WorkerLost",
+           "default_workers", "python_executable", "run_tasks"]

@@ -14,6 +14,8 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm, crs_string
+from .farms import add_farm_parameter, add_farms_output, compute_farms, write_one_farm
+from .parallel_params import add_parallel_parameters, execution_from
 
 REQUIRED_ALL = ("numpy", "shapely", "pyclipper", "scipy", "pyproj", "ortools", "cvxpy", "pyscipopt")
 
@@ -127,9 +129,11 @@ class PlanMission(CoveragePlannerAlgorithm):
         self.addParameter(QgsProcessingParameterFeatureSource(
             "DEPOT", self.tr("Depot (car start and end; default: the road nearest the farm's centre)"),
             [QgsProcessing.SourceType.TypeVectorPoint], optional=True))
+        add_farm_parameter(self)  # issue 12: one mission per farm
         self.add_fleet_parameters(car=True)
         self.add_seed_parameter()
         MissionParameters.add_advanced(self)
+        add_parallel_parameters(self)
         for name, label, typ in (
             ("SUBAREAS", "Sub-areas", QgsProcessing.SourceType.TypeVectorPolygon),
             ("TRAILS", "Trails", QgsProcessing.SourceType.TypeVectorLine),
@@ -138,6 +142,7 @@ class PlanMission(CoveragePlannerAlgorithm):
             ("STOPS", "Car stops", QgsProcessing.SourceType.TypeVectorPoint),
         ):
             self.add_sink(name, label, typ, main=name == "UAV_PATHS")
+        add_farms_output(self)
         self.addParameter(QgsProcessingParameterFileDestination(
             "REPORT", self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
         from .export_mission import add_export_folder_parameter
@@ -150,6 +155,9 @@ class PlanMission(CoveragePlannerAlgorithm):
         from ..core.report import mission_report
         from .convert import wkb_type
 
+        farm_field = self.parameterAsString(parameters, "FARM_FIELD", context)
+        if farm_field:
+            return compute_farms(self, parameters, context, feedback, progress, farm_field)
         fields, crs, fields_name = self.read_polygons(parameters, "FIELDS", context, feedback=feedback)
         if not fields:
             raise QgsProcessingException(self.tr(
@@ -162,8 +170,9 @@ class PlanMission(CoveragePlannerAlgorithm):
         from .export_mission import PlanExport
 
         export = PlanExport.from_parameters(self, parameters, context)  # checks EXPORT_FOLDER before planning
+        execution = execution_from(self, parameters, context)
         res = plan_mission(fields, obstacles, roads, depot, crs=crs_string(crs), settings=settings, progress=progress,
-                           no_fly=no_fly)
+                           no_fly=no_fly, execution=execution)
         rows = mission_rows(res)
         summary = mission_summary(res)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
@@ -175,6 +184,7 @@ class PlanMission(CoveragePlannerAlgorithm):
         # All computed and checked: only now write, so a failure leaves nothing half-written.
         out = {name: self.write_rows(parameters, name, context, layer.fields, wkb_type(layer), crs, rows[name])
                for name, layer in MISSION_LAYERS.items()}
+        out["FARMS"] = write_one_farm(self, parameters, context, fields_name, fields, crs, res)
         if export:
             out["EXPORT_FOLDER"] = export.write(feedback)
         if report_path:
