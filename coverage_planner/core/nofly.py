@@ -27,6 +27,9 @@ XY = tuple[float, float]
 
 #: Metres: a path may run along a grown area's edge; it must not go deeper in than this.
 EDGE_TOL = 1e-3
+#: Metres: the visibility graph's corners stand this far out from the grown areas, on an outline
+#: simplified within half of it (fewer nodes; never inside an area).
+NODE_SLACK = 0.2
 
 
 @dataclass(frozen=True)
@@ -71,6 +74,7 @@ class NoFlyAreas:
         self._tree = shapely.STRtree(self._inner) if self.parts else None
         self._part_tree = shapely.STRtree(self.parts) if self.parts else None
         self._cache: dict[tuple[XY, XY], Leg] = {}
+        self._corners: dict[int, list[XY]] = {}
 
     @property
     def empty(self) -> bool:
@@ -169,13 +173,38 @@ class NoFlyAreas:
         box = shapely.box(cx - r, cy - r, cx + r, cy + r)
         return set(int(i) for i in self._part_tree.query(box, predicate="intersects"))
 
+    def _corners_of(self, i: int) -> list[XY]:
+        """The nodes a shortest path may turn at round grown area ``i``: the convex corners of the area
+        grown by :data:`NODE_SLACK` and simplified within it (a wood's outline of hundreds of vertices
+        becomes a few dozen; the simplified outline stays outside the area, so its corners are free
+        air). A shortest path round polygons bends only at convex corners."""
+        if i not in self._corners:
+            poly = self.parts[i].buffer(NODE_SLACK, join_style="mitre", mitre_limit=2.0).simplify(
+                NODE_SLACK / 2, preserve_topology=True)
+            out: list[XY] = []
+            for ring in getattr(poly, "geoms", [poly]):
+                for k, r in enumerate((ring.exterior, *ring.interiors)):
+                    xy = np.asarray(r.coords)[:-1]
+                    if len(xy) < 3:
+                        continue
+                    prev, nxt = np.roll(xy, 1, axis=0), np.roll(xy, -1, axis=0)
+                    cross = (xy[:, 0] - prev[:, 0]) * (nxt[:, 1] - xy[:, 1]) - (xy[:, 1] - prev[:, 1]) * (
+                        nxt[:, 0] - xy[:, 0])
+                    # exterior rings come counter-clockwise from shapely's buffer: convex corners turn left;
+                    # a hole's ring is clockwise, and the corners that bulge into the hole turn right
+                    ccw = shapely.LinearRing(r.coords).is_ccw
+                    keep = cross > 0 if ccw else cross < 0
+                    if k > 0:  # a hole: the corners that poke into it
+                        keep = ~keep
+                    out.extend((float(x), float(y)) for x, y in xy[keep])
+            self._corners[i] = out
+        return self._corners[i]
+
     def _shortest(self, a: XY, b: XY, parts: Sequence[int]) -> list[XY] | None:
         """Dijkstra over the visibility graph of ``a``, ``b`` and the corners of ``parts``."""
         corners: list[XY] = []
         for i in parts:
-            poly = self.parts[i]
-            for ring in (poly.exterior, *poly.interiors):
-                corners.extend((float(x), float(y)) for x, y in ring.coords[:-1])
+            corners.extend(self._corners_of(i))
         nodes = [a, b] + list(dict.fromkeys(corners))
         n = len(nodes)
         xy = np.asarray(nodes, dtype=float)

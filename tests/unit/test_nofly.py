@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from shapely.geometry import LineString, Point, box
 
 from coverage_planner.core.errors import InfeasibleError
-from coverage_planner.core.nofly import NoFlyAreas
+from coverage_planner.core.nofly import NODE_SLACK, NoFlyAreas
 
 
 def test_clear_line_flies_straight():
@@ -29,7 +29,9 @@ def test_a_barn_between_is_flown_around_at_the_clearance():
     assert route.distance(barn) >= 2.0 - 1e-6
     # hand-computed: (0,5) -> (48,12) -> (72,12) -> (120,5), or the same below (y = -2)
     expect = math.hypot(48, 7) + 24 + math.hypot(48, 7)
-    assert leg.length == pytest.approx(expect, abs=1e-6)
+    # its corners stand NODE_SLACK (0.2 m) farther out, on the diagonal of the mitre: a few cm longer
+    assert expect <= leg.length <= expect + 4 * NODE_SLACK
+    assert route.distance(barn) <= 2.0 + 2 * NODE_SLACK
 
 
 def test_a_wall_of_buildings_is_gone_round_not_through():
