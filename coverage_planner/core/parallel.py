@@ -250,6 +250,25 @@ def _terminate(pool) -> None:
         p.terminate()
     for p in procs:
         p.join(timeout=2.0)
+    if queue is not None:
+        _drain(queue)
+
+
+def _drain(queue, timeout: float = 2.0) -> None:
+    """Lets the pool's feeder thread finish: what it still writes to the killed workers is read
+    and dropped here until the pool's manager closes the queue and the feeder exits (no thread
+    is left blocked in a write when the interpreter exits)."""
+    feeder = getattr(queue, "_thread", None)
+    reader = getattr(queue, "_reader", None)
+    end = time.monotonic() + timeout
+    while feeder is not None and reader is not None and feeder.is_alive() and time.monotonic() < end:
+        try:
+            if reader.poll(0.05):
+                reader.recv_bytes()
+        except (OSError, EOFError):
+            break
+    if feeder is not None:
+        feeder.join(timeout=max(0.0, end - time.monotonic()))
 
 
 def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: str,

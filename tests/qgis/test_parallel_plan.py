@@ -87,8 +87,9 @@ def test_cancel_during_a_parallel_run_stops_within_two_seconds_and_writes_nothin
     c = CancelWhenFirstSubareaIsDone(QgsProcessingFeedback)
     fb = c.make()
     outs = {k: str(tmp_path / f"{k.lower()}.gpkg") for k in DEMO_DIGESTS}
+    # Paths, not layer objects: the exception's traceback would keep a layer alive past QGIS's exit (a crash).
     with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
-        run_alg("planmission", {**_layers(), "SEED": 0, "WORKERS": 2, **outs,
+        run_alg("planmission", {**FILES, "SEED": 0, "WORKERS": 2, **outs,
                                 "REPORT": str(tmp_path / "report.html")}, feedback=fb)
     stopped = time.perf_counter()
     assert c.asked_at is not None, "the run never reached the parallel stage"
