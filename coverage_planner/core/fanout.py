@@ -67,7 +67,7 @@ def run_in_order(fn: Callable[[Any], tuple[Any, TaskLog]], tasks: Sequence[Any],
 
     Each task's log is replayed in task order after all have finished (a worker cannot talk
     to QGIS); a line per finished task says which one, as it finishes. With one worker and
-    ``in_process`` given, ``in_process(task, progress)`` runs here instead, with the fine
+    ``in_process`` given (or only one task), ``in_process(task, progress)`` runs here instead, with the fine
     progress and cancel of the caller's own Progress. ``costs`` (an estimate per task) send
     the largest tasks first, so the last one to finish is a small one; results stay in task order.
 
@@ -76,7 +76,7 @@ def run_in_order(fn: Callable[[Any], tuple[Any, TaskLog]], tasks: Sequence[Any],
     PlanningError : the first failed task's error, in task order (the same one whatever the workers).
     Canceled : the user cancelled.
     """
-    if execution.in_process and in_process is not None:
+    if in_process is not None and (execution.in_process or len(tasks) <= 1):  # one task: here, with fine cancel
         out = []
         for k, t in enumerate(tasks):
             check_canceled(progress)
