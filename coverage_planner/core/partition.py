@@ -1144,9 +1144,11 @@ class _Search:
             attempt += 1
             checks = self._check_all(cells, group.label)
             fails = [c for c in checks if not c.ok]
+            # A search step, not a failure: worded as progress.
             self.prog.info(
-                f"{group.label}: {len(checks)} sub-areas, {len(fails)} infeasible"
-                + "".join(f"; {_describe(c)}: {c.reason}" for c in fails)
+                f"{group.label}: trying {len(checks)} sub-areas: all fit." if not fails else
+                f"{group.label}: trying {len(checks)} sub-areas: {len(fails)} do not fit one battery cycle yet, "
+                "searching on (" + "; ".join(f"{_describe(c)}: {c.reason}" for c in fails) + ")."
             )
             if best_try is None or len(fails) < sum(not c.ok for c in best_try):
                 best_try = checks

@@ -71,6 +71,7 @@ class TrailStageResult:
     total_turns: int
     warnings: tuple[str, ...] = ()
     per_field: tuple[FieldTrails, ...] = ()
+    narrow_area: float = 0.0  # m² left unsprayed because narrower than one swath
 
 
 def run_trails(
@@ -106,6 +107,7 @@ def run_trails(
     cov_num = cov_den = over_num = raw_num = spray_den = 0.0
     total_len = 0.0
     total_turns = 0
+    narrow_area = 0.0
     per_field = []
     n = len(farm.fields)
     for i, fa in enumerate(farm.fields):
@@ -117,6 +119,7 @@ def run_trails(
         else:
             res = zigzag_trails(fa.sprayable, swath_width, field_id=fa.fid, first_id=next_id, progress=sub)
         warnings.extend(res.warnings)
+        narrow_area += float(getattr(res, "narrow_area", 0.0))
         flen = 0.0
         fturns = 0
         for t in res.trails:
@@ -152,6 +155,7 @@ def run_trails(
         total_turns=total_turns,
         warnings=tuple(warnings),
         per_field=tuple(per_field),
+        narrow_area=narrow_area,
     )
 
 

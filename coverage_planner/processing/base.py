@@ -16,10 +16,28 @@ from qgis.core import (
     QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
-from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
 from ..__about__ import RESOURCES_DIR
+from .i18n import tr
+
+#: Decimals a number shows in the dialog, by the unit in its label ("Swath width (m)"); integers show none.
+DECIMALS_BY_UNIT = {"m": 1, "m/s": 1, "m/s²": 2, "min": 1, "s": 1, "ms": 0, "L": 1, "L/ha": 1, "%": 0, "km": 2}
+#: Where the unit's rule does not fit the parameter.
+DECIMALS_OF = {"COMM_RADIUS": 0, "MIQP_TIME_LIMIT_S": 0}
+
+
+def decimals_for(name: str, label: str) -> int:
+    """The decimals of a (non-integer) number parameter: :data:`DECIMALS_OF`, else by the unit in
+    the first parentheses of its label, else 2."""
+    import re
+
+    if name in DECIMALS_OF:
+        return DECIMALS_OF[name]
+    m = re.search(r"\(([^)]*)\)", label)
+    unit = m.group(1).split(";")[0].split(",")[0].split(" ")[0].strip() if m else ""
+    return DECIMALS_BY_UNIT.get(unit, 2)
+
 
 #: Python packages the planning core needs, with what to tell the user when one is missing.
 REQUIRED = ("numpy", "shapely", "pyclipper", "scipy", "pyproj")
@@ -66,8 +84,16 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
     GROUP_ID = "coverageplanning"
     NEEDS: tuple[str, ...] = REQUIRED
 
+    #: Toolbox search words of every algorithm; a subclass adds its own in TAGS.
+    COMMON_TAGS = ("drone", "UAV", "spraying", "agriculture", "coverage", "farm", "crop protection",
+                   "path planning", "fleet")
+    TAGS: tuple[str, ...] = ()
+
     def tr(self, text: str) -> str:
-        return QCoreApplication.translate("CoveragePlanner", text)
+        return tr(text)
+
+    def tags(self) -> list[str]:
+        return [self.tr(t) for t in self.COMMON_TAGS + self.TAGS]
 
     def createInstance(self):  # noqa: N802
         return type(self)()
@@ -87,17 +113,16 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
     def icon(self) -> QIcon:
         return QIcon(str(RESOURCES_DIR / "icons" / "coverage_planner.svg"))
 
-    def _help_path(self) -> Path:
-        return RESOURCES_DIR / "help" / f"{self.NAME}.md"
-
     def shortHelpString(self) -> str:  # noqa: N802
-        p = self._help_path()
-        if not p.exists():
-            return ""
-        return markdown_to_html(p.read_text(encoding="utf-8"))
+        from .help import help_body
+
+        return help_body(self)
 
     def helpUrl(self) -> str:  # noqa: N802
-        return self._help_path().as_uri() if self._help_path().exists() else ""
+        from .help import help_file
+
+        path = help_file(self)
+        return path.as_uri() if path is not None else ""
 
     # -- shared parameter builders -------------------------------------------------
     def add_number(self, name: str, label: str, default: float, *, minimum: float | None = None,
@@ -105,6 +130,8 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                    optional: bool = False) -> None:
         typ = QgsProcessingParameterNumber.Type.Integer if integer else QgsProcessingParameterNumber.Type.Double
         p = QgsProcessingParameterNumber(name, self.tr(label), typ, default, optional)
+        if not integer:
+            p.setMetadata({"widget_wrapper": {"decimals": decimals_for(name, label)}})
         if minimum is not None:
             p.setMinimum(minimum)
         if maximum is not None:
@@ -114,13 +141,16 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         self.addParameter(p)
 
     def add_sink(self, name: str, label: str, typ, *, main: bool = False) -> None:
-        """An output layer. Every output is optional, as in QGIS's own algorithms: the main one
-        defaults to a temporary layer, the others are written only when given a destination
-        (the dialog creates them by default; ``qgis_process`` skips those it is not given)."""
+        """An output layer; keep ``label`` short (it becomes the layer's name in the Layers panel; the
+        help says what the layer holds). Every output is optional, as in QGIS's own
+        algorithms: the main one defaults to a temporary layer, the others are written only when
+        given a destination (the dialog creates them by default; ``qgis_process`` skips those it is
+        not given)."""
         from qgis.core import QgsProcessingParameterFeatureSink
 
         default = QgsProcessing.TEMPORARY_OUTPUT if main else None
-        self.addParameter(QgsProcessingParameterFeatureSink(name, self.tr(label), typ, default, True, True))
+        self.addParameter(QgsProcessingParameterFeatureSink(
+            name, self.tr(label), typ, default, True, True))
 
     # The number parameters every algorithm shares, in one table: (parameter, label, integer, group).
     # The parameter is the Fleet, CarSpec or MissionSettings field in upper case, and its default is
@@ -386,37 +416,6 @@ def check_source_type(source, name: str, layer_name: str, want, want_label: str,
 def crs_string(crs) -> str:
     """What pyproj should read for a QGIS CRS: its authority id, else its WKT."""
     return crs.authid() or crs.toWkt()
-
-
-def markdown_to_html(text: str) -> str:
-    """Enough Markdown for help pages: headings, paragraphs, lists, **bold** and `code`."""
-    import html
-    import re
-
-    out = []
-    in_list = False
-    for raw in text.splitlines():
-        line = raw.rstrip()
-        esc = html.escape(line)
-        esc = re.sub(r"\*\*(.+?)\*\*", r"<b>\1</b>", esc)
-        esc = re.sub(r"`(.+?)`", r"<code>\1</code>", esc)
-        if line.startswith("- "):
-            if not in_list:
-                out.append("<ul>")
-                in_list = True
-            out.append(f"<li>{esc[2:]}</li>")
-            continue
-        if in_list:
-            out.append("</ul>")
-            in_list = False
-        if line.startswith("#"):
-            level = min(len(line) - len(line.lstrip("#")) + 1, 4)
-            out.append(f"<h{level}>{esc.lstrip('#').strip()}</h{level}>")
-        elif line:
-            out.append(f"<p>{esc}</p>")
-    if in_list:
-        out.append("</ul>")
-    return "\n".join(out)
 
 
 __all__ = ["CoveragePlannerAlgorithm", "FeedbackProgress", "QgsProcessing", "crs_string"]

@@ -29,7 +29,6 @@ from qgis.core import (
     QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFolderDestination,
-    QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
 
@@ -474,10 +473,8 @@ class ExportMission(CoveragePlannerAlgorithm):
             "CAR_ROUTE", self.tr("Car route (planmission's CAR_ROUTE), for GPX and KML"),
             [QgsProcessing.SourceType.TypeVectorLine], optional=True))
         self.add_number("SPRAY_ALTITUDE", "Spray altitude (m above the take-off point)", 3.0)
-        p = QgsProcessingParameterNumber("TRANSIT_ALTITUDE", self.tr(
-            "Transit altitude (m above the take-off point; empty: the spray altitude)"),
-            QgsProcessingParameterNumber.Type.Double, None, True)
-        self.addParameter(p)
+        self.add_number("TRANSIT_ALTITUDE", "Transit altitude (m above the take-off point; empty: the spray altitude)",
+                        None, optional=True)
         self.addParameter(QgsProcessingParameterEnum(
             "FIRMWARE", self.tr("Autopilot firmware"), list(self.FIRMWARES), defaultValue=0))
         self.add_number("FENCE_MARGIN", "Geofence margin around the sub-area and its stops (m)", 20.0)
@@ -553,7 +550,7 @@ def settings_from(alg, parameters, context):
 
 def add_export_folder_parameter(alg) -> None:
     p = QgsProcessingParameterFolderDestination(
-        "EXPORT_FOLDER", alg.tr("Ground-station files (QGroundControl, Mission Planner, GPX, KML; optional)"),
+        "EXPORT_FOLDER", alg.tr("Ground-station files"),
         None, True, False)
     alg.addParameter(p)
 

@@ -70,6 +70,12 @@ class GenerateTrails(CoveragePlannerAlgorithm):
                          narrow=narrow, progress=progress)
         for w in res.warnings:
             progress.warn(w)
+        if narrow == "skip" and res.narrow_area > 0:
+            progress.warn(self.tr(
+                "{:,.0f} m² narrower than one swath is left unsprayed: set '{}' to '{}' ({}) to spray it along a "
+                "centre line, accepting drift beyond the edges."
+            ).format(res.narrow_area, self.tr("Parts narrower than one swath"), self.tr(NARROW_LABELS["centreline"]),
+                     self.NARROW_PARTS))
         # Everything is computed: only now open the sink, so a failure leaves nothing half-written.
         dest = self.write_rows(parameters, self.TRAILS, context, GENERATED_TRAILS.fields,
                                wkb_type(GENERATED_TRAILS), crs, res.rows)

@@ -30,7 +30,7 @@ class PartitionFarm(CoveragePlannerAlgorithm):
             what = ("area balance", "perimeter balance", "compactness (largest perimeter)")[k - 1]
             self.add_number(f"W{k}", f"Fitness weight W{k}: {what} (equation 1)", 1.0, minimum=0.0, advanced=True)
         self.add_sink("SUBAREAS", "Sub-areas", QgsProcessing.SourceType.TypeVectorPolygon, main=True)
-        self.add_sink("STOPS", "Car stops (the stop that proves each sub-area feasible)",
+        self.add_sink("STOPS", "Car stops",
                       QgsProcessing.SourceType.TypeVectorPoint)
 
     def compute(self, parameters, context, feedback, progress):

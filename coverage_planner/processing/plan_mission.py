@@ -125,8 +125,8 @@ class PlanMission(CoveragePlannerAlgorithm):
         for name, label, typ in (
             ("SUBAREAS", "Sub-areas", QgsProcessing.SourceType.TypeVectorPolygon),
             ("TRAILS", "Trails", QgsProcessing.SourceType.TypeVectorLine),
-            ("UAV_PATHS", "UAV paths (one per sortie, M = s since start)", QgsProcessing.SourceType.TypeVectorLine),
-            ("CAR_ROUTE", "Car route (M = s since start)", QgsProcessing.SourceType.TypeVectorLine),
+            ("UAV_PATHS", "UAV paths", QgsProcessing.SourceType.TypeVectorLine),
+            ("CAR_ROUTE", "Car route", QgsProcessing.SourceType.TypeVectorLine),
             ("STOPS", "Car stops", QgsProcessing.SourceType.TypeVectorPoint),
         ):
             self.add_sink(name, label, typ, main=name == "UAV_PATHS")

@@ -46,8 +46,8 @@ class PlanUavPaths(CoveragePlannerAlgorithm):
         self.add_fleet_parameters()
         self.add_seed_parameter()
         MissionParameters.add_advanced(self, self.ADVANCED)
-        self.add_sink("TRAILS", "Trails (as flown, from the access point)", QgsProcessing.SourceType.TypeVectorLine)
-        self.add_sink("UAV_PATHS", "UAV paths (one per sortie, car to car)", QgsProcessing.SourceType.TypeVectorLine,
+        self.add_sink("TRAILS", "Trails", QgsProcessing.SourceType.TypeVectorLine)
+        self.add_sink("UAV_PATHS", "UAV paths", QgsProcessing.SourceType.TypeVectorLine,
                       main=True)
 
     def compute(self, parameters, context, feedback, progress):

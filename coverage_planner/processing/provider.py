@@ -2,10 +2,60 @@
 
 from __future__ import annotations
 
-from qgis.core import QgsProcessingProvider
+from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingProvider
 from qgis.PyQt.QtGui import QIcon
 
 from ..__about__ import RESOURCES_DIR, __version__
+from .i18n import tr
+
+#: The Processing models the provider ships (resources/models/<file>.model3, made by scripts/make_model.py).
+MODEL_FILE = RESOURCES_DIR / "models" / "coverage_mission.model3"
+
+
+class CoverageMissionModel(QgsProcessingModelAlgorithm):
+    """resources/models/coverage_mission.model3 as an algorithm of this provider: in the toolbox under
+    the plugin's group, with a fixed name (``coverageplanner:coveragemission``), tags and help."""
+
+    NAME = "coveragemission"
+
+    def __init__(self) -> None:
+        super().__init__()
+        if not self.fromFile(str(MODEL_FILE)):
+            raise RuntimeError(f"{MODEL_FILE} could not be read")  # a broken zip; test_zip guards it
+
+    def createInstance(self):  # noqa: N802
+        return CoverageMissionModel()
+
+    def name(self) -> str:
+        return self.NAME
+
+    def displayName(self) -> str:  # noqa: N802
+        return tr("Coverage mission (stage by stage)")
+
+    def group(self) -> str:
+        return tr("Coverage planning")
+
+    def groupId(self) -> str:  # noqa: N802
+        return "coverageplanning"
+
+    def icon(self) -> QIcon:
+        return QIcon(str(RESOURCES_DIR / "icons" / "coverage_planner.svg"))
+
+    def tags(self) -> list[str]:
+        from .base import CoveragePlannerAlgorithm
+
+        return [tr(t) for t in CoveragePlannerAlgorithm.COMMON_TAGS + ("model",)]
+
+    def shortHelpString(self) -> str:  # noqa: N802
+        from .help import help_body
+
+        return help_body(self)
+
+    def helpUrl(self) -> str:  # noqa: N802
+        from .help import help_file
+
+        path = help_file(self)
+        return path.as_uri() if path is not None else ""
 
 
 class CoveragePlannerProvider(QgsProcessingProvider):
@@ -34,3 +84,5 @@ class CoveragePlannerProvider(QgsProcessingProvider):
 
         for alg in (GenerateTrails(), PlanMission(), PartitionFarm(), PlanUavPaths(), RouteCar(), ExportMission()):
             self.addAlgorithm(alg)
+        if MODEL_FILE.exists():
+            self.addAlgorithm(CoverageMissionModel())

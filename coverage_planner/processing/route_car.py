@@ -28,10 +28,10 @@ class RouteCar(CoveragePlannerAlgorithm):
             "DEPOT", self.tr("Depot (car start and end; default: the road nearest the sub-areas' centre)"),
             [QgsProcessing.SourceType.TypeVectorPoint], optional=True))
         self.add_fleet_parameters(car=True)
-        self.add_sink("CAR_ROUTE", "Car route (M = s since start)", QgsProcessing.SourceType.TypeVectorLine,
+        self.add_sink("CAR_ROUTE", "Car route", QgsProcessing.SourceType.TypeVectorLine,
                       main=True)
         self.add_sink("STOPS", "Car stops", QgsProcessing.SourceType.TypeVectorPoint)
-        self.add_sink("TIMED_UAV_PATHS", "UAV paths with times (M = s since start)",
+        self.add_sink("TIMED_UAV_PATHS", "Timed UAV paths",
                       QgsProcessing.SourceType.TypeVectorLine)
 
     def compute(self, parameters, context, feedback, progress):

@@ -102,6 +102,10 @@ def test_one_awkward_field_does_not_sink_the_layer(run_alg, tmp_path):
                                            "TRAILS": str(tmp_path / "c.gpkg")})
     fids2 = {f["field_fid"] for f in read_layer(tmp_path / "c.gpkg").getFeatures()}
     assert fids2 == {1, 2}
+    # the hint names this algorithm's own parameter, by label and id, once
+    hints = [w for w in fb.warnings if "NARROW_PARTS" in w]
+    assert len(hints) == 1 and "'Parts narrower than one swath'" in hints[0], fb.warnings
+    assert not [w for w in fb2.warnings if "NARROW_PARTS" in w]
 
 
 @pytest.mark.skipif(not (FARM / "fields.geojson").exists(), reason="sample farm not generated")

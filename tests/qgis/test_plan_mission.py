@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 
 import pytest
@@ -76,6 +77,20 @@ def test_sample_farm_plan_meets_the_output_contract(sample_plan):
     assert sorted(f["visit_order"] for f in lyrs["SUBAREAS"].getFeatures()) == list(range(1, n + 1))
     assert lyrs["STOPS"].featureCount() == 2 * n
     assert res["COVERAGE"] >= 0.99 and res["OVERSPRAY"] <= 0.002
+
+
+def test_sample_farm_log_reads_as_progress_and_names_only_its_own_parameters(sample_plan, provider):
+    """Every hint in the log names a parameter planmission has (no NARROW_PARTS, which it has not),
+    and the partition's search steps do not read as failures."""
+    res, fb, tmp = sample_plan
+    alg = provider.algorithm("planmission")
+    log = fb.warnings + fb.infos
+    assert any("narrower than one swath" in w for w in fb.warnings)  # the sample farm's narrow part
+    for line in log:
+        for token in re.findall(r"(?<![\w'`])[A-Z][A-Z0-9]*_[A-Z0-9_]+(?![\w'`])", line):
+            assert alg.parameterDefinition(token) is not None, (token, line)
+        assert "infeasible" not in line, line
+    assert any("trying" in line and "all fit" in line for line in fb.infos)
 
 
 def test_sample_farm_every_trail_once_and_every_sortie_within_limits(sample_plan):

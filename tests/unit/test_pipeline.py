@@ -109,10 +109,11 @@ def test_run_trails_keeps_going_past_awkward_fields():
     res = run_trails(fields, obstacles, crs="EPSG:32654", swath_width=6.5)
     assert {r.attributes["field_fid"] for r in res.rows} == {1}
     assert res.warnings == (
-        "field 2: the whole field (796 m²) is narrower than one swath (6.5 m) and left unsprayed; choose "
-        "'spray a centre line' for NARROW_PARTS to spray it, accepting drift beyond the edges.",
+        "field 2: the whole field (796 m²) is narrower than one swath (6.5 m) and left unsprayed (only a "
+        "centre-line pass, drifting beyond the edges, could spray it).",
         "field 3: obstacles cover the whole field; nothing to spray, field skipped.",
     )
+    assert res.narrow_area == pytest.approx(796, abs=1)
     assert [(f.field_fid, f.trails > 0, f.skipped) for f in res.per_field] == [
         (1, True, False), (2, False, False), (3, False, True)]
     assert res.coverage >= 0.99

@@ -355,8 +355,9 @@ def offset_trails(
     if targets and narrow == "skip":
         narrow_area = st.total_area if whole else float(sum(p.area for p in targets))
         warnings.append(
-            f"{narrow_phrase(field_id, whole, st.total_area, targets, w)} and left unsprayed; "
-            "choose 'spray a centre line' for NARROW_PARTS to spray it, accepting drift beyond the edges."
+            # No parameter named here: the calling algorithm says how to spray it, if it can.
+            f"{narrow_phrase(field_id, whole, st.total_area, targets, w)} and left unsprayed "
+            "(only a centre-line pass, drifting beyond the edges, could spray it)."
         )
     elif targets:
         field_geom = MultiPolygon(st.parts).buffer(0) if len(st.parts) > 1 else st.parts[0]
