@@ -105,6 +105,7 @@ def build_model():
         src = next(a for a in (part_alg, uav_alg, car_alg) if a.parameterDefinition(name) is not None)
         d = src.parameterDefinition(name)
         p = QgsProcessingParameterNumber(name, d.description(), d.dataType(), d.defaultValue())
+        p.setMetadata(d.metadata())  # the decimals the dialog shows
         if name in KNOBS:
             p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
         add_input(p, x, 60)

@@ -164,9 +164,7 @@ def test_toolbox_search_finds_the_algorithms_by_tag(provider):
 def test_numbers_show_sensible_decimals(provider):
     from qgis.core import QgsProcessingParameterNumber
 
-    for alg in algorithms(provider):
-        if alg.name() == "coveragemission":
-            continue
+    for alg in algorithms(provider):  # the model's numbers too (scripts/make_model.py copies them)
         for d in alg.parameterDefinitions():
             if isinstance(d, QgsProcessingParameterNumber) and d.dataType() == QgsProcessingParameterNumber.Type.Double:
                 dec = d.metadata().get("widget_wrapper", {}).get("decimals")
