@@ -25,7 +25,7 @@ from .geometry import Farm, prepare_farm
 from .model import NARROW_MODES, PATTERNS, CarTour, Fleet, MissionSettings, Point, SubAreaStops, Trail, UavPlan
 from .outputs import CarRouteLeg, Row
 from .partition import PartitionResult
-from .progress import NullProgress, Progress, SubProgress, check_canceled
+from .progress import NullProgress, Progress, SubProgress, begin_step, check_canceled
 from .roads import RoadGraph
 from .steps import (
     RoadIn,
@@ -265,6 +265,17 @@ def _check_fields_reachable(farm: Farm, graph: RoadGraph, comp: int, fleet: Flee
         )
 
 
+#: plan_mission's named steps and the share of its progress each takes: (key, start, end).
+MISSION_STEPS: tuple[tuple[str, float, float], ...] = (
+    ("prepare", 0.0, 0.02),
+    ("partition", 0.02, 0.3),
+    ("uavs", 0.3, 0.8),
+    ("car", 0.8, 0.95),
+    ("check", 0.95, 1.0),
+)
+_SPAN = {key: (start, end) for key, start, end in MISSION_STEPS}
+
+
 def plan_mission(
     fields: Sequence[FeatureIn],
     obstacles: Sequence[FeatureIn],
@@ -293,17 +304,19 @@ def plan_mission(
     t_all = t = time.perf_counter()
 
     # 0. the farm and the roads in the local frame; the depot
+    begin_step(progress, "prepare")
     prep = prepare_mission(fields, obstacles, roads, depot, crs=crs, settings=settings, progress=progress)
     farm, graph = prep.farm, prep.graph
     timings["prepare_s"] = time.perf_counter() - t
 
     # 1. partition into sub-areas, each with its trails and a stop that proves it feasible
     t = time.perf_counter()
+    begin_step(progress, "partition")
     part = partition_farm(
         [(fa.fid, fa.sprayable) for fa in farm.fields if not fa.sprayable.is_empty],
         fleet, stop_candidates=prep.candidates, seed=settings.seed,
         population=settings.partition_population, iterations=settings.partition_iterations,
-        progress=SubProgress(progress, 0.0, 0.3),
+        progress=SubProgress(progress, *_SPAN["partition"]),
     )
     if not any(sa.trails for sa in part.subareas):
         raise InputError(no_trail_message(farm, fleet))
@@ -313,23 +326,28 @@ def plan_mission(
 
     # 2. per sub-area: UAV plan from the witness stop (RKGA + OR-Tools), then the access-point MIQP
     t = time.perf_counter()
+    begin_step(progress, "uavs")
     uav: dict[int, SubAreaPlan] = {}
     n = len(part.subareas)
+    lo, hi = _SPAN["uavs"]
     for i, (sa, stop) in enumerate(zip(part.subareas, part.stops)):
         check_canceled(progress)
         uav[sa.subarea_id] = plan_uavs(sa.trails, stop, stop, settings, subarea_id=sa.subarea_id,
-                                       progress=SubProgress(progress, 0.3 + 0.5 * i / n, 0.3 + 0.5 * (i + 1) / n))
+                                       progress=SubProgress(progress, lo + (hi - lo) * i / n,
+                                                            lo + (hi - lo) * (i + 1) / n))
     timings["uav_s"] = time.perf_counter() - t
 
     # 3. the car: stops under radio range and battery, the tour over sub-areas, the timeline
     t = time.perf_counter()
+    begin_step(progress, "car")
     witnesses = {sa.subarea_id: stop for sa, stop in zip(part.subareas, part.stops)}
     car = plan_car(graph, {sid: u.plan for sid, u in uav.items()}, prep.depot, settings, witnesses=witnesses,
-                   area_m2=farm.area, progress=SubProgress(progress, 0.8, 0.95))
+                   area_m2=farm.area, progress=SubProgress(progress, *_SPAN["car"]))
     timings["car_s"] = time.perf_counter() - t
 
     # 4. the checker: the plan is returned only if every promise holds
     t = time.perf_counter()
+    begin_step(progress, "check")
     trails = [tr for sa in part.subareas for tr in sa.trails]
     chk = check_plan(sprayable=farm.sprayable, trails=trails, plans=car.plans, timeline=car.timeline,
                      graph=graph, fleet=fleet)

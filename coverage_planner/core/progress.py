@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 from .errors import Canceled
 
@@ -23,13 +23,33 @@ class Progress(Protocol):
         """True once the user asked to stop."""
 
 
+@runtime_checkable
+class StepProgress(Progress, Protocol):
+    """Progress that also shows which named step of a long driver is running (the QGIS floor
+    shows it as a step of its own)."""
+
+    def step(self, key: str) -> None:
+        """The step ``key`` (one of the driver's step keys, e.g. :data:`pipeline.MISSION_STEPS`) begins."""
+
+
+def begin_step(progress: Progress | None, key: str) -> None:
+    """Tells ``progress`` that the step ``key`` begins (when it shows steps), then checks for cancel."""
+    if isinstance(progress, StepProgress):
+        progress.step(key)
+    check_canceled(progress)
+
+
 class NullProgress:
-    """Progress that records warnings and never cancels (library and test use)."""
+    """Progress that records warnings and steps and never cancels (library and test use)."""
 
     def __init__(self) -> None:
         self.warnings: list[str] = []
         self.messages: list[str] = []
+        self.steps: list[str] = []
         self.fraction = 0.0
+
+    def step(self, key: str) -> None:
+        self.steps.append(key)
 
     def set_fraction(self, fraction: float) -> None:
         self.fraction = fraction

@@ -235,7 +235,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         self._feedback = feedback
         try:
             try:
-                out = self.compute(parameters, context, feedback, FeedbackProgress(feedback))
+                out = self.compute(parameters, context, feedback, self.make_progress(feedback))
                 self._commit_outputs(context)
                 return out
             except BaseException:
@@ -262,6 +262,10 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
             return
         loads = context.layersToLoadOnCompletion()
         context.setLayersToLoadOnCompletion({self._staged_paths.get(k, k): v for k, v in loads.items()})
+
+    def make_progress(self, feedback) -> FeedbackProgress:
+        """The core's Progress on ``feedback`` (an algorithm with named steps returns a StepFeedback)."""
+        return FeedbackProgress(feedback)
 
     def compute(self, parameters, context, feedback, progress: FeedbackProgress) -> dict[str, Any]:
         raise NotImplementedError

@@ -136,12 +136,20 @@ class PlanMission(CoveragePlannerAlgorithm):
 
         add_export_folder_parameter(self)  # issue 9: ground-station files (exportmission's defaults)
 
+    def make_progress(self, feedback):
+        from ..core.pipeline import MISSION_STEPS
+        from .feedback import StepFeedback
+
+        return StepFeedback(feedback, MISSION_STEPS)
+
     def compute(self, parameters, context, feedback, progress):
         from ..core.outputs import MISSION_LAYERS
         from ..core.pipeline import mission_rows, mission_summary, plan_mission
+        from ..core.progress import begin_step
         from ..core.report import mission_report
         from .convert import wkb_type
 
+        begin_step(progress, "read")
         fields, crs, fields_name = self.read_polygons(parameters, "FIELDS", context, feedback=feedback)
         if not fields:
             raise QgsProcessingException(self.tr(
@@ -154,6 +162,7 @@ class PlanMission(CoveragePlannerAlgorithm):
 
         export = PlanExport.from_parameters(self, parameters, context)  # checks EXPORT_FOLDER before planning
         res = plan_mission(fields, obstacles, roads, depot, crs=crs_string(crs), settings=settings, progress=progress)
+        begin_step(progress, "write")
         rows = mission_rows(res)
         summary = mission_summary(res)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
@@ -169,6 +178,7 @@ class PlanMission(CoveragePlannerAlgorithm):
             out["EXPORT_FOLDER"] = export.write(feedback)
         if report_path:
             out["REPORT"] = self.write_text(report_path, html)
+        progress.set_fraction(1.0)
         for w in res.warnings:
             progress.warn(w)
         feedback.pushInfo(self.tr(

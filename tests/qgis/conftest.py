@@ -39,6 +39,7 @@ def run_alg(provider):
             super().__init__()
             self.warnings: list[str] = []
             self.infos: list[str] = []
+            self.texts: list[str] = []  # progress texts: the named steps
 
         def pushWarning(self, text):  # noqa: N802
             self.warnings.append(text)
@@ -47,6 +48,10 @@ def run_alg(provider):
         def pushInfo(self, text):  # noqa: N802
             self.infos.append(text)
             super().pushInfo(text)
+
+        def setProgressText(self, text):  # noqa: N802
+            self.texts.append(text)
+            super().setProgressText(text)
 
     def run(alg: str, params: dict, feedback=None):
         fb = feedback or Recorder()

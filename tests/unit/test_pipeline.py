@@ -11,7 +11,8 @@ from shapely.geometry import LineString, Point, box
 
 from coverage_planner.core.errors import PlanningError
 from coverage_planner.core.model import Fleet
-from coverage_planner.core.pipeline import MissionSettings, mission_rows, plan_mission, run_trails
+from coverage_planner.core.pipeline import MISSION_STEPS, MissionSettings, mission_rows, plan_mission, run_trails
+from coverage_planner.core.progress import NullProgress
 
 X0, Y0 = 500_000.0, 4_180_000.0  # UTM 54N, metres
 FAST = MissionSettings(partition_population=30, partition_iterations=4, uav_population=12, uav_iterations=1,
@@ -98,8 +99,10 @@ def test_a_small_fleet_still_gets_a_plan_with_more_subareas():
     fields = [(1, box(X0, Y0 + 6, X0 + 170, Y0 + 166))]  # 27,200 m²: ~4,200 m of trails
     roads = [(LineString([(X0 - 20, Y0), (X0 + 300, Y0)]), "track")]
     s1 = MissionSettings(**{**FAST.__dict__, "fleet": Fleet(num_uavs=1)})
-    res = plan_mission(fields, [], roads, None, crs="EPSG:32654", settings=s1)
+    progress = NullProgress()
+    res = plan_mission(fields, [], roads, None, crs="EPSG:32654", settings=s1, progress=progress)
     assert len(res.partition.subareas) >= 2  # one tank sprays 3,600 m
+    assert progress.steps == [k for k, _, _ in MISSION_STEPS]  # the named steps, in order
     assert all(len(p.sorties) == 1 for p in res.plans.values())
 
 

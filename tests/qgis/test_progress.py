@@ -1,0 +1,75 @@
+"""planmission's progress: named steps in order, and a cancel that leaves no output behind."""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+from qgis.core import QgsProcessingException, QgsProcessingFeedback, QgsVectorLayer
+
+from .conftest import FARM
+
+pytestmark = pytest.mark.qgis
+
+FAST = {"PARTITION_POPULATION": 60, "PARTITION_ITERATIONS": 6, "UAV_POPULATION": 20, "UAV_ITERATIONS": 1,
+        "MIQP_TIME_LIMIT_S": 10.0}
+OUTS = ("SUBAREAS", "TRAILS", "UAV_PATHS", "CAR_ROUTE", "STOPS")
+
+
+class CancelAt(QgsProcessingFeedback):
+    """Cancels, as the dialog's Cancel button does (feedback.cancel()), when a step's name appears."""
+
+    def __init__(self, words: str | None) -> None:
+        super().__init__()
+        self.words = words
+        self.texts: list[str] = []
+        self.progress: list[float] = []
+        self.connect_progress()
+
+    def connect_progress(self) -> None:
+        self.progressChanged.connect(self.progress.append)
+
+    def setProgressText(self, text):  # noqa: N802
+        self.texts.append(text)
+        super().setProgressText(text)
+        if self.words and self.words in text:
+            self.cancel()
+
+
+def farm_params(tmp_path):
+    params = {"FIELDS": QgsVectorLayer(str(FARM / "fields.geojson"), "fields", "ogr"),
+              "OBSTACLES": QgsVectorLayer(str(FARM / "obstacles.geojson"), "obstacles", "ogr"),
+              "ROADS": QgsVectorLayer(str(FARM / "roads.geojson"), "roads", "ogr"),
+              "DEPOT": QgsVectorLayer(str(FARM / "depot.geojson"), "depot", "ogr"), "SEED": 3, **FAST}
+    outs = {k: str(tmp_path / f"{k.lower()}.gpkg") for k in OUTS}
+    outs["REPORT"] = str(tmp_path / "report.html")
+    return params, outs
+
+
+@pytest.mark.parametrize("at", ["Planning the UAV sorties", "Writing the outputs"])
+def test_cancel_in_planmission_leaves_no_output(provider, tmp_path, at):
+    import processing
+    from qgis.core import QgsProcessingContext
+
+    params, outs = farm_params(tmp_path)
+    fb = CancelAt(at)
+    with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
+        processing.run("coverageplanner:planmission", {**params, **outs}, context=QgsProcessingContext(), feedback=fb)
+    assert any(at in t for t in fb.texts), fb.texts
+    assert not any("Writing" in t for t in fb.texts[:-1]), fb.texts  # it stopped where it was asked to
+    for name, path in outs.items():
+        assert not os.path.exists(path), f"{name} written by a canceled run"
+    assert sorted(os.listdir(tmp_path)) == []  # no staging folder left either
+
+
+def test_planmission_shows_named_steps_in_order(run_alg, provider, tmp_path):
+    from coverage_planner.core.pipeline import MISSION_STEPS
+    from coverage_planner.processing.feedback import STEP_LABELS
+
+    params, outs = farm_params(tmp_path)
+    fb = CancelAt(None)
+    res, _ = run_alg("planmission", {**params, "UAV_PATHS": outs["UAV_PATHS"]}, feedback=fb)
+    keys = ["read", *(k for k, _, _ in MISSION_STEPS), "write"]
+    assert fb.texts == [f"Step {i + 1} of {len(keys)}: {STEP_LABELS[k]}" for i, k in enumerate(keys)]
+    assert fb.progress == sorted(fb.progress) and fb.progress[-1] == pytest.approx(100.0)
+    assert os.path.exists(res["UAV_PATHS"])
