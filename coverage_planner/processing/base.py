@@ -290,6 +290,13 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         self._staged_paths[tmp] = dest
         return {**parameters, name: definition}, dest
 
+    def staged_file(self, path: str) -> str:
+        """Where to write a file output (a PDF) now: its place in the staging folder, moved to
+        ``path`` when every output is written."""
+        from .staging import is_plain_file
+
+        return self._staging.stage(path) if is_plain_file(path) else path
+
     def write_text(self, path: str, text: str) -> str:
         """Writes a text output (a report) through the staging folder; returns ``path``."""
         from .staging import is_plain_file

@@ -132,6 +132,8 @@ class PlanMission(CoveragePlannerAlgorithm):
             self.add_sink(name, label, typ, main=name == "UAV_PATHS")
         self.addParameter(QgsProcessingParameterFileDestination(
             "REPORT", self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            "REPORT_PDF", self.tr("Report (PDF)"), self.tr("PDF files (*.pdf)"), optional=True))
         from .export_mission import add_export_folder_parameter
 
         add_export_folder_parameter(self)  # issue 9: ground-station files (exportmission's defaults)
@@ -146,7 +148,6 @@ class PlanMission(CoveragePlannerAlgorithm):
         from ..core.outputs import MISSION_LAYERS
         from ..core.pipeline import mission_rows, mission_summary, plan_mission
         from ..core.progress import begin_step
-        from ..core.report import mission_report
         from .convert import wkb_type
 
         begin_step(progress, "read")
@@ -166,11 +167,15 @@ class PlanMission(CoveragePlannerAlgorithm):
         rows = mission_rows(res)
         summary = mission_summary(res)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
-        from .render import plan_map_png
-
+        pdf_path = self.parameterAsFileOutput(parameters, "REPORT_PDF", context)
         exports = export.prepare(rows, crs, context, settings.fleet.speed) if export else None
-        html = mission_report(res, inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description()},
-                              map_png=plan_map_png(rows, crs) if report_path else None, exports=exports)
+        html = None
+        if report_path or pdf_path:
+            from .report import write_reports
+
+            inputs = {"FIELDS": fields_name, "CRS": crs.authid() or crs.description()}
+            html = write_reports(res, rows, crs, inputs=inputs, exports=exports, html_path=report_path,
+                                 pdf_path=self.staged_file(pdf_path) if pdf_path else None, warn=progress.warn)
         # All computed and checked: only now write, so a failure leaves nothing half-written.
         out = {name: self.write_rows(parameters, name, context, layer.fields, wkb_type(layer), crs, rows[name])
                for name, layer in MISSION_LAYERS.items()}
@@ -178,6 +183,8 @@ class PlanMission(CoveragePlannerAlgorithm):
             out["EXPORT_FOLDER"] = export.write(feedback)
         if report_path:
             out["REPORT"] = self.write_text(report_path, html)
+        if pdf_path:
+            out["REPORT_PDF"] = pdf_path
         progress.set_fraction(1.0)
         for w in res.warnings:
             progress.warn(w)
