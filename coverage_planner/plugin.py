@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from qgis.core import QgsApplication, QgsSettings
+from qgis.core import QgsApplication
 from qgis.PyQt.QtCore import QCoreApplication, QTranslator
 
 from .__about__ import PLUGIN_DIR
@@ -13,9 +13,11 @@ class CoveragePlannerPlugin:
         self.iface = iface
         self.provider = None
         self.translator = None
-        locale = (QgsSettings().value("locale/userLocale", "") or "")[:2]
-        qm = PLUGIN_DIR / "i18n" / f"coverage_planner_{locale}.qm"
-        if locale and qm.exists():
+        from .processing.i18n import ui_language
+
+        # QGIS's language; a language without a translation (no .qm) stays English, no error.
+        qm = PLUGIN_DIR / "i18n" / f"coverage_planner_{ui_language()}.qm"
+        if qm.exists():
             self.translator = QTranslator()
             if self.translator.load(str(qm)):
                 QCoreApplication.installTranslator(self.translator)

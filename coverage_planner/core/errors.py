@@ -9,7 +9,34 @@ from __future__ import annotations
 
 
 class PlanningError(ValueError):
-    """Base class: the inputs cannot give a plan, and the message says why."""
+    """Base class: the inputs cannot give a plan, and the message says why.
+
+    A translatable error is made with :meth:`coded`: a stable ``code``, the English ``template``
+    and its ``params``; the QGIS floor formats ``tr(template)`` with the params (the core cannot
+    call QGIS's translator), and ``str()`` is the English message.
+    """
+
+    def __init__(self, message: str = "", *, code: str | None = None, template: str | None = None,
+                 params: dict | None = None) -> None:
+        super().__init__(message)
+        self.code = code
+        self.template = template
+        self.params = dict(params or {})
+
+    def __reduce__(self):  # keeps the code and params through pickling (errors from worker processes)
+        return _rebuild, (type(self), str(self), self.code, self.template, self.params)
+
+    @classmethod
+    def coded(cls, code: str, template: str, **params):
+        """The error ``code`` with its English ``template`` (``str.format`` fields) filled from ``params``."""
+        return cls(template.format(**params), code=code, template=template, params=params)
+
+
+def _rebuild(cls, message: str, code, template, params) -> PlanningError:
+    err = cls.__new__(cls)
+    ValueError.__init__(err, message)
+    err.code, err.template, err.params = code, template, dict(params or {})
+    return err
 
 
 class InputError(PlanningError):

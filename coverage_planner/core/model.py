@@ -39,7 +39,8 @@ NARROW_MODES = ("skip", "centreline")
 
 def _positive(name: str, value: float) -> None:
     if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-        raise FleetError(f"{name} must be a number greater than 0 (got {value!r}).")
+        raise FleetError.coded("FLEET_POSITIVE", "{name} must be a number greater than 0 (got {value!r}).",
+                               name=name, value=value)
 
 
 #: Upper bounds of the fleet figures, far above any spraying UAV's (DJI T16: 10 m/s top speed, 6.5 m
@@ -51,8 +52,9 @@ def _at_most(name: str, value: float) -> None:
     top, unit = FLEET_MAXIMA[name]
     if value > top:
         shown = f"{value:,.0f}" if value >= 1000 else f"{value:g}"
-        raise FleetError(f"{name} is {shown} {unit}; no spraying UAV comes near that (at most {top:g} {unit} "
-                         f"is accepted): enter {name} in {unit}.")
+        raise FleetError.coded("FLEET_IMPLAUSIBLE", "{name} is {shown} {unit}; no spraying UAV comes near that "
+                               "(at most {top:g} {unit} is accepted): enter {name} in {unit}.",
+                               name=name, shown=shown, unit=unit, top=top)
 
 
 @dataclass(frozen=True)
@@ -87,7 +89,8 @@ class Fleet:
 
     def __post_init__(self) -> None:
         if not isinstance(self.num_uavs, int) or isinstance(self.num_uavs, bool) or self.num_uavs < 1:
-            raise FleetError(f"NUM_UAVS must be a whole number of at least 1 (got {self.num_uavs!r}).")
+            raise FleetError.coded("FLEET_NUM_UAVS", "NUM_UAVS must be a whole number of at least 1 (got {value!r}).",
+                                   value=self.num_uavs)
         _positive("SPEED", self.speed)
         _positive("SWATH_WIDTH", self.swath_width)
         _positive("SPRAY_TIME", self.spray_time)
@@ -97,17 +100,17 @@ class Fleet:
                             ("FLIGHT_TIME", self.flight_time)):
             _at_most(name, value)
         if self.spray_time > self.flight_time:
-            raise FleetError(
-                f"SPRAY_TIME ({self.spray_time:g} min) cannot exceed FLIGHT_TIME "
-                f"({self.flight_time:g} min): spraying is part of the flight."
-            )
+            raise FleetError.coded(
+                "FLEET_SPRAY_OVER_FLIGHT", "SPRAY_TIME ({spray:g} min) cannot exceed FLIGHT_TIME ({flight:g} min): "
+                "spraying is part of the flight.", spray=self.spray_time, flight=self.flight_time)
         _positive("TANK_VOLUME", self.tank_volume)
         if not (isinstance(self.application_rate, (int, float)) and math.isfinite(self.application_rate)
                 and self.application_rate >= 0):
             raise FleetError(f"APPLICATION_RATE must be 0 (off) or a number of litres per hectare above 0 "
                              f"(got {self.application_rate!r}).")
         if not (isinstance(self.reserve, (int, float)) and math.isfinite(self.reserve) and 0 <= self.reserve <= 90):
-            raise FleetError(f"RESERVE must be between 0 and 90 % of FLIGHT_TIME (got {self.reserve!r}).")
+            raise FleetError.coded("FLEET_RESERVE", "RESERVE must be between 0 and 90 % of FLIGHT_TIME (got {value!r}).",
+                                   value=self.reserve)
 
     @property
     def tank_spray_length(self) -> float:

@@ -95,7 +95,8 @@ def run_trails(
 
     progress = progress or NullProgress()
     if not (isinstance(swath_width, (int, float)) and swath_width > 0):
-        raise InputError(f"SWATH_WIDTH must be greater than 0 m (got {swath_width!r}).")
+        raise InputError.coded("SWATH_WIDTH_POSITIVE", "SWATH_WIDTH must be greater than 0 m (got {value!r}).",
+                               value=swath_width)
     if pattern not in PATTERNS:
         raise InputError(f"PATTERN must be one of {', '.join(PATTERNS)} (got {pattern!r}).")
     if narrow not in NARROW_MODES:
@@ -211,7 +212,7 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     farm = prepare_farm(fields, obstacles, crs=crs)
     warnings = list(farm.notes)
     if farm.area <= 0:
-        raise InputError("Nothing is left to spray: the obstacles cover every field.")
+        raise InputError.coded("NOTHING_TO_SPRAY", "Nothing is left to spray: the obstacles cover every field.")
     check_tank_reach(farm, settings.fleet)
     warnings.extend(f"FIELDS feature {fa.fid}: the obstacles cover it, so it has nothing to spray."
                     for fa in farm.fields if fa.sprayable.is_empty)
@@ -227,7 +228,8 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     comp = int(graph.component[int(dnode[0])])
     candidates = graph.xy[graph.parking & (graph.component == comp)]
     if len(candidates) == 0:
-        raise RoadError("The depot's piece of the road network has no place where the car may park.")
+        raise RoadError.coded("DEPOT_NO_PARKING",
+                              "The depot's piece of the road network has no place where the car may park.")
     _check_fields_reachable(farm, graph, comp, settings.fleet)
     return Prepared(farm, graph, depot_xy, candidates, tuple(warnings))
 

@@ -89,4 +89,4 @@ class SubProgress:
 def check_canceled(progress: Progress | None) -> None:
     """Raise :class:`Canceled` if the user asked to stop."""
     if progress is not None and progress.canceled():
-        raise Canceled("Canceled by the user; nothing was written.")
+        raise Canceled.coded("CANCELED", "Canceled by the user; nothing was written.")

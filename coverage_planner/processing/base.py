@@ -19,7 +19,7 @@ from qgis.core import (
 from qgis.PyQt.QtGui import QIcon
 
 from ..__about__ import RESOURCES_DIR
-from .i18n import tr
+from .i18n import format_error, tr
 
 #: Decimals a number shows in the dialog, by the unit in its label ("Swath width (m)"); integers show none.
 DECIMALS_BY_UNIT = {"m": 1, "m/s": 1, "m/s²": 2, "min": 1, "s": 1, "ms": 0, "L": 1, "L/ha": 1, "%": 0, "km": 2}
@@ -208,7 +208,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                 reserve=self.parameterAsDouble(parameters, "RESERVE", context),
             )
         except FleetError as e:
-            raise QgsProcessingException(str(e)) from e
+            raise QgsProcessingException(format_error(e)) from e
 
     def car_from(self, parameters, context):
         from ..core.errors import FleetError
@@ -218,7 +218,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
             return CarSpec(car_speed=self.parameterAsDouble(parameters, "CAR_SPEED", context),
                            service_time=self.parameterAsDouble(parameters, "SERVICE_TIME", context))
         except FleetError as e:
-            raise QgsProcessingException(str(e)) from e
+            raise QgsProcessingException(format_error(e)) from e
 
     # -- running -------------------------------------------------------------------
     def processAlgorithm(self, parameters: dict[str, Any], context, feedback) -> dict[str, Any]:  # noqa: N802
@@ -244,7 +244,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         except QgsProcessingException:
             raise
         except PlanningError as e:
-            raise QgsProcessingException(str(e)) from None  # the message says it all; no traceback
+            raise QgsProcessingException(format_error(e)) from None  # the message says it all; no traceback
         except Exception as e:  # a bug of ours: say so plainly, keep the traceback for the log
             import traceback
 

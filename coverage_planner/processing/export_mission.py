@@ -33,6 +33,7 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm
+from .i18n import format_error
 
 WGS84 = "EPSG:4326"
 UAV_PATH_NEEDS = ("subarea_id", "uav", "start_s", "end_s", "length_m")
@@ -502,7 +503,7 @@ class ExportMission(CoveragePlannerAlgorithm):
             summary, missions = export_all(sorties, trails, stops, legs, settings, start, folder,
                                            overwrite=overwrite, feedback=feedback)
         except ExportError as e:
-            raise QgsProcessingException(str(e)) from e
+            raise QgsProcessingException(format_error(e)) from e
         items = [len(m.items) for m in missions]
         warn_items(missions, progress.warn)
         feedback.pushInfo(self.tr("{} sorties exported ({} firmware, spray {:g} m, transit {:g} m, cruise {:g} m/s); "
@@ -541,7 +542,7 @@ def settings_from(alg, parameters, context):
     try:
         check_settings(s)
     except ExportError as e:
-        raise QgsProcessingException(str(e)) from e
+        raise QgsProcessingException(format_error(e)) from e
     return s
 
 
@@ -579,7 +580,7 @@ class PlanExport:
         try:
             missions = build_missions(match_plan(sorties, trails, stops), ExportSettings(speed=speed))
         except ExportError as e:
-            raise QgsProcessingException(str(e)) from e
+            raise QgsProcessingException(format_error(e)) from e
         check_existing(self.folder, plan_digest(sorties), False, "EXPORT_FOLDER")
         self._args = (missions, sorties, legs, stops, next_six_local())
         self.missions = missions

@@ -22,3 +22,15 @@ def ui_language() -> str:
     name = str(QgsSettings().value("locale/userLocale", "") or "") or QLocale().name()
     code = name[:2].lower()
     return code if code.isalpha() and len(code) == 2 and code != "c" else "en"
+
+
+def format_error(error: Exception) -> str:
+    """A core error in QGIS's language: its template translated and filled with its params (the
+    English message when it has no template or the translation does not fit its params)."""
+    template = getattr(error, "template", None)
+    if not template:
+        return str(error)
+    try:
+        return tr(template).format(**getattr(error, "params", {}))
+    except (KeyError, IndexError, ValueError):
+        return str(error)

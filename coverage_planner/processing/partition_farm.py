@@ -26,9 +26,11 @@ class PartitionFarm(CoveragePlannerAlgorithm):
         self.add_fleet_parameters()
         self.add_seed_parameter()
         MissionParameters.add_advanced(self, self.ADVANCED)
-        for k in (1, 2, 3):
-            what = ("area balance", "perimeter balance", "compactness (largest perimeter)")[k - 1]
-            self.add_number(f"W{k}", f"Fitness weight W{k}: {what} (equation 1)", 1.0, minimum=0.0, advanced=True)
+        weights = (self.tr("Fitness weight W1: area balance (equation 1)"),
+                   self.tr("Fitness weight W2: perimeter balance (equation 1)"),
+                   self.tr("Fitness weight W3: compactness, largest perimeter (equation 1)"))
+        for k, label in enumerate(weights, start=1):
+            self.add_number(f"W{k}", label, 1.0, minimum=0.0, advanced=True)
         self.add_sink("SUBAREAS", "Sub-areas", QgsProcessing.SourceType.TypeVectorPolygon, main=True)
         self.add_sink("STOPS", "Car stops",
                       QgsProcessing.SourceType.TypeVectorPoint)
