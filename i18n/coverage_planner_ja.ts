@@ -460,6 +460,14 @@
             <translation>、{} % を予備として残す</translation>
         </message>
         <message>
+            <source>&amp;Coverage planner</source>
+            <translation>散布計画ツール(&amp;C)</translation>
+        </message>
+        <message>
+            <source>Install Python packages…</source>
+            <translation>Python パッケージのインストール…</translation>
+        </message>
+        <message>
             <source>Coverage planning</source>
             <translation>散布計画</translation>
         </message>
@@ -566,6 +574,10 @@
         <message>
             <source>Random seed (same inputs and seed give the same plan)</source>
             <translation>乱数シード (同じ入力とシードで同じ計画)</translation>
+        </message>
+        <message>
+            <source>Install them from the menu Plugins &gt; Coverage planner &gt; Install Python packages…, or run: {}</source>
+            <translation>メニューのプラグイン &gt; 散布計画ツール &gt; Python パッケージのインストール… からインストールするか、次を実行してください: {}</translation>
         </message>
         <message>
             <source>{} ('{}') is a {} layer; this needs a {} layer.</source>
@@ -816,6 +828,42 @@
             <translation>出力</translation>
         </message>
         <message>
+            <source>Coverage planner</source>
+            <translation>散布計画ツール</translation>
+        </message>
+        <message>
+            <source>Install</source>
+            <translation>インストール</translation>
+        </message>
+        <message>
+            <source>Installing Python packages for the coverage planner</source>
+            <translation>散布計画ツール用の Python パッケージをインストール中</translation>
+        </message>
+        <message>
+            <source>Every Python package the planner needs is installed.</source>
+            <translation>計画に必要な Python パッケージはすべてインストール済みです。</translation>
+        </message>
+        <message>
+            <source>The planner needs the Python packages {}, which QGIS's Python does not have. Install them for this QGIS profile (pinned versions, about 200 MB)?</source>
+            <translation>計画には Python パッケージ {} が必要ですが、QGIS の Python にはありません。この QGIS プロファイルにインストールしますか（固定バージョン、約 200 MB）？</translation>
+        </message>
+        <message>
+            <source>Installing {} in the background (see the task bar)…</source>
+            <translation>{} をバックグラウンドでインストールしています（タスクバーを参照）…</translation>
+        </message>
+        <message>
+            <source>still missing: {}</source>
+            <translation>まだ足りません: {}</translation>
+        </message>
+        <message>
+            <source>The packages could not be installed (no network, or no write access to the profile?). pip said: {} — install them yourself with: {}</source>
+            <translation>パッケージをインストールできませんでした（ネットワークがない、またはプロファイルに書き込めない？）。pip の出力: {} — 次のコマンドで自分でインストールしてください: {}</translation>
+        </message>
+        <message>
+            <source>The Python packages are installed in {}.</source>
+            <translation>Python パッケージを {} にインストールしました。</translation>
+        </message>
+        <message>
             <source>UAV paths</source>
             <translation>UAV 飛行経路</translation>
         </message>
@@ -966,10 +1014,6 @@
         <message>
             <source>Coverage mission (stage by stage)</source>
             <translation>散布作業 (段階ごと)</translation>
-        </message>
-        <message>
-            <source>Coverage planner</source>
-            <translation>散布計画ツール</translation>
         </message>
         <message>
             <source>Coverage planner {}</source>

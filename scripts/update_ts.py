@@ -21,7 +21,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 CONTEXT = "CoveragePlanner"
-LABEL_TABLES = ("_LABELS", "COMMON_TAGS", "TAGS", "DRAWN")
+LABEL_TABLES = ("_LABELS", "COMMON_TAGS", "TAGS", "DRAWN", "MENU")
 
 
 def _strings(node: ast.AST) -> list[str]:

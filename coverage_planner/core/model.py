@@ -109,7 +109,8 @@ class Fleet:
             raise FleetError(f"APPLICATION_RATE must be 0 (off) or a number of litres per hectare above 0 "
                              f"(got {self.application_rate!r}).")
         if not (isinstance(self.reserve, (int, float)) and math.isfinite(self.reserve) and 0 <= self.reserve <= 90):
-            raise FleetError.coded("FLEET_RESERVE", "RESERVE must be between 0 and 90 % of FLIGHT_TIME (got {value!r}).",
+            raise FleetError.coded("FLEET_RESERVE",
+                                   "RESERVE must be between 0 and 90 % of FLIGHT_TIME (got {value!r}).",
                                    value=self.reserve)
 
     @property

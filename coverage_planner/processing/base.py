@@ -39,12 +39,20 @@ def decimals_for(name: str, label: str) -> int:
     return DECIMALS_BY_UNIT.get(unit, 2)
 
 
-#: Python packages the planning core needs, with what to tell the user when one is missing.
+#: Python packages the planning core needs (the stage algorithms; planmission needs the solvers too).
 REQUIRED = ("numpy", "shapely", "pyclipper", "scipy", "pyproj")
-INSTALL_HINT = (
-    "From the plugin's folder run `make setup`, or install into the Python that runs QGIS: "
-    "python3 -m pip install --no-binary shapely -r requirements.txt"
-)
+
+
+def install_hint(names: list[str]) -> str:
+    """What to tell the user when packages are missing: the plugin's installer, or the command."""
+    from .. import deps
+
+    try:
+        target = deps.deps_dir()
+    except Exception:  # noqa: BLE001 (no QGIS profile: a script)
+        target = None
+    return tr("Install them from the menu Plugins > Coverage planner > Install Python packages…, or run: {}").format(
+        deps.manual_hint(names, target))
 
 
 def missing_packages(names: tuple[str, ...]) -> list[str]:
@@ -226,7 +234,7 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
         if missing:
             raise QgsProcessingException(self.tr(
                 "This algorithm needs the Python package(s) {} which are not installed. {}"
-            ).format(", ".join(missing), INSTALL_HINT))
+            ).format(", ".join(missing), install_hint(missing)))
         from ..core.errors import PlanningError
         from .staging import Staging
 
