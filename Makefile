@@ -27,7 +27,7 @@ unit: setup
 bench: setup
 	@$(ENV) $(PY) -m bench $(BENCH)
 
-## A plugin zip that QGIS's Plugin Manager installs (build/coverage_planner.zip).
+## A plugin zip that QGIS's Plugin Manager installs (build/coverage_planner.zip), made by qgis-plugin-ci.
 zip: setup i18n
 	@$(ENV) $(PY) scripts/make_zip.py build/coverage_planner.zip
 

@@ -1,49 +1,69 @@
-"""Builds the plugin zip that QGIS's Plugin Manager installs ("Install from ZIP").
+"""Builds the plugin zip that QGIS's Plugin Manager installs ("Install from ZIP"), with qgis-plugin-ci.
 
-The zip holds one folder, coverage_planner/, with the package, metadata.txt, resources/
-and the compiled translations; no tests, caches or build files. Entries are sorted and
-dated 1980-01-01 so the same tree gives the same zip.
+qgis-plugin-ci packages what git holds of coverage_planner/ (``git archive``), writes the version,
+the commit and the latest CHANGELOG.md entries into metadata.txt, and zips it as one folder
+coverage_planner/. In this repository metadata.txt, resources/ and i18n/ sit at the top and
+coverage_planner/ links to them, and git would archive the links, not the files; so the plugin is
+first copied with the links resolved (plus requirements.txt, which the installer reads, and the
+.qm translations built from i18n/*.ts) into a staging repository, where qgis-plugin-ci runs as
+it would on a plain plugin. No tests, caches or .ts files go in.
+
+    python scripts/make_zip.py [build/coverage_planner.zip]
 """
 
 from __future__ import annotations
 
+import configparser
+import shutil
+import subprocess
 import sys
+import tempfile
 import zipfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-SKIP_PARTS = {"__pycache__", ".pytest_cache"}
-SKIP_SUFFIXES = {".pyc", ".pyo", ".ts"}
+SKIP = shutil.ignore_patterns("__pycache__", "*.pyc", "*.pyo", "*.ts", ".pytest_cache")
 
 
-def files() -> list[tuple[Path, str]]:
-    out: list[tuple[Path, str]] = []
-    pkg = ROOT / "coverage_planner"
-    for p in sorted(pkg.rglob("*")):
-        rel = p.relative_to(pkg)
-        if rel.parts[0] in ("metadata.txt", "resources", "i18n"):
-            continue  # symlinks to the top level, added below from the real folders
-        if p.is_file() and not SKIP_PARTS.intersection(rel.parts) and p.suffix not in SKIP_SUFFIXES:
-            out.append((p, f"coverage_planner/{rel.as_posix()}"))
-    out.append((ROOT / "metadata.txt", "coverage_planner/metadata.txt"))
-    out.append((ROOT / "requirements.txt", "coverage_planner/requirements.txt"))
-    for top in ("resources", "i18n"):
-        for p in sorted((ROOT / top).rglob("*")):
-            if p.is_file() and p.suffix not in SKIP_SUFFIXES:
-                out.append((p, f"coverage_planner/{p.relative_to(ROOT).as_posix()}"))
-    return out
+def version() -> str:
+    cp = configparser.ConfigParser(interpolation=None)
+    cp.read(ROOT / "metadata.txt", encoding="utf-8")
+    return cp["general"]["version"]
+
+
+def stage(where: Path) -> Path:
+    """The plugin as a plain folder (links resolved) in a fresh git repository at ``where``."""
+    plugin = where / "coverage_planner"
+    shutil.copytree(ROOT / "coverage_planner", plugin, symlinks=False, ignore=SKIP)
+    shutil.copy(ROOT / "requirements.txt", plugin / "requirements.txt")
+    for ts in sorted((ROOT / "i18n").glob("*.ts")):
+        subprocess.run(["lrelease", "-silent", str(ts), "-qm", str(plugin / "i18n" / f"{ts.stem}.qm")], check=True)
+    for name in ("CHANGELOG.md", ".qgis-plugin-ci"):
+        shutil.copy(ROOT / name, where / name)
+    git = ["git", "-C", str(where), "-c", "user.name=make zip", "-c", "user.email=make-zip@invalid"]
+    subprocess.run(git[:3] + ["init", "-q"], check=True)
+    subprocess.run(git + ["add", "-A"], check=True)
+    subprocess.run(git + ["commit", "-q", "-m", f"coverage_planner {version()}"], check=True)
+    return plugin
 
 
 def main(dest: str) -> int:
-    target = ROOT / dest
+    target = (ROOT / dest).resolve()
     target.parent.mkdir(parents=True, exist_ok=True)
-    with zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as z:
-        for src, arc in files():
-            info = zipfile.ZipInfo(arc, date_time=(1980, 1, 1, 0, 0, 0))
-            info.external_attr = 0o644 << 16
-            info.compress_type = zipfile.ZIP_DEFLATED
-            z.writestr(info, src.read_bytes())
-    print(f"{target} ({target.stat().st_size // 1024} KiB, {len(files())} files)")
+    with tempfile.TemporaryDirectory(prefix="coverage_planner_zip_") as tmp:
+        where = Path(tmp)
+        stage(where)
+        ver = version()
+        proc = subprocess.run([sys.executable, "-m", "qgispluginci", "package", ver], cwd=where,
+                              capture_output=True, text=True)
+        built = where / f"coverage_planner.{ver}.zip"
+        if proc.returncode != 0 or not built.exists():
+            print(proc.stdout[-3000:] + proc.stderr[-3000:], file=sys.stderr)
+            return 1
+        shutil.move(str(built), target)
+    with zipfile.ZipFile(target) as z:
+        n = len(z.namelist())
+    print(f"{target} ({target.stat().st_size // 1024} KiB, {n} files, qgis-plugin-ci, version {ver})")
     return 0
 
 
