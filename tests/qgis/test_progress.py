@@ -73,3 +73,45 @@ def test_planmission_shows_named_steps_in_order(run_alg, provider, tmp_path):
     assert fb.texts == [f"Step {i + 1} of {len(keys)}: {STEP_LABELS[k]}" for i, k in enumerate(keys)]
     assert fb.progress == sorted(fb.progress) and fb.progress[-1] == pytest.approx(100.0)
     assert os.path.exists(res["UAV_PATHS"])
+
+
+def test_cancel_from_the_dialog_leaves_no_output(provider, qgis_iface, tmp_path, monkeypatch):
+    """As a user does it: planmission's dialog, Run, then Cancel once the planning is under way."""
+    import time
+
+    from processing.gui.AlgorithmDialog import AlgorithmDialog
+    from qgis.core import QgsApplication
+    from qgis.PyQt.QtCore import QCoreApplication
+
+    params, outs = farm_params(tmp_path)
+    # file paths, as a user picks them (layer objects outside the project are not the dialog's)
+    params.update({k: str(FARM / f"{k.lower()}.geojson") for k in ("FIELDS", "OBSTACLES", "ROADS", "DEPOT")})
+    for name in ("browserModel", "activeLayer"):  # pytest-qgis's iface leaves these to a MagicMock
+        monkeypatch.setattr(qgis_iface, name, lambda: None, raising=False)
+    dlg = AlgorithmDialog(QgsApplication.processingRegistry().createAlgorithmById("coverageplanner:planmission"),
+                          False, None)
+    dlg.setParameters({**params, **outs})
+    dlg.runAlgorithm()
+    assert dlg.feedback is not None, [w.text() for w in dlg.messageBar().items()]  # running in a background task
+    texts: list[str] = []
+    dlg.feedback.progressTextChanged.connect(texts.append)
+    clicked = False
+    deadline = time.time() + 180
+    while dlg.feedback is not None and time.time() < deadline:  # the dialog drops its feedback when done
+        QCoreApplication.processEvents()
+        if not clicked and any("Planning the UAV sorties" in t for t in texts):
+            assert dlg.cancelButton().isEnabled()
+            dlg.cancelButton().click()
+            clicked = True
+        time.sleep(0.05)
+    assert clicked, texts
+    assert dlg.feedback is None, "the run did not stop"
+    from qgis.PyQt.QtWidgets import QTextEdit
+
+    log = dlg.findChild(QTextEdit, "txtLog").toPlainText()  # the dialog's Log tab
+    assert "Canceled by the user; nothing was written." in log, log[-2000:]
+    for name, path in outs.items():
+        assert not os.path.exists(path), f"{name} written by a canceled run"
+    assert sorted(os.listdir(tmp_path)) == []
+    dlg.close()
+    dlg.deleteLater()
