@@ -44,6 +44,10 @@
             <translation>散布経路が散布可能区域内にあること</translation>
         </message>
         <message>
+            <source>The Python package '{package}' is not installed in the Python that runs QGIS. Install it from Plugins &gt; Coverage planner &gt; Install Python packages… (outside QGIS: pip install -r requirements.txt).</source>
+            <translation>Python パッケージ '{package}' が QGIS を動かす Python にインストールされていません。プラグイン &gt; 散布計画ツール &gt; Python パッケージのインストール… からインストールしてください（QGIS の外では: pip install -r requirements.txt）。</translation>
+        </message>
+        <message>
             <source>{name} must be a number greater than 0 (got {value!r}).</source>
             <translation>{name} は 0 より大きい数値でなければなりません（入力値: {value!r}）。</translation>
         </message>
@@ -1050,6 +1054,10 @@
         <message>
             <source>TRAILS ('{}') has no features: run planuavpaths first.</source>
             <translation>TRAILS（'{}'）に地物がありません。先に planuavpaths を実行してください。</translation>
+        </message>
+        <message>
+            <source>The style file {} is missing from the plugin: {} keeps QGIS's default look.</source>
+            <translation>スタイルファイル {} がプラグインにありません。{} は QGIS の既定の表示のままです。</translation>
         </message>
     </context>
 </TS>

@@ -70,10 +70,12 @@ class Canceled(PlanningError):
 class MissingDependency(PlanningError):
     """A Python package the algorithm needs is not installed."""
 
+    TEMPLATE = ("The Python package '{package}' is not installed in the Python that runs QGIS. Install it "
+                "from Plugins > Coverage planner > Install Python packages… (outside QGIS: pip install -r "
+                "requirements.txt).")
+
     def __init__(self, package: str, hint: str | None = None) -> None:
         self.package = package
-        cmd = hint or "make setup   (or: .venv/bin/pip install -r requirements.txt)"
-        super().__init__(
-            f"The Python package '{package}' is not installed in the Python that runs QGIS. "
-            f"Install it with: {cmd}"
-        )
+        template = self.TEMPLATE if hint is None else self.TEMPLATE + " " + hint
+        super().__init__(template.format(package=package), code="MISSING_PACKAGE", template=template,
+                         params={"package": package})

@@ -40,7 +40,9 @@ def apply_style(layer: QgsVectorLayer, output: str, warn=None) -> bool:
         return False
     if not path.exists():
         if warn is not None:
-            warn(f"The style file {path} is missing from the plugin: {output} keeps QGIS's default look.")
+            from .i18n import tr
+
+            warn(tr("The style file {} is missing from the plugin: {} keeps QGIS's default look.").format(path, output))
         return False
     _, ok = layer.loadNamedStyle(str(path))
     if ok:
