@@ -215,7 +215,7 @@ def timeline_svg(res, *, tr: Translate = _same, width: int = 1000) -> str:
         extra = ' stroke="#333333" stroke-dasharray="3,2"' if dash else ' stroke="#333333" stroke-width="0.4"'
         parts.append(f'<rect x="{x(a):.1f}" y="{y}" width="{w:.1f}" height="{row_h}" fill="{fill}" '
                      f'fill-opacity="{opacity}"{extra}/>')
-        if label and w > 7 * len(label):
+        if label and w > _text_width(label) + 4:
             parts.append(f'<text x="{x(a) + w / 2:.1f}" y="{y + row_h / 2 + 4}" text-anchor="middle" '
                          f'fill="#ffffff" font-weight="bold">{html.escape(label)}</text>')
 
@@ -247,9 +247,16 @@ def timeline_svg(res, *, tr: Translate = _same, width: int = 1000) -> str:
         parts.append(f'<rect x="{lx}" y="{ly - 10}" width="14" height="10" fill="{fill}" fill-opacity="{op}" '
                      'stroke="#333333" stroke-width="0.4"/>')
         parts.append(f'<text x="{lx + 18}" y="{ly}" fill="#333333">{html.escape(text)}</text>')
-        lx += 32 + 6.5 * len(text)
+        lx += 32 + _text_width(text)
     parts.append("</svg>")
     return "".join(parts)
+
+
+def _text_width(text: str, size: float = 12) -> float:
+    """About how wide ``text`` is in the chart's sans-serif font (CJK characters are full width)."""
+    import unicodedata
+
+    return sum(size if unicodedata.east_asian_width(c) in "WF" else 0.55 * size for c in text)
 
 
 def _html_table(t: ReportTable) -> str:
