@@ -960,8 +960,8 @@
             <translation>HTML ファイル (*.html)</translation>
         </message>
         <message>
-            <source>Report (PDF)</source>
-            <translation>報告書 (PDF)</translation>
+            <source>PDF report</source>
+            <translation>PDF 報告書</translation>
         </message>
         <message>
             <source>PDF files (*.pdf)</source>

@@ -133,7 +133,7 @@ class PlanMission(CoveragePlannerAlgorithm):
         self.addParameter(QgsProcessingParameterFileDestination(
             "REPORT", self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
         self.addParameter(QgsProcessingParameterFileDestination(
-            "REPORT_PDF", self.tr("Report (PDF)"), self.tr("PDF files (*.pdf)"), optional=True))
+            "REPORT_PDF", self.tr("PDF report"), self.tr("PDF files (*.pdf)"), optional=True))
         from .export_mission import add_export_folder_parameter
 
         add_export_folder_parameter(self)  # issue 9: ground-station files (exportmission's defaults)

@@ -29,7 +29,7 @@ def test_litres_per_sortie_follow_the_rate_and_fit_the_tank(run_alg, tmp_path):
         assert f.GetField("spray_m") <= 12.0 * 10_000 / (30.0 * 6.5) + 1e-3
     text = open(res["REPORT"], encoding="utf-8").read()
     total = sum(f.GetField("litres") for f in feats)
-    assert f"Litres:</b> {total:,.1f} L in all" in text
+    assert f"Litres: {total:,.1f} L in all" in text  # the sorties table's note
 
 
 @pytest.mark.parametrize("extra, msg", [
