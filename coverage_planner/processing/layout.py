@@ -355,6 +355,14 @@ class ReportLayout:
             raise OSError(f"{path}: the PDF could not be written ({exporter.errorMessage() or result})")
 
     def close(self) -> None:
+        """Frees the layout before its project (the layout refers to it) and removes the chart's file."""
+        self.maps = []
+        self.layout = None  # first: its legends use the trees, its maps the layers
+        self._trees = []
+        self.layers = {}
+        if self.project is not None:
+            self.project.clear()
+        self.project = None
         self._tmp.cleanup()
 
 
