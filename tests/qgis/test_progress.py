@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 
 import pytest
-from qgis.core import QgsProcessingException, QgsProcessingFeedback, QgsVectorLayer
+from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
 from .conftest import FARM
 
@@ -37,10 +37,9 @@ class CancelAt(QgsProcessingFeedback):
 
 
 def farm_params(tmp_path):
-    params = {"FIELDS": QgsVectorLayer(str(FARM / "fields.geojson"), "fields", "ogr"),
-              "OBSTACLES": QgsVectorLayer(str(FARM / "obstacles.geojson"), "obstacles", "ogr"),
-              "ROADS": QgsVectorLayer(str(FARM / "roads.geojson"), "roads", "ogr"),
-              "DEPOT": QgsVectorLayer(str(FARM / "depot.geojson"), "depot", "ogr"), "SEED": 3, **FAST}
+    # file paths, not layer objects: no QGIS layer may outlive QGIS (a segfault at exit)
+    params = {k: str(FARM / f"{k.lower()}.geojson") for k in ("FIELDS", "OBSTACLES", "ROADS", "DEPOT")}
+    params.update(SEED=3, **FAST)
     outs = {k: str(tmp_path / f"{k.lower()}.gpkg") for k in OUTS}
     outs["REPORT"] = str(tmp_path / "report.html")
     return params, outs
@@ -84,8 +83,6 @@ def test_cancel_from_the_dialog_leaves_no_output(provider, qgis_iface, tmp_path,
     from qgis.PyQt.QtCore import QCoreApplication
 
     params, outs = farm_params(tmp_path)
-    # file paths, as a user picks them (layer objects outside the project are not the dialog's)
-    params.update({k: str(FARM / f"{k.lower()}.geojson") for k in ("FIELDS", "OBSTACLES", "ROADS", "DEPOT")})
     for name in ("browserModel", "activeLayer"):  # pytest-qgis's iface leaves these to a MagicMock
         monkeypatch.setattr(qgis_iface, name, lambda: None, raising=False)
     dlg = AlgorithmDialog(QgsApplication.processingRegistry().createAlgorithmById("coverageplanner:planmission"),
@@ -113,5 +110,51 @@ def test_cancel_from_the_dialog_leaves_no_output(provider, qgis_iface, tmp_path,
     for name, path in outs.items():
         assert not os.path.exists(path), f"{name} written by a canceled run"
     assert sorted(os.listdir(tmp_path)) == []
+    dlg.close()
+    dlg.deleteLater()
+
+
+def test_a_dialog_run_writes_the_reports_from_its_background_task(provider, qgis_iface, tmp_path, monkeypatch):
+    """The dialog runs planmission in a background task, so the report's print layout is built off
+    the main thread: it must come out whole there too."""
+    import time
+
+    from processing.gui.AlgorithmDialog import AlgorithmDialog
+    from qgis.core import QgsApplication
+    from qgis.PyQt.QtCore import QCoreApplication
+
+    from tests.farms import mini_farm
+
+    from .conftest import memory_layer
+
+    for name in ("browserModel", "activeLayer"):
+        monkeypatch.setattr(qgis_iface, name, lambda: None, raising=False)
+    fields, obstacles, roads, depot = mini_farm(3)
+    fl = memory_layer("Polygon", "EPSG:4326", [g.wkt for _, g in fields])
+    rd = memory_layer("LineString", "EPSG:4326", [g.wkt for g, _ in roads], {"highway": [h for _, h in roads]})
+    paths = {}
+    for name, lyr in (("fields", fl), ("roads", rd)):  # files, as a user picks them
+        from qgis.core import QgsVectorFileWriter
+
+        paths[name] = str(tmp_path / f"{name}.gpkg")
+        QgsVectorFileWriter.writeAsVectorFormat(lyr, paths[name], "utf-8", lyr.crs(), "GPKG")
+    out = tmp_path / "out"
+    out.mkdir()
+    params = {"FIELDS": paths["fields"], "ROADS": paths["roads"], "PARTITION_POPULATION": 40,
+              "PARTITION_ITERATIONS": 3, "UAV_POPULATION": 10, "UAV_ITERATIONS": 1,
+              "UAV_PATHS": str(out / "uav_paths.gpkg"), "REPORT": str(out / "report.html"),
+              "REPORT_PDF": str(out / "report.pdf")}
+    dlg = AlgorithmDialog(QgsApplication.processingRegistry().createAlgorithmById("coverageplanner:planmission"),
+                          False, None)
+    dlg.setParameters(params)
+    dlg.runAlgorithm()
+    deadline = time.time() + 240
+    while dlg.feedback is not None and time.time() < deadline:
+        QCoreApplication.processEvents()
+        time.sleep(0.05)
+    assert dlg.feedback is None, "the run did not finish"
+    assert (out / "report.pdf").read_bytes().startswith(b"%PDF")
+    html = (out / "report.html").read_text(encoding="utf-8")
+    assert "<h2>Timeline</h2>" in html and html.count("data:image/png;base64,") >= 2
     dlg.close()
     dlg.deleteLater()

@@ -6,7 +6,7 @@ import re
 from html import escape
 
 import pytest
-from qgis.core import QgsCoordinateReferenceSystem, QgsVectorLayer
+from qgis.core import QgsCoordinateReferenceSystem
 
 from tests.farms import mini_farm
 
@@ -21,10 +21,9 @@ FAST = {"PARTITION_POPULATION": 60, "PARTITION_ITERATIONS": 6, "UAV_POPULATION":
 @pytest.fixture(scope="module")
 def reports(run_alg, tmp_path_factory):
     tmp = tmp_path_factory.mktemp("report")
-    params = {"FIELDS": QgsVectorLayer(str(FARM / "fields.geojson"), "fields", "ogr"),
-              "OBSTACLES": QgsVectorLayer(str(FARM / "obstacles.geojson"), "obstacles", "ogr"),
-              "ROADS": QgsVectorLayer(str(FARM / "roads.geojson"), "roads", "ogr"),
-              "DEPOT": QgsVectorLayer(str(FARM / "depot.geojson"), "depot", "ogr"), "SEED": 3, **FAST,
+    # file paths, not layer objects: no QGIS layer may outlive QGIS (a segfault at exit)
+    params = {**{k: str(FARM / f"{k.lower()}.geojson") for k in ("FIELDS", "OBSTACLES", "ROADS", "DEPOT")},
+              "SEED": 3, **FAST,
               "UAV_PATHS": str(tmp / "uav_paths.gpkg"), "REPORT": str(tmp / "report.html"),
               "REPORT_PDF": str(tmp / "report.pdf")}
     res, fb = run_alg("planmission", params)
