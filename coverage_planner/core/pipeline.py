@@ -27,7 +27,7 @@ from .model import NARROW_MODES, PATTERNS, CarTour, Fleet, MissionSettings, Poin
 from .outputs import CarRouteLeg, Row
 from .parallel import Execution
 from .partition import PartitionResult
-from .progress import NullProgress, Progress, SubProgress, check_canceled
+from .progress import NullProgress, Progress, SubProgress, begin_step, check_canceled
 from .roads import RoadGraph
 from .steps import (
     RoadIn,
@@ -74,6 +74,7 @@ class TrailStageResult:
     total_turns: int
     warnings: tuple[str, ...] = ()
     per_field: tuple[FieldTrails, ...] = ()
+    narrow_area: float = 0.0  # m² left unsprayed because narrower than one swath
 
 
 def run_trails(
@@ -97,7 +98,8 @@ def run_trails(
 
     progress = progress or NullProgress()
     if not (isinstance(swath_width, (int, float)) and swath_width > 0):
-        raise InputError(f"SWATH_WIDTH must be greater than 0 m (got {swath_width!r}).")
+        raise InputError.coded("SWATH_WIDTH_POSITIVE", "SWATH_WIDTH must be greater than 0 m (got {value!r}).",
+                               value=swath_width)
     if pattern not in PATTERNS:
         raise InputError(f"PATTERN must be one of {', '.join(PATTERNS)} (got {pattern!r}).")
     if narrow not in NARROW_MODES:
@@ -109,6 +111,7 @@ def run_trails(
     cov_num = cov_den = over_num = raw_num = spray_den = 0.0
     total_len = 0.0
     total_turns = 0
+    narrow_area = 0.0
     per_field = []
     n = len(farm.fields)
     for i, fa in enumerate(farm.fields):
@@ -120,6 +123,7 @@ def run_trails(
         else:
             res = zigzag_trails(fa.sprayable, swath_width, field_id=fa.fid, first_id=next_id, progress=sub)
         warnings.extend(res.warnings)
+        narrow_area += float(getattr(res, "narrow_area", 0.0))
         flen = 0.0
         fturns = 0
         for t in res.trails:
@@ -155,6 +159,7 @@ def run_trails(
         total_turns=total_turns,
         warnings=tuple(warnings),
         per_field=tuple(per_field),
+        narrow_area=narrow_area,
     )
 
 
@@ -224,7 +229,7 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     _check_no_fly_cover(farm, obstacles_only=prepare_farm(fields, obstacles, crs=crs) if farm.no_fly else None,
                         clearance=settings.fleet.clearance)
     if farm.area <= 0:
-        raise InputError("Nothing is left to spray: the obstacles cover every field.")
+        raise InputError.coded("NOTHING_TO_SPRAY", "Nothing is left to spray: the obstacles cover every field.")
     check_tank_reach(farm, settings.fleet)
     warnings.extend(f"FIELDS feature {fa.fid}: the obstacles cover it, so it has nothing to spray."
                     for fa in farm.fields if fa.sprayable.is_empty)
@@ -242,7 +247,8 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     comp = int(graph.component[int(dnode[0])])
     candidates = graph.xy[graph.parking & (graph.component == comp)]
     if len(candidates) == 0:
-        raise RoadError("The depot's piece of the road network has no place where the car may park.")
+        raise RoadError.coded("DEPOT_NO_PARKING",
+                              "The depot's piece of the road network has no place where the car may park.")
     _check_fields_reachable(farm, graph, comp, settings.fleet)
     farm, left_out = leave_out_walled(farm, settings.fleet, candidates)
     warnings.extend(left_out)
@@ -342,6 +348,17 @@ def _check_fields_reachable(farm: Farm, graph: RoadGraph, comp: int, fleet: Flee
         )
 
 
+#: plan_mission's named steps and the share of its progress each takes: (key, start, end).
+MISSION_STEPS: tuple[tuple[str, float, float], ...] = (
+    ("prepare", 0.0, 0.02),
+    ("partition", 0.02, 0.3),
+    ("uavs", 0.3, 0.8),
+    ("car", 0.8, 0.95),
+    ("check", 0.95, 1.0),
+)
+_SPAN = {key: (start, end) for key, start, end in MISSION_STEPS}
+
+
 def plan_mission(
     fields: Sequence[FeatureIn],
     obstacles: Sequence[FeatureIn],
@@ -375,6 +392,7 @@ def plan_mission(
     t_all = t = time.perf_counter()
 
     # 0. the farm and the roads in the local frame; the depot
+    begin_step(progress, "prepare")
     prep = prepare_mission(fields, obstacles, roads, depot, crs=crs, settings=settings, progress=progress,
                            no_fly=no_fly)
     farm, graph = prep.farm, prep.graph
@@ -384,11 +402,12 @@ def plan_mission(
 
     # 1. partition into sub-areas, each with its trails and a stop that proves it feasible
     t = time.perf_counter()
+    begin_step(progress, "partition")
     part = partition_farm(
         [(fa.fid, fa.sprayable) for fa in farm.fields if not fa.sprayable.is_empty],
         fleet, stop_candidates=prep.candidates, seed=settings.seed,
         population=settings.partition_population, iterations=settings.partition_iterations,
-        progress=SubProgress(progress, 0.0, 0.3),
+        progress=SubProgress(progress, *_SPAN["partition"]),
     )
     if not any(sa.trails for sa in part.subareas):
         raise InputError(no_trail_message(farm, fleet))
@@ -399,20 +418,23 @@ def plan_mission(
     # 2. per sub-area: UAV plan from the witness stop (RKGA + OR-Tools), then the access-point MIQP,
     #    on as many workers as `execution` gives (each sub-area seeded from SEED and its id)
     t = time.perf_counter()
+    begin_step(progress, "uavs")
     uav: dict[int, SubAreaPlan] = plan_subareas(
         [(sa.subarea_id, sa.trails, stop) for sa, stop in zip(part.subareas, part.stops)], settings,
-        execution or Execution(workers=1), SubProgress(progress, 0.3, 0.8))
+        execution or Execution(workers=1), SubProgress(progress, *_SPAN["uavs"]))
     timings["uav_s"] = time.perf_counter() - t
 
     # 3. the car: stops under radio range and battery, the tour over sub-areas, the timeline
     t = time.perf_counter()
+    begin_step(progress, "car")
     witnesses = {sa.subarea_id: stop for sa, stop in zip(part.subareas, part.stops)}
     car = plan_car(graph, {sid: u.plan for sid, u in uav.items()}, prep.depot, settings, witnesses=witnesses,
-                   area_m2=farm.area, progress=SubProgress(progress, 0.8, 0.95))
+                   area_m2=farm.area, progress=SubProgress(progress, *_SPAN["car"]))
     timings["car_s"] = time.perf_counter() - t
 
     # 4. the checker: the plan is returned only if every promise holds
     t = time.perf_counter()
+    begin_step(progress, "check")
     trails = [tr for sa in part.subareas for tr in sa.trails]
     chk = check_plan(sprayable=farm.sprayable, trails=trails, plans=car.plans, timeline=car.timeline,
                      graph=graph, fleet=fleet)

@@ -29,11 +29,11 @@ from qgis.core import (
     QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFolderDestination,
-    QgsProcessingParameterNumber,
     QgsWkbTypes,
 )
 
 from .base import CoveragePlannerAlgorithm
+from .i18n import format_error
 
 WGS84 = "EPSG:4326"
 UAV_PATH_NEEDS = ("subarea_id", "uav", "start_s", "end_s", "length_m")
@@ -493,10 +493,8 @@ class ExportMission(CoveragePlannerAlgorithm):
             "NO_FLY", self.tr("No-fly areas (the plan's NO_FLY): exclusion polygons of the geofences"),
             [QgsProcessing.SourceType.TypeVectorPolygon], optional=True))
         self.add_number("SPRAY_ALTITUDE", "Spray altitude (m above the take-off point)", 3.0)
-        p = QgsProcessingParameterNumber("TRANSIT_ALTITUDE", self.tr(
-            "Transit altitude (m above the take-off point; empty: the spray altitude)"),
-            QgsProcessingParameterNumber.Type.Double, None, True)
-        self.addParameter(p)
+        self.add_number("TRANSIT_ALTITUDE", "Transit altitude (m above the take-off point; empty: the spray altitude)",
+                        None, optional=True)
         self.addParameter(QgsProcessingParameterEnum(
             "FIRMWARE", self.tr("Autopilot firmware"), list(self.FIRMWARES), defaultValue=0))
         self.add_number("FENCE_MARGIN", "Geofence margin around the sub-area and its stops (m)", 20.0)
@@ -526,7 +524,7 @@ class ExportMission(CoveragePlannerAlgorithm):
             summary, missions = export_all(sorties, trails, stops, legs, settings, start, folder,
                                            overwrite=overwrite, feedback=feedback, no_fly=rings)
         except ExportError as e:
-            raise QgsProcessingException(str(e)) from e
+            raise QgsProcessingException(format_error(e)) from e
         items = [len(m.items) for m in missions]
         warn_items(missions, progress.warn)
         feedback.pushInfo(self.tr("{} sorties exported ({} firmware, spray {:g} m, transit {:g} m, cruise {:g} m/s); "
@@ -565,7 +563,7 @@ def settings_from(alg, parameters, context):
     try:
         check_settings(s)
     except ExportError as e:
-        raise QgsProcessingException(str(e)) from e
+        raise QgsProcessingException(format_error(e)) from e
     return s
 
 
@@ -574,7 +572,7 @@ def settings_from(alg, parameters, context):
 
 def add_export_folder_parameter(alg) -> None:
     p = QgsProcessingParameterFolderDestination(
-        "EXPORT_FOLDER", alg.tr("Ground-station files (QGroundControl, Mission Planner, GPX, KML; optional)"),
+        "EXPORT_FOLDER", alg.tr("Ground-station files"),
         None, True, False)
     alg.addParameter(p)
 
@@ -604,7 +602,7 @@ class PlanExport:
         try:
             missions = build_missions(match_plan(sorties, trails, stops), ExportSettings(speed=speed), no_fly=rings)
         except ExportError as e:
-            raise QgsProcessingException(str(e)) from e
+            raise QgsProcessingException(format_error(e)) from e
         check_existing(self.folder, plan_digest(sorties), False, "EXPORT_FOLDER")
         self._args = (missions, sorties, legs, stops, next_six_local())
         self.missions = missions

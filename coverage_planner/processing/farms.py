@@ -46,7 +46,6 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
     """The whole run with FARM_FIELD: read, split into farms, plan them, write every layer with farm_id."""
     from ..core.errors import PlanningError
     from ..core.outputs import MISSION_LAYERS
-    from ..core.report import mission_report
     from ..core.season import (
         FARMS,
         farm_rows,
@@ -109,15 +108,20 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
 
     rows = season_rows(plans)
     report_path = alg.parameterAsFileOutput(parameters, "REPORT", context)
+    if parameters.get("REPORT_PDF") and alg.parameterAsFileOutput(parameters, "REPORT_PDF", context):
+        progress.warn(alg.tr("REPORT_PDF is not written with FARM_FIELD (one layout per farm is not made yet): "
+                             "the HTML REPORT has a section per farm."))
     html = None
     if report_path:
         from ..core.pipeline import mission_rows
-        from .render import plan_map_png
+        from .report import write_reports
 
-        documents = [mission_report(p.result, title=f"Farm {p.task.farm_id}",
-                                    map_png=plan_map_png(mission_rows(p.result), crs),
-                                    inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description(),
-                                            farm_field: p.task.farm_id})
+        # each farm's section: its own print layout's maps (legend, scale bar, north arrow) and tables
+        documents = [write_reports(p.result, mission_rows(p.result), crs,
+                                   inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description(),
+                                           farm_field: p.task.farm_id},
+                                   exports=None, html_path=report_path, pdf_path=None, warn=progress.warn,
+                                   title=f"Farm {p.task.farm_id}")
                      for p in plans if p.result is not None]
         html = season_report(plans, farm_field=farm_field, documents=documents)
     # All farms computed and checked: only now write, so a failure leaves nothing half-written.

@@ -137,27 +137,36 @@ class PlanMission(CoveragePlannerAlgorithm):
         for name, label, typ in (
             ("SUBAREAS", "Sub-areas", QgsProcessing.SourceType.TypeVectorPolygon),
             ("TRAILS", "Trails", QgsProcessing.SourceType.TypeVectorLine),
-            ("UAV_PATHS", "UAV paths (one per sortie, M = s since start)", QgsProcessing.SourceType.TypeVectorLine),
-            ("CAR_ROUTE", "Car route (M = s since start)", QgsProcessing.SourceType.TypeVectorLine),
+            ("UAV_PATHS", "UAV paths", QgsProcessing.SourceType.TypeVectorLine),
+            ("CAR_ROUTE", "Car route", QgsProcessing.SourceType.TypeVectorLine),
             ("STOPS", "Car stops", QgsProcessing.SourceType.TypeVectorPoint),
         ):
             self.add_sink(name, label, typ, main=name == "UAV_PATHS")
         add_farms_output(self)
         self.addParameter(QgsProcessingParameterFileDestination(
             "REPORT", self.tr("Report"), self.tr("HTML files (*.html)"), optional=True))
+        self.addParameter(QgsProcessingParameterFileDestination(
+            "REPORT_PDF", self.tr("PDF report"), self.tr("PDF files (*.pdf)"), optional=True))
         from .export_mission import add_export_folder_parameter
 
         add_export_folder_parameter(self)  # issue 9: ground-station files (exportmission's defaults)
 
+    def make_progress(self, feedback):
+        from ..core.pipeline import MISSION_STEPS
+        from .feedback import StepFeedback
+
+        return StepFeedback(feedback, MISSION_STEPS)
+
     def compute(self, parameters, context, feedback, progress):
         from ..core.outputs import MISSION_LAYERS
         from ..core.pipeline import mission_rows, mission_summary, plan_mission
-        from ..core.report import mission_report
+        from ..core.progress import begin_step
         from .convert import wkb_type
 
         farm_field = self.parameterAsString(parameters, "FARM_FIELD", context)
         if farm_field:
             return compute_farms(self, parameters, context, feedback, progress, farm_field)
+        begin_step(progress, "read")
         fields, crs, fields_name = self.read_polygons(parameters, "FIELDS", context, feedback=feedback)
         if not fields:
             raise QgsProcessingException(self.tr(
@@ -173,14 +182,19 @@ class PlanMission(CoveragePlannerAlgorithm):
         execution = execution_from(self, parameters, context)
         res = plan_mission(fields, obstacles, roads, depot, crs=crs_string(crs), settings=settings, progress=progress,
                            no_fly=no_fly, execution=execution)
+        begin_step(progress, "write")
         rows = mission_rows(res)
         summary = mission_summary(res)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
-        from .render import plan_map_png
-
+        pdf_path = self.parameterAsFileOutput(parameters, "REPORT_PDF", context)
         exports = export.prepare(rows, crs, context, settings.fleet.speed, no_fly) if export else None
-        html = mission_report(res, inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description()},
-                              map_png=plan_map_png(rows, crs) if report_path else None, exports=exports)
+        html = None
+        if report_path or pdf_path:
+            from .report import write_reports
+
+            inputs = {"FIELDS": fields_name, "CRS": crs.authid() or crs.description()}
+            html = write_reports(res, rows, crs, inputs=inputs, exports=exports, html_path=report_path,
+                                 pdf_path=self.staged_file(pdf_path) if pdf_path else None, warn=progress.warn)
         # All computed and checked: only now write, so a failure leaves nothing half-written.
         out = {name: self.write_rows(parameters, name, context, layer.fields, wkb_type(layer), crs, rows[name])
                for name, layer in MISSION_LAYERS.items()}
@@ -189,6 +203,9 @@ class PlanMission(CoveragePlannerAlgorithm):
             out["EXPORT_FOLDER"] = export.write(feedback)
         if report_path:
             out["REPORT"] = self.write_text(report_path, html)
+        if pdf_path:
+            out["REPORT_PDF"] = pdf_path
+        progress.set_fraction(1.0)
         for w in res.warnings:
             progress.warn(w)
         feedback.pushInfo(self.tr(

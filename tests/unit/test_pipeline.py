@@ -11,7 +11,8 @@ from shapely.geometry import LineString, Point, box
 
 from coverage_planner.core.errors import PlanningError
 from coverage_planner.core.model import Fleet
-from coverage_planner.core.pipeline import MissionSettings, mission_rows, plan_mission, run_trails
+from coverage_planner.core.pipeline import MISSION_STEPS, MissionSettings, mission_rows, plan_mission, run_trails
+from coverage_planner.core.progress import NullProgress
 
 X0, Y0 = 500_000.0, 4_180_000.0  # UTM 54N, metres
 FAST = MissionSettings(partition_population=30, partition_iterations=4, uav_population=12, uav_iterations=1,
@@ -98,8 +99,10 @@ def test_a_small_fleet_still_gets_a_plan_with_more_subareas():
     fields = [(1, box(X0, Y0 + 6, X0 + 170, Y0 + 166))]  # 27,200 m²: ~4,200 m of trails
     roads = [(LineString([(X0 - 20, Y0), (X0 + 300, Y0)]), "track")]
     s1 = MissionSettings(**{**FAST.__dict__, "fleet": Fleet(num_uavs=1)})
-    res = plan_mission(fields, [], roads, None, crs="EPSG:32654", settings=s1)
+    progress = NullProgress()
+    res = plan_mission(fields, [], roads, None, crs="EPSG:32654", settings=s1, progress=progress)
     assert len(res.partition.subareas) >= 2  # one tank sprays 3,600 m
+    assert progress.steps == [k for k, _, _ in MISSION_STEPS]  # the named steps, in order
     assert all(len(p.sorties) == 1 for p in res.plans.values())
 
 
@@ -109,10 +112,11 @@ def test_run_trails_keeps_going_past_awkward_fields():
     res = run_trails(fields, obstacles, crs="EPSG:32654", swath_width=6.5)
     assert {r.attributes["field_fid"] for r in res.rows} == {1}
     assert res.warnings == (
-        "field 2: the whole field (796 m²) is narrower than one swath (6.5 m) and left unsprayed; choose "
-        "'spray a centre line' for NARROW_PARTS to spray it, accepting drift beyond the edges.",
+        "field 2: the whole field (796 m²) is narrower than one swath (6.5 m) and left unsprayed (only a "
+        "centre-line pass, drifting beyond the edges, could spray it).",
         "field 3: obstacles cover the whole field; nothing to spray, field skipped.",
     )
+    assert res.narrow_area == pytest.approx(796, abs=1)
     assert [(f.field_fid, f.trails > 0, f.skipped) for f in res.per_field] == [
         (1, True, False), (2, False, False), (3, False, True)]
     assert res.coverage >= 0.99
