@@ -4,6 +4,14 @@
     <context>
         <name>CoveragePlanner</name>
         <message>
+            <source>no UAV path enters a NO_FLY area or its clearance</source>
+            <translation>どのUAV経路も飛行禁止区域とその離隔距離に入らない</translation>
+        </message>
+        <message>
+            <source>no take-off or landing within the NO_FLY clearance</source>
+            <translation>飛行禁止区域の離隔距離内で離着陸しない</translation>
+        </message>
+        <message>
             <source>coverage of the coverable area</source>
             <translation>散布可能面積の被覆率</translation>
         </message>
@@ -18,10 +26,6 @@
         <message>
             <source>longest spray of a sortie</source>
             <translation>1 回の飛行で最長の散布距離</translation>
-        </message>
-        <message>
-            <source>longest flight of a sortie</source>
-            <translation>1 回の飛行で最長の飛行距離</translation>
         </message>
         <message>
             <source>UAV-car distance at every moment</source>
@@ -42,6 +46,14 @@
         <message>
             <source>trails inside the sprayable area</source>
             <translation>散布経路が散布可能区域内にあること</translation>
+        </message>
+        <message>
+            <source>longest flight of a sortie</source>
+            <translation>1 回の飛行で最長の飛行距離</translation>
+        </message>
+        <message>
+            <source>longest flight of a sortie, braking for corners</source>
+            <translation>1出撃の最長飛行時間（コーナーでの減速を含む）</translation>
         </message>
         <message>
             <source>The Python package '{package}' is not installed in the Python that runs QGIS. Install it from Plugins &gt; Coverage planner &gt; Install Python packages… (outside QGIS: pip install -r requirements.txt).</source>
@@ -544,6 +556,14 @@
             <translation>計画に使わないバッテリー予備 (飛行時間の %)</translation>
         </message>
         <message>
+            <source>UAV acceleration and braking (m/s²; 0 = constant speed, corners free)</source>
+            <translation>UAVの加速度・減速度（m/s²、0 = 等速でコーナーの減速なし）</translation>
+        </message>
+        <message>
+            <source>Clearance kept from the no-fly areas (m)</source>
+            <translation>飛行禁止区域からの離隔距離（m）</translation>
+        </message>
+        <message>
             <source>Car speed (m/s)</source>
             <translation>車両の速度 (m/s)</translation>
         </message>
@@ -648,6 +668,10 @@
             <translation>車両の経路 (planmission の CAR_ROUTE)、GPX と KML 用</translation>
         </message>
         <message>
+            <source>No-fly areas (the plan's NO_FLY): exclusion polygons of the geofences</source>
+            <translation>飛行禁止区域（計画のNO_FLY）：ジオフェンスの除外ポリゴン</translation>
+        </message>
+        <message>
             <source>Autopilot firmware</source>
             <translation>オートパイロットのファームウェア</translation>
         </message>
@@ -698,6 +722,46 @@
         <message>
             <source>CAR_ROUTE ('{}') has no M values (seconds since mission start): give the CAR_ROUTE planmission wrote, or leave CAR_ROUTE empty.</source>
             <translation>CAR_ROUTE（'{}'）に M 値（作業開始からの秒）がありません。planmission が書き出した CAR_ROUTE を指定するか、CAR_ROUTE を空欄にしてください。</translation>
+        </message>
+        <message>
+            <source>Farms (one per farm value: planned or failed, and why)</source>
+            <translation>農場（農場ごとに1件：計画済みか失敗か、その理由）</translation>
+        </message>
+        <message>
+            <source>Farm attribute of the fields (one mission per farm; DEPOT and ROADS may carry it too)</source>
+            <translation>圃場の農場属性（農場ごとに1ミッション。DEPOTとROADSにも同じ属性を付けられます）</translation>
+        </message>
+        <message>
+            <source>REPORT_PDF is not written with FARM_FIELD (one layout per farm is not made yet): the HTML REPORT has a section per farm.</source>
+            <translation>FARM_FIELD を使うと REPORT_PDF は書き出されません（農場ごとのレイアウトはまだ作られません）。HTML の REPORT に農場ごとの節があります。</translation>
+        </message>
+        <message>
+            <source>{} farms in FIELDS ('{}' by {}): {}.</source>
+            <translation>FIELDS（'{1}'、{2} 別）に {0} 農場：{3}。</translation>
+        </message>
+        <message>
+            <source>{} of {} farms planned{}; {} sub-areas, {} sorties in all.</source>
+            <translation>{1} 農場のうち {0} 農場を計画しました{2}。サブエリア {3}、出撃 {4}（合計）。</translation>
+        </message>
+        <message>
+            <source>EXPORT_FOLDER is not written for a run of many farms (FARM_FIELD {}): leave EXPORT_FOLDER empty and run exportmission on one farm's layers (filter them by farm_id), or plan that farm alone.</source>
+            <translation>複数農場の実行（FARM_FIELD {}）では EXPORT_FOLDER は書き出されません。EXPORT_FOLDER を空にして、1つの農場のレイヤ（farm_id で絞り込み）に exportmission を実行するか、その農場だけを計画してください。</translation>
+        </message>
+        <message>
+            <source>FARM_FIELD '{}' is not an attribute of FIELDS: pick the attribute that names each field's farm.</source>
+            <translation>FARM_FIELD '{}' は FIELDS の属性ではありません。各圃場の農場を示す属性を選んでください。</translation>
+        </message>
+        <message>
+            <source>FIELDS ('{}') has no features: add at least one field polygon.</source>
+            <translation>FIELDS（'{}'）に地物がありません。圃場のポリゴンを 1 つ以上追加してください。</translation>
+        </message>
+        <message>
+            <source>No farm could be planned, so nothing was written: {}</source>
+            <translation>どの農場も計画できなかったため、何も書き出していません：{}</translation>
+        </message>
+        <message>
+            <source>farm {} was not planned and is missing from every output: {}</source>
+            <translation>農場 {} は計画できず、どの出力にも含まれていません：{}</translation>
         </message>
         <message>
             <source>Reading the layers</source>
@@ -908,6 +972,26 @@
             <translation>飛行 {} 回。散布経路、UAV 飛行経路、車両の停車位置</translation>
         </message>
         <message>
+            <source>Worker processes (0 = every core; 1 = plan in this process)</source>
+            <translation>ワーカープロセス数（0 = 全コア、1 = このプロセスで計画）</translation>
+        </message>
+        <message>
+            <source>Engine (local: processes on this computer; dask: a Dask cluster)</source>
+            <translation>エンジン（local：このコンピューターのプロセス、dask：Dask クラスター）</translation>
+        </message>
+        <message>
+            <source>Dask scheduler address, e.g. tcp://host:8786 (empty: a LocalCluster here)</source>
+            <translation>Dask スケジューラーのアドレス（例：tcp://host:8786、空欄：このコンピューターの LocalCluster）</translation>
+        </message>
+        <message>
+            <source>ENGINE=dask needs the Python packages dask and distributed, which are not installed: {} Or set ENGINE to local.</source>
+            <translation>ENGINE=dask には Python パッケージ dask と distributed が必要ですが、インストールされていません：{} または ENGINE を local にしてください。</translation>
+        </message>
+        <message>
+            <source>DASK_SCHEDULER is given ({}) but ENGINE is {}: set ENGINE to dask to use the cluster, or clear DASK_SCHEDULER.</source>
+            <translation>DASK_SCHEDULER が指定されています（{}）が ENGINE は {} です。クラスターを使うには ENGINE を dask に、使わないなら DASK_SCHEDULER を空にしてください。</translation>
+        </message>
+        <message>
             <source>Partition the farm into sub-areas</source>
             <translation>作業区画への分割</translation>
         </message>
@@ -938,6 +1022,10 @@
         <message>
             <source>Road classes the car may drive (comma-separated; empty: OSM's drivable classes)</source>
             <translation>車両が走行できる道路種別 (カンマ区切り。空欄: OSM の走行可能な種別)</translation>
+        </message>
+        <message>
+            <source>No-fly areas (buildings, woods, power lines: flown round at the clearance, not sprayed)</source>
+            <translation>飛行禁止区域（建物、森林、送電線：離隔距離を保って迂回し、散布しない）</translation>
         </message>
         <message>
             <source>Roads (e.g. OSM lines with a highway attribute)</source>
@@ -982,10 +1070,6 @@
         <message>
             <source>{} sub-areas, {} sorties; mission {:.2f} h (lower bound {:.2f} h); coverage {:.4f}; transit share {:.3f}; planned in {:.1f} s; plan checker: all checks passed.</source>
             <translation>作業区画 {}、飛行 {} 回。作業時間 {:.2f} 時間（下限 {:.2f} 時間）、被覆率 {:.4f}、移動の割合 {:.3f}、計画 {:.1f} 秒。計画チェック: すべて合格。</translation>
-        </message>
-        <message>
-            <source>FIELDS ('{}') has no features: add at least one field polygon.</source>
-            <translation>FIELDS（'{}'）に地物がありません。圃場のポリゴンを 1 つ以上追加してください。</translation>
         </message>
         <message>
             <source>{} must be greater than 0 (got {}).</source>
