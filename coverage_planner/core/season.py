@@ -244,8 +244,13 @@ def farm_rows(plans: Sequence[FarmPlan]) -> list[Row]:
     """The FARMS layer: each farm's fields (input CRS) with its status, figures or error."""
     rows = []
     for p in plans:
-        geoms = [g for _, g in p.task.fields if g is not None and not g.is_empty]
+        # the fields as drawn, repaired as the plan repairs them (a bow-tie would stop the union)
+        geoms = [g if g.is_valid else shapely.make_valid(g) for _, g in p.task.fields if g is not None and not g.is_empty]
         geom = shapely.union_all(geoms) if geoms else shapely.MultiPolygon()
+        if geom.geom_type == "GeometryCollection":  # make_valid may leave lines of a collapsed ring
+            geom = shapely.MultiPolygon([g for g in getattr(geom, "geoms", []) if g.geom_type == "Polygon"]
+                                        + [q for g in getattr(geom, "geoms", []) if g.geom_type == "MultiPolygon"
+                                           for q in g.geoms])
         a: dict[str, Any] = {"farm_id": p.task.farm_id, "status": p.status.value, "message": p.error,
                              "n_fields": len(p.task.fields)}
         if p.result is not None:
