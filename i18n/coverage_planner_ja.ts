@@ -724,8 +724,8 @@
             <translation>CAR_ROUTE（'{}'）に M 値（作業開始からの秒）がありません。planmission が書き出した CAR_ROUTE を指定するか、CAR_ROUTE を空欄にしてください。</translation>
         </message>
         <message>
-            <source>Farms (one per farm value: planned or failed, and why)</source>
-            <translation>農場（農場ごとに1件：計画済みか失敗か、その理由）</translation>
+            <source>Farms</source>
+            <translation>農場</translation>
         </message>
         <message>
             <source>Farm attribute of the fields (one mission per farm; DEPOT and ROADS may carry it too)</source>

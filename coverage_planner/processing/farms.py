@@ -22,7 +22,7 @@ def add_farm_parameter(alg: CoveragePlannerAlgorithm) -> None:
 
 def add_farms_output(alg: CoveragePlannerAlgorithm) -> None:
     """FARMS: one polygon per farm, planned or failed (without FARM_FIELD: the one farm)."""
-    alg.add_sink("FARMS", "Farms (one per farm value: planned or failed, and why)",
+    alg.add_sink("FARMS", "Farms",  # one per farm value: planned or failed, and why (see the help)
                  QgsProcessing.SourceType.TypeVectorPolygon)
 
 

@@ -23,11 +23,12 @@ DEMO_DIGESTS = {
     # Since issue 10 (items 2 and 3) every layer is new: braking for corners (ACCELERATION 2.5 m/s² by default)
     # changes the partition, the sorties and the times; the sample farm's NO_FLY layer (village houses, a barn, a
     # shed in the largest paddy) changes the trails and the transit. PAPER_DIGESTS keeps the plan of before.
+    # The detours' corners stand 0.2 m out since nofly.NODE_SLACK (the sub-areas unchanged, the sorties not).
     "SUBAREAS": "d5363fde8b1b192b (8 features)",
-    "TRAILS": "0f741d0a3eb2a16e (486 features)",
-    "UAV_PATHS": "bc28a6d78469fa32 (32 features)",
-    "CAR_ROUTE": "38ddbd319e71e147 (17 features)",
-    "STOPS": "8b956e0ae43affa6 (16 features)",
+    "TRAILS": "93686b70d0f9b47f (486 features)",
+    "UAV_PATHS": "861b855c6ccaf01f (32 features)",
+    "CAR_ROUTE": "f52e5baad2b18ee9 (17 features)",
+    "STOPS": "dfb4edf66854e54c (16 features)",
 }
 
 
