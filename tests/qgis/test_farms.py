@@ -82,7 +82,9 @@ def test_the_infeasible_farm_is_named_and_the_others_plan(batch):
     html = (tmp / "report.html").read_text(encoding="utf-8")
     assert "1 farm(s) not planned: far" in html
     assert html.count("<h1>Farm ") == 2 and 'id="farm-west"' in html and 'id="farm-east"' in html
-    assert html.count("data:image/png;base64") == 2  # a map per planned farm
+    # each planned farm's section: its print layout's maps, the whole farm and one per sub-area
+    maps = sum(1 + farms[f]["subareas"] for f in ("west", "east"))
+    assert html.count("data:image/png;base64") == maps
 
 
 def test_every_layer_has_farm_id_of_the_planned_farms_only(batch):
