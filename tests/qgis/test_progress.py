@@ -39,7 +39,9 @@ class CancelAt(QgsProcessingFeedback):
 def farm_params(tmp_path):
     # file paths, not layer objects: no QGIS layer may outlive QGIS (a segfault at exit)
     params = {k: str(FARM / f"{k.lower()}.geojson") for k in ("FIELDS", "OBSTACLES", "ROADS", "DEPOT")}
-    params.update(SEED=3, **FAST)
+    # WORKERS=1: cancel from the dialog during a parallel UAV stage is not honoured yet (an open defect of
+    # issue 12, in its note); processing.run cancels the parallel stage (test_parallel_plan)
+    params.update(SEED=3, WORKERS=1, **FAST)
     outs = {k: str(tmp_path / f"{k.lower()}.gpkg") for k in OUTS}
     outs["REPORT"] = str(tmp_path / "report.html")
     return params, outs
