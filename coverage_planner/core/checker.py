@@ -66,7 +66,8 @@ def envelope_flight_s(coords, speed: float, acceleration: float) -> float:
     The fastest speed profile allowed by the corner model is the lower envelope of one cone per
     vertex: ``v(s)² = min(SPEED², min_j u_j² + 2·a·|s − s_j|)`` with ``u_j`` the vertex's corner
     limit (0 at both ends, ``SPEED·max(0, cos θ)`` between). It is sampled every
-    :data:`PROFILE_STEP_M` (16 times a segment at least) and at every vertex, and ``∫ ds / v`` is summed with ``v²`` linear on
+    :data:`PROFILE_STEP_M` (16 times a segment at least) and at every vertex, and ``∫ ds / v`` is summed
+    with ``v²`` linear on
     each step, exact there. With ``acceleration == 0`` this is the length over SPEED.
     """
     xy = np.asarray(coords, dtype=float).reshape(-1, 2)

@@ -21,6 +21,7 @@ from shapely.geometry.base import BaseGeometry
 from . import outputs
 from .errors import Canceled, InputError, PlanningError
 from .fanout import Recorder, TaskLog
+from .geometry import polygon_parts
 from .model import MissionSettings
 from .outputs import GeometryKind, Layer, Row
 from .parallel import WORKER_LOST, Execution, Outcome, WorkerLost
@@ -245,12 +246,10 @@ def farm_rows(plans: Sequence[FarmPlan]) -> list[Row]:
     rows = []
     for p in plans:
         # the fields as drawn, repaired as the plan repairs them (a bow-tie would stop the union)
-        geoms = [g if g.is_valid else shapely.make_valid(g) for _, g in p.task.fields if g is not None and not g.is_empty]
-        geom = shapely.union_all(geoms) if geoms else shapely.MultiPolygon()
-        if geom.geom_type == "GeometryCollection":  # make_valid may leave lines of a collapsed ring
-            geom = shapely.MultiPolygon([g for g in getattr(geom, "geoms", []) if g.geom_type == "Polygon"]
-                                        + [q for g in getattr(geom, "geoms", []) if g.geom_type == "MultiPolygon"
-                                           for q in g.geoms])
+        geoms = [g if g.is_valid else shapely.make_valid(g) for _, g in p.task.fields
+                 if g is not None and not g.is_empty]
+        # make_valid may leave lines of a collapsed ring: keep the polygon parts
+        geom = shapely.MultiPolygon(polygon_parts(shapely.union_all(geoms))) if geoms else shapely.MultiPolygon()
         a: dict[str, Any] = {"farm_id": p.task.farm_id, "status": p.status.value, "message": p.error,
                              "n_fields": len(p.task.fields)}
         if p.result is not None:

@@ -314,7 +314,8 @@ def _pack(
                     continue
                 for entry, exit_, key in ends[idx]:
                     leg = _d(cur, entry)
-                    if flown + fleet.transit_m(cur, entry) + trail_m[idx] + fleet.transit_m(exit_, landing) > flight_cap:
+                    if (flown + fleet.transit_m(cur, entry) + trail_m[idx]
+                            + fleet.transit_m(exit_, landing) > flight_cap):
                         continue
                     if best is None or leg < best[0]:
                         best = (leg, idx, exit_, key, entry)

@@ -12,12 +12,11 @@ import os
 
 import numpy as np
 import pytest
-
-from coverage_planner.core.checker import envelope_flight_s
 from qgis.core import QgsProcessingException, QgsProcessingFeedback, QgsVectorLayer, QgsWkbTypes
 from shapely import wkt as shapely_wkt
 from shapely.geometry import Point
 
+from coverage_planner.core.checker import envelope_flight_s
 from tests.farms import ll, ll_box, ll_line, mini_farm
 
 from .conftest import FARM, assert_fails_writing_nothing, memory_layer

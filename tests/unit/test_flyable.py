@@ -8,8 +8,6 @@ are checked on the areas as drawn, with shapely.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 from hypothesis import given, settings
