@@ -11,7 +11,6 @@ path never enters one, whatever areas the search looked at.
 
 from __future__ import annotations
 
-import heapq
 import math
 from dataclasses import dataclass
 from typing import Sequence
@@ -70,11 +69,14 @@ class NoFlyAreas:
         merged = shapely.union_all(grown) if grown else Polygon()
         self.parts: list[Polygon] = [p for p in getattr(merged, "geoms", [merged]) if not p.is_empty]
         # the inside, a millimetre in: a path may touch an edge (that is the clearance) but not cross it
-        self._inner = [p.buffer(-EDGE_TOL, join_style="mitre") for p in self.parts]
+        self._inner = np.array([p.buffer(-EDGE_TOL, join_style="mitre") for p in self.parts], dtype=object)
+        shapely.prepare(self._inner)  # a line against a wood of a thousand vertices: indexed, not scanned
         self._tree = shapely.STRtree(self._inner) if self.parts else None
         self._part_tree = shapely.STRtree(self.parts) if self.parts else None
         self._cache: dict[tuple[XY, XY], Leg] = {}
-        self._corners: dict[int, list[XY]] = {}
+        self._corners: dict[int, _Corners] = {}
+        self._blocks: dict[tuple[int, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._graphs: dict[tuple[int, ...], tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
 
     @property
     def empty(self) -> bool:
@@ -85,18 +87,25 @@ class NoFlyAreas:
         """All grown areas as one geometry (for subtracting from fields and filtering stops)."""
         return shapely.union_all(self.parts) if self.parts else Polygon()
 
+    def _hits(self, geoms: np.ndarray) -> np.ndarray:
+        """The indices of ``geoms`` that enter a grown area: the STR-tree's boxes, then the prepared
+        areas (much quicker than the tree's own predicate on areas of many vertices)."""
+        if self._tree is None or not len(geoms):
+            return np.zeros(0, dtype=int)
+        gi, ai = self._tree.query(geoms)
+        if not len(gi):
+            return np.zeros(0, dtype=int)
+        return np.unique(gi[shapely.intersects(self._inner[ai], geoms[gi])])
+
     def contains(self, p: XY) -> bool:
         """Whether ``p`` is inside a grown area (closer to a no-fly area than the clearance)."""
-        if self._tree is None:
-            return False
-        return len(self._tree.query(Point(p), predicate="intersects")) > 0
+        return len(self._hits(np.array([Point(p)], dtype=object))) > 0
 
     def contains_many(self, xy: np.ndarray) -> np.ndarray:
         """(n,) bool: which points lie inside a grown area."""
         out = np.zeros(len(xy), dtype=bool)
         if self._tree is not None and len(xy):
-            hit = self._tree.query(shapely.points(np.asarray(xy, dtype=float)), predicate="intersects")[0]
-            out[hit] = True
+            out[self._hits(shapely.points(np.asarray(xy, dtype=float)))] = True
         return out
 
     def blocked_pairs(self, frm: np.ndarray, to: np.ndarray) -> list[tuple[int, int]]:
@@ -106,19 +115,14 @@ class NoFlyAreas:
         n, m = len(frm), len(to)
         a = np.repeat(np.asarray(frm, dtype=float), m, axis=0)
         b = np.tile(np.asarray(to, dtype=float), (n, 1))
-        moving = np.any(a != b, axis=1)
-        idx = np.flatnonzero(moving)
-        if not len(idx):
-            return []
-        lines = shapely.linestrings(np.stack([a[idx], b[idx]], axis=1))
-        hit = self._tree.query(lines, predicate="intersects")[0]
-        return [(int(k // m), int(k % m)) for k in np.unique(idx[hit])]
+        blocked = ~self._visible_pairs(a, b)
+        return [(int(k // m), int(k % m)) for k in np.flatnonzero(blocked)]
 
     def blocks(self, a: XY, b: XY) -> bool:
         """Whether the straight line a-b enters a grown area."""
         if self._tree is None or a == b:
             return False
-        return len(self._tree.query(LineString([a, b]), predicate="intersects")) > 0
+        return len(self._hits(np.array([LineString([a, b])], dtype=object))) > 0
 
     def leg(self, a: XY, b: XY) -> Leg:
         """The shortest path from ``a`` to ``b`` that keeps the clearance (straight when it can).
@@ -133,7 +137,8 @@ class NoFlyAreas:
             return Leg((a, b), math.dist(a, b))
         key = (a, b)
         if key not in self._cache:
-            self._cache[key] = self._detour(a, b)
+            back = self._cache.get((b, a))  # the way back is the way there, reversed
+            self._cache[key] = Leg(back.path[::-1], back.length) if back is not None else self._detour(a, b)
         return self._cache[key]
 
     # -- the search ------------------------------------------------------------------
@@ -146,8 +151,9 @@ class NoFlyAreas:
                 )
         assert self._part_tree is not None
         near = set(int(i) for i in self._part_tree.query(LineString([a, b]), predicate="intersects"))
+        memo: dict = {}
         while True:
-            path = self._shortest(a, b, sorted(near))
+            path = self._shortest(a, b, sorted(near), memo)
             if path is not None:
                 grown = near | self._parts_near(path)
                 if grown == near:
@@ -173,15 +179,16 @@ class NoFlyAreas:
         box = shapely.box(cx - r, cy - r, cx + r, cy + r)
         return set(int(i) for i in self._part_tree.query(box, predicate="intersects"))
 
-    def _corners_of(self, i: int) -> list[XY]:
+    def _corners_of(self, i: int) -> "_Corners":
         """The nodes a shortest path may turn at round grown area ``i``: the convex corners of the area
         grown by :data:`NODE_SLACK` and simplified within it (a wood's outline of hundreds of vertices
         becomes a few dozen; the simplified outline stays outside the area, so its corners are free
-        air). A shortest path round polygons bends only at convex corners."""
+        air), with their neighbours on that outline. A shortest path round polygons bends only at
+        convex corners, and leaves each along a line that has both neighbours on one side."""
         if i not in self._corners:
             poly = self.parts[i].buffer(NODE_SLACK, join_style="mitre", mitre_limit=2.0).simplify(
                 NODE_SLACK / 2, preserve_topology=True)
-            out: list[XY] = []
+            xs, ps, ns = [], [], []
             for ring in getattr(poly, "geoms", [poly]):
                 for k, r in enumerate((ring.exterior, *ring.interiors)):
                     xy = np.asarray(r.coords)[:-1]
@@ -196,44 +203,147 @@ class NoFlyAreas:
                     keep = cross > 0 if ccw else cross < 0
                     if k > 0:  # a hole: the corners that poke into it
                         keep = ~keep
-                    out.extend((float(x), float(y)) for x, y in xy[keep])
-            self._corners[i] = out
+                    xs.append(xy[keep])
+                    ps.append(prev[keep])
+                    ns.append(nxt[keep])
+            cat = (lambda parts: np.concatenate(parts) if parts else np.zeros((0, 2)))
+            self._corners[i] = _Corners(cat(xs), cat(ps), cat(ns))
         return self._corners[i]
 
-    def _shortest(self, a: XY, b: XY, parts: Sequence[int]) -> list[XY] | None:
-        """Dijkstra over the visibility graph of ``a``, ``b`` and the corners of ``parts``."""
-        corners: list[XY] = []
+    def _visible_pairs(self, frm: np.ndarray, to: np.ndarray) -> np.ndarray:
+        """(len(frm),) bool: whether the straight line ``frm[k]`` → ``to[k]`` stays out of every grown
+        area (one bulk query; a point to itself is visible)."""
+        ok = np.ones(len(frm), dtype=bool)
+        if self._tree is None or not len(frm):
+            return ok
+        moving = np.flatnonzero(np.any(frm != to, axis=1))
+        if len(moving):
+            lines = shapely.linestrings(np.stack([frm[moving], to[moving]], axis=1))
+            ok[moving[self._hits(lines)]] = False
+        return ok
+
+    def _ensure_blocks(self, parts: Sequence[int]) -> None:
+        """Compute (in one bulk query) the visible tangent edges between the corners of every pair of
+        ``parts`` not yet known. Visibility is against every grown area, so a pair's block holds for
+        any search that meets it."""
+        todo = [(i, j) for k, i in enumerate(parts) for j in parts[k:] if (i, j) not in self._blocks]
+        if not todo:
+            return
+        cand = []
+        for i, j in todo:
+            ci, cj = self._corners_of(i), self._corners_of(j)
+            if i == j:
+                u, v = np.triu_indices(len(ci.xy), k=1)
+            else:
+                u, v = np.divmod(np.arange(len(ci.xy) * len(cj.xy)), max(len(cj.xy), 1))
+            keep = ci.tangent(u, cj.xy[v]) & cj.tangent(v, ci.xy[u]) & np.any(ci.xy[u] != cj.xy[v], axis=1)
+            cand.append((u[keep], v[keep]))
+        frm = np.concatenate([self._corners_of(i).xy[u] for (i, _), (u, _) in zip(todo, cand)] or [np.zeros((0, 2))])
+        to = np.concatenate([self._corners_of(j).xy[v] for (_, j), (_, v) in zip(todo, cand)] or [np.zeros((0, 2))])
+        ok = self._visible_pairs(frm, to)
+        start = 0
+        for (i, j), (u, v) in zip(todo, cand):
+            seg = ok[start:start + len(u)]
+            start += len(u)
+            u, v = u[seg], v[seg]
+            w = np.hypot(*(self._corners_of(i).xy[u] - self._corners_of(j).xy[v]).T)
+            self._blocks[(i, j)] = (u, v, w)
+
+    def _graph(self, parts: Sequence[int]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The corner nodes of ``parts`` (xy, and the node offset of each part) and the edges between them
+        (rows, cols, lengths), cached by the set of parts."""
+        key = tuple(parts)
+        g = self._graphs.get(key)
+        if g is None:
+            self._ensure_blocks(key)
+            sizes = [len(self._corners_of(i).xy) for i in key]
+            off = dict(zip(key, np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)))
+            xy = np.concatenate([self._corners_of(i).xy for i in key]) if key else np.zeros((0, 2))
+            rows, cols, ws = [np.zeros(0, dtype=int)], [np.zeros(0, dtype=int)], [np.zeros(0)]
+            for k, i in enumerate(key):
+                for j in key[k:]:
+                    u, v, w = self._blocks[(i, j)]
+                    rows.append(u + off[i])
+                    cols.append(v + off[j])
+                    ws.append(w)
+            if len(self._graphs) > 4096:
+                self._graphs.clear()
+            g = self._graphs[key] = (xy, np.concatenate(rows), np.concatenate(cols), np.concatenate(ws))
+        return g
+
+    def _ends(self, p: XY, parts: Sequence[int], memo: dict) -> tuple[np.ndarray, np.ndarray]:
+        """The corners of ``parts`` (graph order) that ``p`` sees along a tangent line, and how far."""
+        idx, dist, base = [], [], 0
+        todo = [i for i in parts if i not in memo]
+        if todo:
+            pts = np.asarray(p, dtype=float)
+            cand = []
+            for i in todo:
+                c = self._corners_of(i)
+                k = np.flatnonzero(c.tangent(np.arange(len(c.xy)), np.repeat(pts[None, :], len(c.xy), axis=0)))
+                cand.append(k)
+            to = np.concatenate([self._corners_of(i).xy[k] for i, k in zip(todo, cand)] or [np.zeros((0, 2))])
+            ok = self._visible_pairs(np.repeat(pts[None, :], len(to), axis=0), to)
+            start = 0
+            for i, k in zip(todo, cand):
+                seg = ok[start:start + len(k)]
+                start += len(k)
+                k = k[seg]
+                memo[i] = (k, np.hypot(*(self._corners_of(i).xy[k] - pts).T))
         for i in parts:
-            corners.extend(self._corners_of(i))
-        nodes = [a, b] + list(dict.fromkeys(corners))
-        n = len(nodes)
-        xy = np.asarray(nodes, dtype=float)
-        dist = np.full(n, math.inf)
-        prev = np.full(n, -1, dtype=int)
-        dist[0] = 0.0
-        done = np.zeros(n, dtype=bool)
-        heap = [(0.0, 0)]
-        while heap:
-            d, u = heapq.heappop(heap)
-            if done[u]:
-                continue
-            done[u] = True
-            if u == 1:
-                break
-            cand = np.flatnonzero(~done)
-            # nearest first, so that the target is settled early
-            for v in cand[np.argsort(np.hypot(*(xy[cand] - xy[u]).T))]:
-                nd = d + math.dist(nodes[u], nodes[v])
-                if nd >= dist[v] - 1e-12 or self.blocks(nodes[u], nodes[v]):
-                    continue
-                dist[v], prev[v] = nd, u
-                heapq.heappush(heap, (nd, int(v)))
-        if not math.isfinite(dist[1]):
+            k, d = memo[i]
+            idx.append(k + base)
+            dist.append(d)
+            base += len(self._corners_of(i).xy)
+        return np.concatenate(idx).astype(int), np.concatenate(dist)
+
+    def _shortest(self, a: XY, b: XY, parts: Sequence[int], memo: dict | None = None) -> list[XY] | None:
+        """The shortest path a → b over the visibility graph of ``a``, ``b`` and the corners of ``parts``
+        (the straight line a-b is blocked: :meth:`leg` asked). Only tangent edges are kept (a shortest
+        path never bends at a corner it could cut); the corners' edges come from the cache, and ``a``
+        and ``b`` join them by one bulk visibility query each (``memo`` keeps those per part)."""
+        from scipy.sparse import coo_matrix
+        from scipy.sparse.csgraph import dijkstra
+
+        memo = {} if memo is None else memo
+        xy, rows, cols, ws = self._graph(parts)
+        n = len(xy)
+        if n == 0:
             return None
-        path = [1]
-        while path[-1] != 0:
-            path.append(int(prev[path[-1]]))
-        return [nodes[i] for i in reversed(path)]
+        ia, da = self._ends(a, parts, memo.setdefault("a", {}))
+        ib, db = self._ends(b, parts, memo.setdefault("b", {}))
+        if not len(ia) or not len(ib):
+            return None
+        r = np.concatenate([rows, np.full(len(ia), n), ib])
+        c = np.concatenate([cols, ia, np.full(len(ib), n + 1)])
+        w = np.concatenate([ws, da, db])
+        graph = coo_matrix((w, (r, c)), shape=(n + 2, n + 2)).tocsr()
+        dist, pred = dijkstra(graph, directed=False, indices=n, return_predecessors=True)
+        if not math.isfinite(dist[n + 1]):
+            return None
+        path = [n + 1]
+        while path[-1] != n:
+            path.append(int(pred[path[-1]]))
+        return [a, *(tuple(map(float, xy[k])) for k in reversed(path[1:-1])), b]
+
+
+@dataclass(frozen=True)
+class _Corners:
+    """The convex corners of one grown area's node outline, with each one's neighbours on it."""
+
+    xy: np.ndarray
+    prev: np.ndarray
+    nxt: np.ndarray
+
+    def tangent(self, k: np.ndarray, other: np.ndarray) -> np.ndarray:
+        """Whether the line from corner ``k[m]`` to ``other[m]`` has both of the corner's neighbours on one
+        side (or on it): the only lines a shortest path leaves a corner by."""
+        u = self.xy[k]
+        d = other - u
+        c1 = d[:, 0] * (self.prev[k, 1] - u[:, 1]) - d[:, 1] * (self.prev[k, 0] - u[:, 0])
+        c2 = d[:, 0] * (self.nxt[k, 1] - u[:, 1]) - d[:, 1] * (self.nxt[k, 0] - u[:, 0])
+        tol = 1e-9 * (1.0 + np.hypot(d[:, 0], d[:, 1]))
+        return ((c1 >= -tol) & (c2 >= -tol)) | ((c1 <= tol) & (c2 <= tol))
 
 
 __all__ = ["EDGE_TOL", "Leg", "NoFlyAreas"]
