@@ -179,7 +179,7 @@ class NoFlyAreas:
         box = shapely.box(cx - r, cy - r, cx + r, cy + r)
         return set(int(i) for i in self._part_tree.query(box, predicate="intersects"))
 
-    def _corners_of(self, i: int) -> "_Corners":
+    def _corners_of(self, i: int) -> _Corners:
         """The nodes a shortest path may turn at round grown area ``i``: the convex corners of the area
         grown by :data:`NODE_SLACK` and simplified within it (a wood's outline of hundreds of vertices
         becomes a few dozen; the simplified outline stays outside the area, so its corners are free
@@ -206,8 +206,7 @@ class NoFlyAreas:
                     xs.append(xy[keep])
                     ps.append(prev[keep])
                     ns.append(nxt[keep])
-            cat = (lambda parts: np.concatenate(parts) if parts else np.zeros((0, 2)))
-            self._corners[i] = _Corners(cat(xs), cat(ps), cat(ns))
+            self._corners[i] = _Corners(_stack(xs), _stack(ps), _stack(ns))
         return self._corners[i]
 
     def _visible_pairs(self, frm: np.ndarray, to: np.ndarray) -> np.ndarray:
@@ -325,6 +324,10 @@ class NoFlyAreas:
         while path[-1] != n:
             path.append(int(pred[path[-1]]))
         return [a, *(tuple(map(float, xy[k])) for k in reversed(path[1:-1])), b]
+
+
+def _stack(parts: list[np.ndarray]) -> np.ndarray:
+    return np.concatenate(parts) if parts else np.zeros((0, 2))
 
 
 @dataclass(frozen=True)
