@@ -50,18 +50,22 @@ class NoFlyAreas:
     ----------
     areas : the no-fly polygons (m, local frame).
     clearance : metres kept from every area (CLEARANCE).
+    reach : metres: no leg longer than this is of use (one battery's flight); the search for a way
+        round stops, and says there is none, once every way it has not tried is longer.
     """
 
-    def __init__(self, areas: Sequence[BaseGeometry], clearance: float) -> None:
+    def __init__(self, areas: Sequence[BaseGeometry], clearance: float, reach: float = math.inf) -> None:
         self.clearance = float(clearance)
+        self.reach = float(reach)
         self.areas: tuple[BaseGeometry, ...] = tuple(a for a in areas if a is not None and not a.is_empty)
         self._build()
 
     def __getstate__(self) -> dict:  # workers rebuild the trees (and start with an empty cache)
-        return {"clearance": self.clearance, "areas": self.areas}
+        return {"clearance": self.clearance, "areas": self.areas, "reach": self.reach}
 
     def __setstate__(self, state: dict) -> None:
         self.clearance, self.areas = state["clearance"], state["areas"]
+        self.reach = state.get("reach", math.inf)
         self._build()
 
     def _build(self) -> None:
@@ -73,7 +77,7 @@ class NoFlyAreas:
         shapely.prepare(self._inner)  # a line against a wood of a thousand vertices: indexed, not scanned
         self._tree = shapely.STRtree(self._inner) if self.parts else None
         self._part_tree = shapely.STRtree(self.parts) if self.parts else None
-        self._cache: dict[tuple[XY, XY], Leg] = {}
+        self._cache: dict[tuple[XY, XY], Leg | str] = {}  # a leg, or why there is none
         self._corners: dict[int, _Corners] = {}
         self._blocks: dict[tuple[int, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self._graphs: dict[tuple[int, ...], tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
@@ -138,8 +142,19 @@ class NoFlyAreas:
         key = (a, b)
         if key not in self._cache:
             back = self._cache.get((b, a))  # the way back is the way there, reversed
-            self._cache[key] = Leg(back.path[::-1], back.length) if back is not None else self._detour(a, b)
-        return self._cache[key]
+            if isinstance(back, Leg):
+                self._cache[key] = Leg(back.path[::-1], back.length)
+            elif back is not None:
+                self._cache[key] = back
+            else:
+                try:
+                    self._cache[key] = self._detour(a, b)
+                except InfeasibleError as exc:  # remembered: the search is the costly part
+                    self._cache[key] = str(exc)
+        got = self._cache[key]
+        if isinstance(got, str):
+            raise InfeasibleError(got)
+        return got
 
     # -- the search ------------------------------------------------------------------
     def _detour(self, a: XY, b: XY) -> Leg:
@@ -160,8 +175,18 @@ class NoFlyAreas:
                     return Leg(tuple(path), float(sum(math.dist(p, q) for p, q in zip(path, path[1:]))))
                 near = grown
                 continue
-            wider = self._parts_in_box(a, b, scale=2.0 + len(near) / 4.0)
+            scale = 2.0 + len(near) / 4.0
+            # a way of at most `reach` m stays within reach/2 of the leg's middle: once the box holds that
+            # disc and every area in it, a longer search cannot find a way a UAV could fly
+            scale = min(scale, max(2.0, (self.reach + 1.0) / max(math.dist(a, b), 1.0)))
+            wider = self._parts_in_box(a, b, scale=scale)
             if wider <= near:
+                if math.isfinite(self.reach) and scale * max(math.dist(a, b), 1.0) > self.reach:
+                    raise InfeasibleError(
+                        f"no way from ({a[0]:.1f}, {a[1]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}) in the local frame keeps "
+                        f"CLEARANCE ({self.clearance:g} m) from the NO_FLY areas within one battery's flight "
+                        f"({self.reach:.0f} m)."
+                    )
                 raise InfeasibleError(
                     f"no way from ({a[0]:.1f}, {a[1]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}) in the local frame keeps "
                     f"CLEARANCE ({self.clearance:g} m) from the NO_FLY areas: they close every way between."

@@ -59,7 +59,8 @@ def with_no_fly(areas: Sequence[BaseGeometry], settings: MissionSettings,
         areas = [a for a in areas if a.intersects(reach)]
     if not areas:
         return settings
-    fleet = replace(settings.fleet, no_fly=NoFlyAreas(list(areas), settings.fleet.clearance))
+    fleet = replace(settings.fleet, no_fly=NoFlyAreas(list(areas), settings.fleet.clearance,
+                                                           reach=settings.fleet.flight_length))
     return replace(settings, fleet=fleet)
 
 
