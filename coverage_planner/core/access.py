@@ -109,15 +109,26 @@ def _trail_map(trails: Sequence[Trail]) -> dict[object, Trail]:
     return {t.trail_id: t for t in trails}
 
 
-def squared_objective(sortie: Sortie) -> float:
-    """The MIQP's objective for one sortie: sum of squared transit legs, car legs included (m²)."""
-    prev = sortie.takeoff
+def squared_objective(sortie: Sortie, fleet: Fleet | None = None) -> float:
+    """The MIQP's objective for one sortie: sum of squared transit legs, car legs included (m²).
+
+    With a ``fleet`` that flies round no-fly areas, a leg is the path it really flies, and each of
+    its straight pieces counts (the MIQP's anchored legs, :func:`_anchors_of`)."""
     total = 0.0
-    for v in sortie.visits:
-        total += (v.entry[0] - prev[0]) ** 2 + (v.entry[1] - prev[1]) ** 2
-        prev = v.exit
-    total += (sortie.landing[0] - prev[0]) ** 2 + (sortie.landing[1] - prev[1]) ** 2
+    for a, b in _legs(sortie):
+        path = fleet.transit(a, b) if fleet is not None and fleet.has_no_fly else (a, b)
+        total += sum((q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2 for p, q in zip(path, path[1:]))
     return total
+
+
+def _legs(sortie: Sortie) -> list[tuple[Point, Point]]:
+    """The sortie's transit legs (from, to): take-off to the first entry, exit to entry, last exit to landing."""
+    out, prev = [], sortie.takeoff
+    for v in sortie.visits:
+        out.append((prev, v.entry))
+        prev = v.exit
+    out.append((prev, sortie.landing))
+    return out
 
 
 def _simplified_ring(trail: Trail) -> np.ndarray:
@@ -176,16 +187,18 @@ def _chain_dp(
     landing: np.ndarray,
     *,
     euclidean: bool = False,
+    anchors: Sequence[_Anchor | None] = (),
 ) -> tuple[float, list[int]]:
     """Optimal chain take-off -> one candidate per visit -> landing (candidate ``j`` of visit ``k``
-    is entered at ``entries[k][j]`` and left at ``exits[k][j]``). Returns (value, chosen indices)."""
+    is entered at ``entries[k][j]`` and left at ``exits[k][j]``). Returns (value, chosen indices).
+    ``anchors`` (squared only): legs bent round no-fly areas, as in :func:`_leg_cost`."""
+    if anchors and euclidean:
+        raise ValueError("anchored legs are a squared objective")
     f = np.zeros(1)
     prev = np.asarray(takeoff, dtype=float)[None, :]
     back: list[np.ndarray] = []
-    for ent, ext in zip(entries, exits):
-        dx = ent[None, :, 0] - prev[:, None, 0]
-        dy = ent[None, :, 1] - prev[:, None, 1]
-        c = dx * dx + dy * dy
+    for k, (ent, ext) in enumerate(zip(entries, exits)):
+        c = _dp_leg(prev, ent, anchors[k] if anchors else None)
         if euclidean:
             c = np.sqrt(c)
         tot = f[:, None] + c
@@ -194,7 +207,7 @@ def _chain_dp(
         back.append(arg)
         prev = ext
     la = np.asarray(landing, dtype=float)
-    c = (la[0] - prev[:, 0]) ** 2 + (la[1] - prev[:, 1]) ** 2
+    c = _dp_leg(prev, la[None, :], anchors[len(entries)] if anchors else None)[:, 0]
     if euclidean:
         c = np.sqrt(c)
     last = int(np.argmin(f + c))
@@ -204,6 +217,16 @@ def _chain_dp(
         idx.append(int(arg[idx[-1]]))
     idx.reverse()
     return value, idx
+
+
+def _dp_leg(frm: np.ndarray, to: np.ndarray, anc: _Anchor | None) -> np.ndarray:
+    """(len(frm), len(to)) squared costs of the legs frm[i] -> to[j]."""
+    if anc is None:
+        dx = to[None, :, 0] - frm[:, None, 0]
+        dy = to[None, :, 1] - frm[:, None, 1]
+        return dx * dx + dy * dy
+    out = ((anc.first[0] - frm[:, 0]) ** 2 + (anc.first[1] - frm[:, 1]) ** 2)[:, None] + anc.inner
+    return out + ((to[:, 0] - anc.last[0]) ** 2 + (to[:, 1] - anc.last[1]) ** 2)[None, :]
 
 
 # --------------------------------------------------------------------------- one chain
@@ -227,19 +250,54 @@ class _Visit:
         return (f, g) if d == 0 else (g, f)
 
 
+@dataclass(frozen=True)
+class _Anchor:
+    """A leg the no-fly areas bend: it leaves towards ``first`` and arrives from ``last`` (the first and
+    last corners of its detour, local frame), and its pieces between them cost ``inner`` (m²). The
+    leg's cost |first - from|² + inner + |to - last|² stays a convex quadratic of its ends."""
+
+    first: np.ndarray
+    last: np.ndarray
+    inner: float
+
+
 @dataclass
 class _Chain:
     origin: np.ndarray
     takeoff: np.ndarray  # local
     landing: np.ndarray
     visits: list[_Visit]
+    anchors: list[_Anchor | None] = field(default_factory=list)  # per leg (m + 1); empty: all straight
+
+    def anchor(self, leg: int) -> _Anchor | None:
+        return self.anchors[leg] if self.anchors else None
+
+    @property
+    def inner(self) -> float:
+        return float(sum(a.inner for a in self.anchors if a is not None))
 
 
 # A chain's solution: per visit (edge, t) on a loop's simplified ring, or (direction,) for an open trail.
 _Sol = list[tuple]
 
 
-def _chain_of(sortie: Sortie, tmap: dict[object, Trail], open_direction: bool) -> _Chain:
+def _anchors_of(sortie: Sortie, origin: np.ndarray, fleet: Fleet | None) -> list[_Anchor | None]:
+    """Per leg of the sortie as it is: the anchor of its detour round the no-fly areas, or None."""
+    if fleet is None or not fleet.has_no_fly:
+        return []
+    out: list[_Anchor | None] = []
+    for a, b in _legs(sortie):
+        path = fleet.transit(a, b)
+        if len(path) <= 2:
+            out.append(None)
+            continue
+        inner = float(sum((q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2 for p, q in zip(path[1:-1], path[2:-1])))
+        out.append(_Anchor(np.asarray(path[1], float) - origin, np.asarray(path[-2], float) - origin, inner))
+    return out if any(x is not None for x in out) else []
+
+
+def _chain_of(sortie: Sortie, tmap: dict[object, Trail], open_direction: bool,
+              fleet: Fleet | None = None) -> _Chain:
     coords = [np.asarray(tmap[v.trail_id].coords, dtype=float) for v in sortie.visits]
     origin = np.mean(np.vstack(coords + [np.array([sortie.takeoff, sortie.landing])]), axis=0)
     visits = []
@@ -254,7 +312,7 @@ def _chain_of(sortie: Sortie, tmap: dict[object, Trail], open_direction: bool) -
             dirs = (0, 1) if open_direction else ((0,) if _same_point(v.entry, t.coords[0]) else (1,))
             visits.append(_Visit(None, None, (f, g), dirs))
     return _Chain(origin, np.asarray(sortie.takeoff, float) - origin, np.asarray(sortie.landing, float) - origin,
-                  visits)
+                  visits, _anchors_of(sortie, origin, fleet))
 
 
 def _loop_point(vis: _Visit, edge: int, t: float, *, local: bool = True) -> np.ndarray:
@@ -278,14 +336,22 @@ def _points(ch: _Chain, sol: _Sol) -> tuple[list[np.ndarray], list[np.ndarray]]:
     return ent, ext
 
 
+def _leg_cost(ch: _Chain, leg: int, frm: np.ndarray, to: np.ndarray) -> float:
+    anc = ch.anchor(leg)
+    if anc is None:
+        return float((to[0] - frm[0]) ** 2 + (to[1] - frm[1]) ** 2)
+    return float((anc.first[0] - frm[0]) ** 2 + (anc.first[1] - frm[1]) ** 2 + anc.inner
+                 + (to[0] - anc.last[0]) ** 2 + (to[1] - anc.last[1]) ** 2)
+
+
 def _objective(ch: _Chain, sol: _Sol) -> float:
     ent, ext = _points(ch, sol)
     prev = ch.takeoff
     total = 0.0
-    for a, b in zip(ent, ext):
-        total += float((a[0] - prev[0]) ** 2 + (a[1] - prev[1]) ** 2)
+    for k, (a, b) in enumerate(zip(ent, ext)):
+        total += _leg_cost(ch, k, prev, a)
         prev = b
-    return total + float((ch.landing[0] - prev[0]) ** 2 + (ch.landing[1] - prev[1]) ** 2)
+    return total + _leg_cost(ch, len(ent), prev, ch.landing)
 
 
 def _on_ring(ring: np.ndarray, p: np.ndarray) -> tuple[int, float, float]:
@@ -337,8 +403,9 @@ def _polish(ch: _Chain, sol: _Sol) -> _Sol:
     if not loops:
         return list(sol)
     col = {k: c for c, k in enumerate(loops)}
-    a_mat = np.zeros((2 * (m + 1), len(loops)))
-    rhs = np.zeros(2 * (m + 1))  # the legs are a_mat @ t + rhs
+    n_rows = 2 * (m + 1 + sum(a is not None for a in ch.anchors))
+    a_mat = np.zeros((n_rows, len(loops)))
+    rhs = np.zeros(n_rows)  # the legs' pieces are a_mat @ t + rhs
 
     def add(row: int, k: int, sign: float, entry: bool) -> None:
         vis = ch.visits[k]
@@ -351,16 +418,22 @@ def _polish(ch: _Chain, sol: _Sol) -> _Sol:
             a_mat[row:row + 2, col[k]] += sign * (q - p)
             rhs[row:row + 2] += sign * p
 
+    r = 0
     for leg in range(m + 1):
-        r = 2 * leg
+        anc = ch.anchor(leg)
         if leg < m:
             add(r, leg, 1.0, True)
         else:
             rhs[r:r + 2] += ch.landing
+        if anc is not None:  # two pieces: (to - last) and (first - from)
+            rhs[r:r + 2] -= anc.last
+            r += 2
+            rhs[r:r + 2] += anc.first
         if leg > 0:
             add(r, leg - 1, -1.0, False)
         else:
             rhs[r:r + 2] -= ch.takeoff
+        r += 2
     res = lsq_linear(a_mat, -rhs, bounds=(0.0, 1.0), method="bvls", tol=1e-12)
     out = list(sol)
     for k in loops:
@@ -397,7 +470,7 @@ def _dp_start(ch: _Chain, spacing: float, max_points: int, extra: _Sol | None) -
         entries.append(p)
         exits.append(p)
         labels.append(lab)
-    _, idx = _chain_dp(entries, exits, ch.takeoff, ch.landing)
+    _, idx = _chain_dp(entries, exits, ch.takeoff, ch.landing, anchors=ch.anchors)
     return [labels[k][j] for k, j in enumerate(idx)]
 
 
@@ -454,10 +527,10 @@ def _cells_lower_bounds(ch: _Chain, cells: list[_Cells]) -> list[np.ndarray]:
     m = len(cells)
     legs = []
     p0 = p1 = ch.takeoff[None, :]
-    for c in cells:
-        legs.append(_seg_seg_d2(p0[:, None], p1[:, None], c.e0[None], c.e1[None]))
+    for k, c in enumerate(cells):
+        legs.append(_cells_leg(ch.anchor(k), p0, p1, c.e0, c.e1))
         p0, p1 = c.x0, c.x1
-    last = _seg_seg_d2(p0, p1, ch.landing[None], ch.landing[None])
+    last = _cells_leg(ch.anchor(m), p0, p1, ch.landing[None], ch.landing[None])[:, 0]
     fwd = [legs[0][0]]
     for k in range(1, m):
         fwd.append((fwd[-1][:, None] + legs[k]).min(axis=0))
@@ -466,6 +539,14 @@ def _cells_lower_bounds(ch: _Chain, cells: list[_Cells]) -> list[np.ndarray]:
     for k in range(m - 2, -1, -1):
         bwd[k] = (legs[k + 1] + bwd[k + 1][None, :]).min(axis=1)
     return [fwd[k] + bwd[k] for k in range(m)]
+
+
+def _cells_leg(anc: _Anchor | None, p0: np.ndarray, p1: np.ndarray, q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
+    """(len(p0), len(q0)): the least cost of a leg from somewhere on [p0, p1] to somewhere on [q0, q1]."""
+    if anc is None:
+        return _seg_seg_d2(p0[:, None], p1[:, None], q0[None], q1[None])
+    out = _seg_seg_d2(p0, p1, anc.first[None], anc.first[None])[:, None] + anc.inner
+    return out + _seg_seg_d2(anc.last[None], anc.last[None], q0, q1)[None, :]
 
 
 def _initial_cells(ch: _Chain) -> list[_Cells]:
@@ -630,12 +711,29 @@ def _miqp(
         else:
             a, b = vis.entry_exit(dirs[k][0])
             ce[k], cx[k] = a / scale, b / scale
-    # Legs: L_0 = E_0 - takeoff, L_k = E_k - X_{k-1}, L_m = landing - X_{m-1}.
+    # Legs: L_0 = E_0 - takeoff, L_k = E_k - X_{k-1}, L_m = landing - X_{m-1}; a leg bent round
+    # no-fly areas is two pieces, E_k - last and first - X_{k-1} (its inner pieces are a constant).
     d_in = np.vstack([np.eye(m), np.zeros((1, m))])
     d_out = np.vstack([np.zeros((1, m)), np.eye(m)])
-    leg_c = d_in @ ce - d_out @ cx
-    leg_c[0] -= ch.takeoff / scale
-    leg_c[m] += ch.landing / scale
+    piece_c = np.zeros((m + 1, 2))
+    piece_c[0] -= ch.takeoff / scale
+    piece_c[m] += ch.landing / scale
+    if ch.anchors:
+        rows_in, rows_out, consts = [], [], []
+        for leg in range(m + 1):
+            anc = ch.anchor(leg)
+            c_in = piece_c[leg] if leg == m else np.zeros(2)
+            c_out = piece_c[leg] if leg == 0 else np.zeros(2)
+            if anc is None:
+                rows_in.append(d_in[leg])
+                rows_out.append(d_out[leg])
+                consts.append(c_in + c_out)
+            else:
+                rows_in += [d_in[leg], np.zeros(m)]
+                rows_out += [np.zeros(m), d_out[leg]]
+                consts += [c_in - anc.last / scale, c_out + anc.first / scale]
+        d_in, d_out, piece_c = np.array(rows_in), np.array(rows_out), np.array(consts)
+    leg_c = d_in @ ce - d_out @ cx + piece_c
     cons = []
     x_var = h_var = r_var = None
     if n_p:
@@ -660,7 +758,7 @@ def _miqp(
         lx = (d_in - d_out) @ me[:, :n_p]
         terms = [lx @ x_var[:, 0], lx @ x_var[:, 1]]
     else:
-        terms = [np.zeros(m + 1), np.zeros(m + 1)]
+        terms = [np.zeros(len(d_in)), np.zeros(len(d_in))]
     if n_r:
         r_var = cp.Variable(n_r, boolean=True)
         for c in range(2):
@@ -670,14 +768,15 @@ def _miqp(
 
     variables = [v for v in (x_var, h_var, r_var) if v is not None]
     s2 = scale * scale
+    inner = ch.inner  # the bent legs' inner pieces: a constant SCIP does not see
     params = dict(scip_params)
     params["limits/absgap"] = float(params.get("limits/absgap", 0.0)) / s2
     try:
-        info = _solve_scip(prob, variables, params, cutoff=target / s2)
+        info = _solve_scip(prob, variables, params, cutoff=(target - inner) / s2)
     except cp.error.SolverError as exc:
         return _MiqpResult(f"solver error: {exc}", math.inf, None, math.nan, -math.inf, 0, n_bin)
     status = str(info.get("status", "unknown"))
-    dual = float(info.get("dual", -math.inf)) * s2
+    dual = float(info.get("dual", -math.inf)) * s2 + inner
     values = info.get("values")
     sol: _Sol | None = None
     objective = math.nan
@@ -851,6 +950,7 @@ def _refine_sortie(
     prune: bool,
     prune_rounds: int,
     scip_params: dict,
+    fleet: Fleet | None = None,
 ) -> tuple[Sortie | None, dict]:
     """The refined sortie (None when nothing got better) and the figures of its solve(s).
 
@@ -869,7 +969,7 @@ def _refine_sortie(
         prev = cur.takeoff if k0 == 0 else cur.visits[k0 - 1].exit
         nxt = cur.landing if k1 == m else cur.visits[k1].entry
         sub = Sortie(cur.subarea_id, cur.uav, prev, nxt, cur.visits[k0:k1])
-        ch = _chain_of(sub, tmap, open_direction)
+        ch = _chain_of(sub, tmap, open_direction, fleet)
         before = _sol_of_sortie(ch, sub)
         r = _solve_chain(ch, before, start=start, start_spacing=start_spacing, prune=prune,
                          prune_rounds=prune_rounds, scip_params=scip_params)
@@ -883,7 +983,7 @@ def _refine_sortie(
         before_obj = _objective(ch, before)
         if r.objective < before_obj - 1e-9:
             new_sub = _sortie_with(sub, tmap, _choices(ch, r.sol))
-            if squared_objective(new_sub) < squared_objective(sub) - 1e-9:
+            if _window_better(new_sub, sub, fleet):
                 cur = Sortie(cur.subarea_id, cur.uav, cur.takeoff, cur.landing,
                              cur.visits[:k0] + new_sub.visits + cur.visits[k1:])
                 improved = True
@@ -892,8 +992,21 @@ def _refine_sortie(
         # Windows: a window changes only the legs in and around it, so the start's share adds up
         # over the windows; there is no bound for the whole sortie (each window is optimal only
         # locally), and the gap is that of the worst window.
-        figs["obj_start"] = squared_objective(sortie) - start_gain
+        figs["obj_start"] = squared_objective(sortie, fleet) - start_gain
     return (cur if improved else None), figs
+
+
+def _window_better(new: Sortie, old: Sortie, fleet: Fleet | None) -> bool:
+    """Whether a window's new access points are kept: a smaller squared objective, or, where legs bend
+    round no-fly areas (whose pieces the squared objective only anchors), less real transit."""
+    if fleet is None or not fleet.has_no_fly:
+        return squared_objective(new) < squared_objective(old) - 1e-9
+    return _transit_length(new, fleet) < _transit_length(old, fleet) - 1e-9
+
+
+def _transit_length(s: Sortie, fleet: Fleet) -> float:
+    return float(sum(sum(math.dist(p, q) for p, q in zip(path, path[1:]))
+                     for path in (fleet.transit(a, b) for a, b in _legs(s))))
 
 
 def _refine_one(s: Sortie, tmap: dict[int, Trail], fleet: Fleet, *, scip_params: dict, window: int,
@@ -902,10 +1015,10 @@ def _refine_one(s: Sortie, tmap: dict[int, Trail], fleet: Fleet, *, scip_params:
     """One sortie's access points by the MIQP, kept only when the real flight gets shorter and every
     check holds. Returns the sortie flown (the new one or ``s``), what happened, and the loop edges pruned."""
     t_s = time.perf_counter()
-    obj_before = squared_objective(s)
+    obj_before = squared_objective(s, fleet)
     new, f = _refine_sortie(s, tmap, window=window, open_direction=open_direction, start=start,
                             start_spacing=start_spacing, prune=prune, prune_rounds=prune_rounds,
-                            scip_params=scip_params)
+                            scip_params=scip_params, fleet=fleet)
     status = ",".join(sorted(f["status"]))
     capped = "timelimit" in f["status"]
     common = dict(solve_s=time.perf_counter() - t_s, windows=f["windows"], objective_start=f["obj_start"],
@@ -916,7 +1029,7 @@ def _refine_one(s: Sortie, tmap: dict[int, Trail], fleet: Fleet, *, scip_params:
         common["objective_start"] = min(obj_before, f["obj_start"])
         return s, SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_before, s.length,
                                s.length, False, why, **common), f["n_pruned"]
-    obj_after = squared_objective(new)
+    obj_after = squared_objective(new, fleet)
     why = ""
     viol = fleet.sortie_problems(new)
     if viol:
@@ -1102,8 +1215,8 @@ def refine_access_points(
         miqp_s=miqp_s,
         n_binaries=sum(r.n_binaries for r in rep),
         n_pruned=n_pruned,
-        objective_before=float(sum(squared_objective(s) for s in plan.sorties)),
-        objective_after=float(sum(squared_objective(s) for s in out_sorties)),
+        objective_before=float(sum(squared_objective(s, fleet) for s in plan.sorties)),
+        objective_after=float(sum(squared_objective(s, fleet) for s in out_sorties)),
         inter_trail_before=inter_b,
         inter_trail_after=inter_a,
         transit_before=tr_b,

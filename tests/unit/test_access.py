@@ -302,3 +302,43 @@ def test_cancel_is_honoured_between_sorties(ga_case):
     trails, plan = ga_case
     with pytest.raises(Canceled):
         refine_access_points(plan, trails, FLEET, progress=CancelNow())
+
+
+def _key_nearest(trail, p):
+    keys = np.linspace(0.0, 1.0, 401)[:-1]
+    pts = [build_sortie(0, 1, p, p, [(trail, float(k))]).visits[0].entry for k in keys]
+    return float(keys[int(np.argmin([math.dist(q, p) for q in pts]))])
+
+
+def test_the_miqp_sees_the_detour_round_a_no_fly_building(monkeypatch):
+    """A shed between the car and the field: the leg to the field's nearest point flies round the
+    shed. With straight legs the MIQP keeps that nearest point (the straight-line optimum the GA
+    gave it); with the detour's anchors it moves the access point along the field to where the
+    detour ends, and the real flight gets shorter (hand-computed: about 13 m)."""
+    from dataclasses import replace
+
+    import coverage_planner.core.access as access
+    from coverage_planner.core.access import _chain_of, _objective, _sol_of_sortie
+    from coverage_planner.core.nofly import NoFlyAreas
+
+    a = replace(nested_loops(0, 0, 60, 60, 6.5, 1)[0], trail_id=1)
+    fleet = Fleet(num_uavs=1, acceleration=0.0, no_fly=NoFlyAreas([box(20, 70, 40, 100)], 2.0))
+    car = (30.0, 150.0)
+    s = build_sortie(0, 1, car, car, [(a, _key_nearest(a, (30.0, 60.0)))])
+    assert s.visits[0].entry == pytest.approx((30.0, 60.0))
+    assert len(fleet.transit(car, s.visits[0].entry)) > 2  # the leg is bent round the shed
+    # the chain's objective of the sortie as it is equals the sortie's own (anchored legs = real pieces)
+    ch = _chain_of(s, {1: a}, True, fleet)
+    assert ch.anchor(0) is not None and ch.anchor(1) is not None
+    assert _objective(ch, _sol_of_sortie(ch, s)) == pytest.approx(squared_objective(s, fleet), rel=1e-9)
+
+    out, rep = refine_access_points(_plan([s]), [a], fleet, mip_gap=1e-6)
+    assert rep.accepted and rep.sorties[0].kept
+    new = out.sorties[0]
+    assert new.visits[0].entry[0] == pytest.approx(20.0 - 2.0 - 0.2, abs=0.3)  # below the detour's corner
+    assert fleet.flown_m(s) - fleet.flown_m(new) == pytest.approx(13.4, abs=1.0)
+    assert not check_sorties([new], [a], fleet)
+
+    monkeypatch.setattr(access, "_anchors_of", lambda *args: [])  # the same refinement with straight legs
+    straight, rep2 = refine_access_points(_plan([s]), [a], fleet, mip_gap=1e-6)
+    assert not rep2.accepted and straight.sorties[0] == s
