@@ -269,7 +269,8 @@ def leave_out_walled(farm: Farm, fleet: Fleet, candidates: np.ndarray) -> tuple[
     from dataclasses import replace
 
     import shapely
-    from shapely.geometry import MultiPolygon
+    import shapely.ops
+    from shapely.geometry import MultiPolygon, Polygon
 
     if not fleet.has_no_fly or farm.area <= 0 or not len(candidates):
         return farm, []
@@ -278,25 +279,57 @@ def leave_out_walled(farm: Farm, fleet: Fleet, candidates: np.ndarray) -> tuple[
     pieces = list(getattr(free, "geoms", [free]))
     tree = shapely.STRtree(pieces)
     with_car = set(int(i) for i in tree.query(shapely.points(candidates), predicate="intersects")[1])
-    fields, walled = [], []
+    cand_tree = shapely.STRtree(shapely.points(candidates))
+    radius = fleet.comm_radius
+    within: dict[int, BaseGeometry] = {}
+
+    def in_radio(part: BaseGeometry) -> bool:
+        """Whether a UAV can fly into ``part`` from a parking place without leaving its radio range: some
+        place within COMM_RADIUS sees the part straight, or shares with it a piece of the free air within
+        COMM_RADIUS of it (the car waits at its stop while its UAVs fly)."""
+        near = cand_tree.query(part, predicate="dwithin", distance=radius)
+        order = sorted(int(i) for i in near)
+        for i in order:
+            s_xy = (float(candidates[i][0]), float(candidates[i][1]))
+            p = shapely.ops.nearest_points(part, shapely.Point(s_xy))[0]
+            if not fleet.no_fly.blocks(s_xy, (p.x, p.y)):
+                return True
+        for i in order:
+            if i not in within:
+                s_pt = shapely.Point(candidates[i])
+                air = free.intersection(s_pt.buffer(radius, quad_segs=16))
+                within[i] = next((g for g in getattr(air, "geoms", [air]) if g.intersects(s_pt)), Polygon())
+            if within[i].intersects(part):
+                return True
+        return False
+
+    fields, walled, far = [], [], []
     for fa in farm.fields:
         keep = []
         for part in fa.sprayable.geoms:
             hit = set(int(i) for i in tree.query(part.representative_point(), predicate="intersects"))
-            if not hit or hit & with_car:
-                keep.append(part)
-            else:
+            if hit and not hit & with_car:
                 walled.append(fa.fid)
+            elif not in_radio(part):
+                far.append(fa.fid)
+            else:
+                keep.append(part)
         fields.append(fa if len(keep) == len(fa.sprayable.geoms) else replace(fa, sprayable=MultiPolygon(keep)))
     why = (f"the NO_FLY areas, grown by CLEARANCE ({fleet.clearance:g} m), close every way into it from the roads "
            "where the car may park")
+    why_far = (f"the NO_FLY areas, grown by CLEARANCE ({fleet.clearance:g} m), close every way into it that stays "
+               f"within COMM_RADIUS ({fleet.comm_radius:g} m) of a place on the roads where the car may park")
     hint = ("check NO_FLY (a wood drawn round the field, a gap narrower than twice CLEARANCE), lower CLEARANCE, "
             "or leave the field out")
     walled = list(dict.fromkeys(walled))
-    if walled and all(f.sprayable.is_empty for f in fields):
-        names = ", ".join(f"FIELDS feature {fid}" for fid in walled[:10]) + (" and more" if len(walled) > 10 else "")
-        raise InputError(f"{names}: {why.replace('into it', 'into the field')}, so no UAV can reach it: {hint}.")
+    far = [fid for fid in dict.fromkeys(far) if fid not in walled]
+    if (walled or far) and all(f.sprayable.is_empty for f in fields):
+        out = walled + far
+        names = ", ".join(f"FIELDS feature {fid}" for fid in out[:10]) + (" and more" if len(out) > 10 else "")
+        because = why if walled else why_far
+        raise InputError(f"{names}: {because.replace('into it', 'into the field')}, so no UAV can reach it: {hint}.")
     notes = [f"FIELDS feature {fid} is left out (all or part of it): {why}; {hint}." for fid in walled]
+    notes += [f"FIELDS feature {fid} is left out (all or part of it): {why_far}; {hint}." for fid in far]
     return replace(farm, fields=tuple(fields)), notes
 
 

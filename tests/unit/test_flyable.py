@@ -262,6 +262,26 @@ def test_a_field_walled_in_by_woods_is_left_out_by_name_and_alone_refused():
     assert not any(t.field_id == 1 for t in res.trails) and any(t.field_id == 2 for t in res.trails)
 
 
+def test_a_field_whose_only_way_in_leaves_radio_range_is_left_out_by_name():
+    """A wood round the field with its one gap on the far side from the road: there is a way in, but
+    the UAV would fly out of COMM_RADIUS of every place the car may park (the car waits at its stop)."""
+    plan_mission, field, other, road = _ring_farm()
+    ring = box(-20, -20, 140, 110).difference(box(-12, -12, 132, 102)).difference(box(55, 95, 75, 120))
+    from coverage_planner.core.model import Fleet, MissionSettings
+
+    quick = MissionSettings(fleet=Fleet(comm_radius=150.0), partition_population=20, partition_iterations=3,
+                            uav_population=8, uav_iterations=1)
+    with pytest.raises(InputError, match=r"FIELDS feature 1: the NO_FLY areas, grown by CLEARANCE \(2 m\), close "
+                                         r"every way into the field that stays within COMM_RADIUS \(150 m\)"):
+        plan_mission([(1, field)], [], [(road, "track")], None, crs="EPSG:32654", no_fly=[(1, ring)],
+                     settings=quick)
+    wide = MissionSettings(fleet=Fleet(comm_radius=500.0), partition_population=20, partition_iterations=3,
+                           uav_population=8, uav_iterations=1)
+    res = plan_mission([(1, field)], [], [(road, "track")], None, crs="EPSG:32654", no_fly=[(1, ring)],
+                       settings=wide)  # with a wider radio range the gap is in reach: planned
+    assert any(t.field_id == 1 for t in res.trails) and res.check.ok
+
+
 def test_a_field_the_no_fly_areas_cover_is_refused_by_name():
     plan_mission, field, other, road = _ring_farm()
     with pytest.raises(InputError, match="FIELDS feature 2: the NO_FLY areas, grown by CLEARANCE"):
