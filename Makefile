@@ -5,6 +5,8 @@ ENV := source $(ROOT)/scripts/env.sh &&
 PY := $(ROOT)/.venv/bin/python
 DEMO_OUT ?= $(ROOT)/out/demo
 PYTEST_ARGS ?=
+# the suite on every core, each test file whole on one worker (its module fixtures computed once)
+PYTEST_PARALLEL ?= -n auto --dist loadfile
 
 .PHONY: setup demo test unit bench zip lint i18n sample-farm clean
 
@@ -17,7 +19,7 @@ demo: setup
 
 ## All tests (unit and QGIS), pytest's summary at the end.
 test: setup
-	@$(ENV) $(PY) -m pytest $(PYTEST_ARGS)
+	@$(ENV) $(PY) -m pytest $(PYTEST_PARALLEL) $(PYTEST_ARGS)
 
 ## Core tests only, without QGIS (fast).
 unit: setup
