@@ -52,20 +52,26 @@ class NoFlyAreas:
     clearance : metres kept from every area (CLEARANCE).
     reach : metres: no leg longer than this is of use (one battery's flight); the search for a way
         round stops, and says there is none, once every way it has not tried is longer.
+    span : metres: no way strays further than this from its leg's ends, and no straight piece of a
+        way round is longer (2·COMM_RADIUS: a UAV stays within COMM_RADIUS of the car, which waits
+        within COMM_RADIUS of where it takes off and lands).
     """
 
-    def __init__(self, areas: Sequence[BaseGeometry], clearance: float, reach: float = math.inf) -> None:
+    def __init__(self, areas: Sequence[BaseGeometry], clearance: float, reach: float = math.inf,
+                 span: float = math.inf) -> None:
         self.clearance = float(clearance)
         self.reach = float(reach)
+        self.span = float(span)
         self.areas: tuple[BaseGeometry, ...] = tuple(a for a in areas if a is not None and not a.is_empty)
         self._build()
 
     def __getstate__(self) -> dict:  # workers rebuild the trees (and start with an empty cache)
-        return {"clearance": self.clearance, "areas": self.areas, "reach": self.reach}
+        return {"clearance": self.clearance, "areas": self.areas, "reach": self.reach, "span": self.span}
 
     def __setstate__(self, state: dict) -> None:
         self.clearance, self.areas = state["clearance"], state["areas"]
         self.reach = state.get("reach", math.inf)
+        self.span = state.get("span", math.inf)
         self._build()
 
     def _build(self) -> None:
@@ -77,6 +83,7 @@ class NoFlyAreas:
         shapely.prepare(self._inner)  # a line against a wood of a thousand vertices: indexed, not scanned
         self._tree = shapely.STRtree(self._inner) if self.parts else None
         self._part_tree = shapely.STRtree(self.parts) if self.parts else None
+        self._bounds = shapely.bounds(np.array(self.parts, dtype=object)).reshape(-1, 4)
         self._cache: dict[tuple[XY, XY], Leg | str] = {}  # a leg, or why there is none
         self._corners: dict[int, _Corners] = {}
         self._blocks: dict[tuple[int, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
@@ -178,14 +185,15 @@ class NoFlyAreas:
             scale = 2.0 + len(near) / 4.0
             # a way of at most `reach` m stays within reach/2 of the leg's middle: once the box holds that
             # disc and every area in it, a longer search cannot find a way a UAV could fly
-            scale = min(scale, max(2.0, (self.reach + 1.0) / max(math.dist(a, b), 1.0)))
+            cap = min(self.reach / 2.0, self.span + math.dist(a, b) / 2.0) + 0.5
+            scale = min(scale, max(2.0, 2.0 * cap / max(math.dist(a, b), 1.0)))
             wider = self._parts_in_box(a, b, scale=scale)
             if wider <= near:
-                if math.isfinite(self.reach) and scale * max(math.dist(a, b), 1.0) > self.reach:
+                if math.isfinite(cap) and scale * max(math.dist(a, b), 1.0) >= 2.0 * cap - 1e-9:
                     raise InfeasibleError(
                         f"no way from ({a[0]:.1f}, {a[1]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}) in the local frame keeps "
                         f"CLEARANCE ({self.clearance:g} m) from the NO_FLY areas within one battery's flight "
-                        f"({self.reach:.0f} m)."
+                        f"({self.reach:.0f} m) and radio range ({self.span / 2.0:.0f} m)."
                     )
                 raise InfeasibleError(
                     f"no way from ({a[0]:.1f}, {a[1]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}) in the local frame keeps "
@@ -253,6 +261,15 @@ class NoFlyAreas:
         todo = [(i, j) for k, i in enumerate(parts) for j in parts[k:] if (i, j) not in self._blocks]
         if not todo:
             return
+        if math.isfinite(self.span):  # parts further apart than `span` share no piece of a way
+            bb = self._bounds
+            gap = [max(bb[i, 0] - bb[j, 2], bb[j, 0] - bb[i, 2], bb[i, 1] - bb[j, 3], bb[j, 1] - bb[i, 3])
+                   for i, j in todo]
+            empty = (np.zeros(0, dtype=int), np.zeros(0, dtype=int), np.zeros(0))
+            for (i, j), g in zip(todo, gap):
+                if g > self.span:
+                    self._blocks[(i, j)] = empty
+            todo = [(i, j) for (i, j), g in zip(todo, gap) if g <= self.span]
         cand = []
         for i, j in todo:
             ci, cj = self._corners_of(i), self._corners_of(j)
@@ -261,6 +278,8 @@ class NoFlyAreas:
             else:
                 u, v = np.divmod(np.arange(len(ci.xy) * len(cj.xy)), max(len(cj.xy), 1))
             keep = ci.tangent(u, cj.xy[v]) & cj.tangent(v, ci.xy[u]) & np.any(ci.xy[u] != cj.xy[v], axis=1)
+            if math.isfinite(self.span):
+                keep &= np.hypot(*(ci.xy[u] - cj.xy[v]).T) <= self.span
             cand.append((u[keep], v[keep]))
         frm = np.concatenate([self._corners_of(i).xy[u] for (i, _), (u, _) in zip(todo, cand)] or [np.zeros((0, 2))])
         to = np.concatenate([self._corners_of(j).xy[v] for (_, j), (_, v) in zip(todo, cand)] or [np.zeros((0, 2))])
@@ -304,7 +323,10 @@ class NoFlyAreas:
             cand = []
             for i in todo:
                 c = self._corners_of(i)
-                k = np.flatnonzero(c.tangent(np.arange(len(c.xy)), np.repeat(pts[None, :], len(c.xy), axis=0)))
+                ok_k = c.tangent(np.arange(len(c.xy)), np.repeat(pts[None, :], len(c.xy), axis=0))
+                if math.isfinite(self.span):
+                    ok_k &= np.hypot(*(c.xy - pts).T) <= self.span
+                k = np.flatnonzero(ok_k)
                 cand.append(k)
             to = np.concatenate([self._corners_of(i).xy[k] for i, k in zip(todo, cand)] or [np.zeros((0, 2))])
             ok = self._visible_pairs(np.repeat(pts[None, :], len(to), axis=0), to)

@@ -60,7 +60,8 @@ def with_no_fly(areas: Sequence[BaseGeometry], settings: MissionSettings,
     if not areas:
         return settings
     fleet = replace(settings.fleet, no_fly=NoFlyAreas(list(areas), settings.fleet.clearance,
-                                                           reach=settings.fleet.flight_length))
+                                                           reach=settings.fleet.flight_length,
+                                                           span=2.0 * settings.fleet.comm_radius))
     return replace(settings, fleet=fleet)
 
 
