@@ -96,6 +96,162 @@
             <translation>ユーザーが中止しました。何も書き出していません。</translation>
         </message>
         <message>
+            <source>Nothing is left to spray: COMPLETED and SPRAYED cover the fields ({done:,.0f} m² of {total:,.0f} m² sprayed; {sliver:,.0f} m² in pieces narrower than one swath left as they are). The mission is finished, so no plan was written. If ground is still to spray, check COMPLETED (a sub-area named that was not finished) and SPRAYED (a polygon wider than the ground sprayed).</source>
+            <translation>散布する場所が残っていません。COMPLETED と SPRAYED が圃場を覆っています（{total:,.0f} m² のうち {done:,.0f} m² が散布済み。散布幅 1 本より狭い {sliver:,.0f} m² はそのまま残します）。作業は終わっているので、計画は書き出しませんでした。まだ散布する地面があるなら、COMPLETED（終わっていない作業区画を挙げていないか）と SPRAYED（散布した地面より広いポリゴンでないか）を確かめてください。</translation>
+        </message>
+        <message>
+            <source>none</source>
+            <translation>なし</translation>
+        </message>
+        <message>
+            <source>{layer} feature {fid}: {name} is {value!r}, not a whole number: give the layer planmission wrote, with its attributes as written.</source>
+            <translation>{layer} の地物 {fid}: {name} が {value!r} で、整数ではありません。planmission が書き出したレイヤを、属性をそのままにして与えてください。</translation>
+        </message>
+        <message>
+            <source>{layer} feature {fid}: {name} is {value!r}, not a number: give the layer planmission wrote, with its attributes as written.</source>
+            <translation>{layer} の地物 {fid}: {name} が {value!r} で、数値ではありません。planmission が書き出したレイヤを、属性をそのままにして与えてください。</translation>
+        </message>
+        <message>
+            <source>{layer} has no features: give the UAV_PATHS layer of the plan being resumed (planmission's, or replanremaining's).</source>
+            <translation>{layer} に地物がありません。再開する計画の UAV_PATHS レイヤ（planmission または replanremaining の出力）を与えてください。</translation>
+        </message>
+        <message>
+            <source>{layer} has no features: give the TRAILS layer of the plan being resumed (planmission's, or replanremaining's).</source>
+            <translation>{layer} に地物がありません。再開する計画の TRAILS レイヤ（planmission または replanremaining の出力）を与えてください。</translation>
+        </message>
+        <message>
+            <source>CAR_POSITION cannot be placed in the FIELDS CRS (its coordinates do not transform): check the CAR_POSITION layer's CRS (Layer Properties &gt; Source), or leave CAR_POSITION empty (the car then starts at the landing stop of the last completed sortie).</source>
+            <translation>CAR_POSITION を FIELDS の座標参照系に置けません（座標を変換できません）。CAR_POSITION レイヤの座標参照系を確かめるか（レイヤプロパティ &gt; ソース）、CAR_POSITION を空にしてください（車両は最後に済んだ飛行の着陸地点から出発します）。</translation>
+        </message>
+        <message>
+            <source>CAR_POSITION is {km:,.1f} km from the nearest drivable road of ROADS: put the point where the car stands, on the farm's roads (or check its layer's CRS), or leave CAR_POSITION empty (the car then starts at the landing stop of the last completed sortie).</source>
+            <translation>CAR_POSITION は ROADS の走行できる最寄りの道路から {km:,.1f} km 離れています。点を車両がいる場所（圃場の道路上）に置くか（またはレイヤの座標参照系を確かめるか）、CAR_POSITION を空にしてください（車両は最後に済んだ飛行の着陸地点から出発します）。</translation>
+        </message>
+        <message>
+            <source>Resumed mission: done and left</source>
+            <translation>再開した作業: 済んだ作業と残り</translation>
+        </message>
+        <message>
+            <source>Times (M) run from the restart: the car leaves where it stands at 0 min. Sub-area and trail ids continue after the plan's.</source>
+            <translation>時刻（M）は再開から数えます。車両が今いる場所を出るのが 0 分です。作業区画と散布経路の番号は計画の番号の続きです。</translation>
+        </message>
+        <message>
+            <source>{layer} feature {fid} has no line: give the layer planmission wrote, as written.</source>
+            <translation>{layer} の地物 {fid} にラインがありません。planmission が書き出したレイヤをそのまま与えてください。</translation>
+        </message>
+        <message>
+            <source>{layer} has two sorties of sub-area {sid}, UAV {uav} (features {a} and {b}): give the UAV paths of one plan (layers of two plans merged must not repeat a sub-area).</source>
+            <translation>{layer} に作業区画 {sid}、UAV {uav} の飛行が 2 つあります（地物 {a} と {b}）。1 つの計画の UAV 飛行経路を与えてください（2 つの計画を結合したレイヤでは、作業区画の番号が重なってはいけません）。</translation>
+        </message>
+        <message>
+            <source>{trails} feature {fid} belongs to sub-area {sid}, UAV {uav}, but {paths} has no such sortie: give the TRAILS and UAV_PATHS of the same plan.</source>
+            <translation>{trails} の地物 {fid} は作業区画 {sid}、UAV {uav} のものですが、{paths} にその飛行がありません。同じ計画の TRAILS と UAV_PATHS を与えてください。</translation>
+        </message>
+        <message>
+            <source>Sortie {sid}:{uav} sprays {spray:,.1f} m by {paths} (feature {fid}) but its trails in {trails} add up to {got:,.1f} m: give the TRAILS and UAV_PATHS of the same plan.</source>
+            <translation>飛行 {sid}:{uav} の散布距離は {paths}（地物 {fid}）では {spray:,.1f} m ですが、{trails} にあるその散布経路の合計は {got:,.1f} m です。同じ計画の TRAILS と UAV_PATHS を与えてください。</translation>
+        </message>
+        <message>
+            <source>COMPLETED: '{token}' is neither a sub-area id (3), a range of them (1-3) nor a sortie as sub-area:UAV (4:2). Write what was done as comma-separated entries, e.g. 1,2,3,4:1,4:2.</source>
+            <translation>COMPLETED: '{token}' は作業区画の番号（3）、その範囲（1-3）、作業区画:UAV の飛行（4:2）のどれでもありません。済んだ作業をカンマ区切りで書いてください。例: 1,2,3,4:1,4:2</translation>
+        </message>
+        <message>
+            <source>COMPLETED names sub-area {sid}, but {paths} has no sortie of sub-area {sid} (its sub-areas are {have}): check the ids against the plan's SUBAREAS, or give the UAV paths of the plan being resumed.</source>
+            <translation>COMPLETED が作業区画 {sid} を挙げていますが、{paths} に作業区画 {sid} の飛行がありません（その作業区画は {have}）。番号を計画の SUBAREAS と照らし合わせるか、再開する計画の UAV 飛行経路を与えてください。</translation>
+        </message>
+        <message>
+            <source>COMPLETED names sortie {sid}:{uav}, but {paths} has no sortie of UAV {uav} in sub-area {sid} (its UAVs there are {uavs}): check the UAV number (sub-area:UAV).</source>
+            <translation>COMPLETED が飛行 {sid}:{uav} を挙げていますが、{paths} には作業区画 {sid} の UAV {uav} の飛行がありません（そこでの UAV は {uavs}）。UAV の番号（作業区画:UAV）を確かめてください。</translation>
+        </message>
+        <message>
+            <source>Sortie {sid}:{uav} of {paths} has no trails in {trails}, so the ground it sprayed is unknown: give the TRAILS of the same plan.</source>
+            <translation>{paths} の飛行 {sid}:{uav} の散布経路が {trails} にないので、散布した地面がわかりません。同じ計画の TRAILS を与えてください。</translation>
+        </message>
+        <message>
+            <source>CAR_POSITION is on a piece of the road network that is not connected to the depot's ({d:,.0f} m from the nearest road the car can drive from the depot): join the pieces in ROADS, or move CAR_POSITION onto the road where the car stands.</source>
+            <translation>CAR_POSITION はデポの道路網とつながっていない道路の上にあります（デポから車両が走れる最寄りの道路まで {d:,.0f} m）。ROADS で道路網をつなぐか、CAR_POSITION を車両がいる道路の上に移してください。</translation>
+        </message>
+        <message>
+            <source>the depot (nothing completed)</source>
+            <translation>デポ（済んだ飛行なし）</translation>
+        </message>
+        <message>
+            <source>plan resumed</source>
+            <translation>再開した計画</translation>
+        </message>
+        <message>
+            <source>done: sub-areas whole</source>
+            <translation>済み: 作業区画全体</translation>
+        </message>
+        <message>
+            <source>done: single sorties</source>
+            <translation>済み: 個々の飛行</translation>
+        </message>
+        <message>
+            <source>ground sprayed (in today's fields)</source>
+            <translation>散布済みの地面（現在の圃場内）</translation>
+        </message>
+        <message>
+            <source>of it in SPRAYED</source>
+            <translation>うち SPRAYED の分</translation>
+        </message>
+        <message>
+            <source>ground left, planned here</source>
+            <translation>残りの地面（ここで計画）</translation>
+        </message>
+        <message>
+            <source>left unsprayed: narrower than one swath</source>
+            <translation>散布せずに残す部分: 散布幅 1 本より狭い</translation>
+        </message>
+        <message>
+            <source>sprayed twice: new swaths over sprayed ground</source>
+            <translation>二重散布: 散布済みの地面にかかる新しい散布幅</translation>
+        </message>
+        <message>
+            <source>fields added since the plan</source>
+            <translation>計画のあとで追加された圃場</translation>
+        </message>
+        <message>
+            <source>plan's ground no longer in the fields</source>
+            <translation>もう圃場にない計画の地面</translation>
+        </message>
+        <message>
+            <source>the car starts at</source>
+            <translation>車両の出発地点</translation>
+        </message>
+        <message>
+            <source>new sub-areas</source>
+            <translation>新しい作業区画</translation>
+        </message>
+        <message>
+            <source>mission time of the remainder</source>
+            <translation>残りの作業時間</translation>
+        </message>
+        <message>
+            <source>CAR_POSITION ({} m from the road)</source>
+            <translation>CAR_POSITION（道路から {} m）</translation>
+        </message>
+        <message>
+            <source>car position</source>
+            <translation>車両の現在地</translation>
+        </message>
+        <message>
+            <source>the landing stop of sortie {}, the last completed</source>
+            <translation>最後に済んだ飛行 {} の着陸地点</translation>
+        </message>
+        <message>
+            <source>{} sub-areas, {} sorties</source>
+            <translation>作業区画 {}、飛行 {}</translation>
+        </message>
+        <message>
+            <source>{} pieces, {}</source>
+            <translation>{} か所、{}</translation>
+        </message>
+        <message>
+            <source> (sub-areas {})</source>
+            <translation>（作業区画 {}）</translation>
+        </message>
+        <message>
             <source>depot</source>
             <translation>デポ</translation>
         </message>
@@ -1106,6 +1262,106 @@
         <message>
             <source>Coverage planner {}</source>
             <translation>散布計画ツール {}</translation>
+        </message>
+        <message>
+            <source>Replan the rest of a mission</source>
+            <translation>残りの作業の再計画</translation>
+        </message>
+        <message>
+            <source>replan</source>
+            <translation>再計画</translation>
+        </message>
+        <message>
+            <source>resume</source>
+            <translation>再開</translation>
+        </message>
+        <message>
+            <source>interrupted</source>
+            <translation>中断</translation>
+        </message>
+        <message>
+            <source>remaining</source>
+            <translation>残り</translation>
+        </message>
+        <message>
+            <source>as-applied</source>
+            <translation>散布実績</translation>
+        </message>
+        <message>
+            <source>Sub-areas left</source>
+            <translation>残りの作業区画</translation>
+        </message>
+        <message>
+            <source>Trails left</source>
+            <translation>残りの散布経路</translation>
+        </message>
+        <message>
+            <source>UAV paths left</source>
+            <translation>残りの UAV 飛行経路</translation>
+        </message>
+        <message>
+            <source>Car route left</source>
+            <translation>残りの車両経路</translation>
+        </message>
+        <message>
+            <source>Car stops left</source>
+            <translation>残りの停車位置</translation>
+        </message>
+        <message>
+            <source>Fields as they are now</source>
+            <translation>現在の圃場</translation>
+        </message>
+        <message>
+            <source>Depot (where the car ends; default: the road nearest the farm's centre)</source>
+            <translation>デポ (車両の帰着地点。既定: 圃場の中心に最も近い道路)</translation>
+        </message>
+        <message>
+            <source>Trails of the plan being resumed (its TRAILS)</source>
+            <translation>再開する計画の散布経路 (その TRAILS)</translation>
+        </message>
+        <message>
+            <source>UAV paths of the plan being resumed (its UAV_PATHS)</source>
+            <translation>再開する計画の UAV 飛行経路 (その UAV_PATHS)</translation>
+        </message>
+        <message>
+            <source>Completed: sub-areas done whole and sub-area:UAV sorties, e.g. 1,2,3,4:1,4:2</source>
+            <translation>済んだ作業: 全部済んだ作業区画と 作業区画:UAV の飛行。例: 1,2,3,4:1,4:2</translation>
+        </message>
+        <message>
+            <source>Ground already sprayed (e.g. an as-applied map)</source>
+            <translation>散布済みの地面 (例: 散布実績図)</translation>
+        </message>
+        <message>
+            <source>Where the car is now (default: the landing stop of the last completed sortie)</source>
+            <translation>車両の現在地 (既定: 最後に済んだ飛行の着陸地点)</translation>
+        </message>
+        <message>
+            <source>Report of the rest</source>
+            <translation>残りの報告書</translation>
+        </message>
+        <message>
+            <source>PDF report of the rest</source>
+            <translation>残りの PDF 報告書</translation>
+        </message>
+        <message>
+            <source>Spraying mission: the rest after an interruption</source>
+            <translation>散布作業: 中断後の残り</translation>
+        </message>
+        <message>
+            <source>Done {:.2f} ha, left {:.2f} ha: {} new sub-areas, {} sorties; the rest takes {:.2f} h (lower bound {:.2f} h) from the restart; coverage {:.4f}; {:.1f} m² sprayed twice; planned in {:.1f} s; plan checker: all checks passed.</source>
+            <translation>済み {:.2f} ha、残り {:.2f} ha: 新しい作業区画 {}、飛行 {}。残りは再開から {:.2f} 時間（下限 {:.2f} 時間）。被覆率 {:.4f}。二重散布 {:.1f} m²。計画時間 {:.1f} 秒。計画チェック: すべて合格。</translation>
+        </message>
+        <message>
+            <source>{} ('{}') has no field {}: give the {} layer that planmission (or replanremaining) wrote for the plan being resumed, with its fields as written.</source>
+            <translation>{}（'{}'）に属性 {} がありません。再開する計画で planmission（または replanremaining）が書き出した {} レイヤを、属性をそのままにして与えてください。</translation>
+        </message>
+        <message>
+            <source>CAR_POSITION ('{}') has no point in the FIELDS CRS: add the point where the car stands (check the layer's CRS), or leave CAR_POSITION empty.</source>
+            <translation>CAR_POSITION（'{}'）に FIELDS の座標参照系での点がありません。車両がいる場所の点を追加するか（レイヤの座標参照系を確かめてください）、CAR_POSITION を空にしてください。</translation>
+        </message>
+        <message>
+            <source>CAR_POSITION has {} points; the first is used.</source>
+            <translation>CAR_POSITION に点が {} 個あります。最初の点を使います。</translation>
         </message>
         <message>
             <source>Route the car (stops, tour, mission timeline)</source>

@@ -602,6 +602,7 @@ def plan_car_tour(
     time_limit_s: float = 10.0,
     solution_limit: int | None = None,
     progress: Progress | None = None,
+    end: Point | None = None,
 ) -> CarTour:
     """The car's tour from ``depot`` through every sub-area and back (paper's ATSP).
 
@@ -609,6 +610,9 @@ def plan_car_tour(
     ----------
     stops : the sub-areas' stops (from :func:`choose_all_stops`).
     depot : where the car starts and ends; snapped to the nearest road node.
+    end : where the car ends instead, when it is not where it starts (a replanned mission: the car
+        starts where it stands and ends at the depot); snapped to the nearest road node. The tour is
+        then the shortest path from ``depot`` through every sub-area to ``end``.
     time_limit_s : a safety cap on the OR-Tools search.
     solution_limit : guided local search stops after this many solutions (default 20·n
         + 100, where the search had converged on random 20- and 50-sub-area tours), so the
@@ -626,9 +630,15 @@ def plan_car_tour(
     dn, dd = graph.snap([depot])
     dnode = int(dn[0])
     check_reachable(graph, dnode, {s.subarea_id: (s.takeoff.node, s.landing.node) for s in stops})
+    enode = dnode
+    if end is not None:
+        enode = int(graph.snap([end])[0][0])
+        if int(graph.component[enode]) != int(graph.component[dnode]):
+            raise RoadError("The car cannot drive from where it starts to where the tour ends: the two are on "
+                            "pieces of the road network that are not connected. Join the pieces in ROADS.")
     sources = [dnode] + [s.landing.node for s in stops]
     dist, pred = graph.dijkstra(sources)
-    targets = [dnode] + [s.takeoff.node for s in stops]
+    targets = [enode] + [s.takeoff.node for s in stops]
     d = dist[:, targets]  # d[i, j]: from source i (0 depot, i landing of stop i-1) to target j
     np.fill_diagonal(d, 0.0)
     cost = np.ceil(d).astype(np.int64)

@@ -271,22 +271,25 @@ def _html_table(t: ReportTable) -> str:
 
 def mission_report(res, *, title: str | None = None, inputs: dict[str, str] | None = None,
                    map_png: bytes | None = None, maps: Sequence[tuple[str, bytes]] = (), exports=None,
-                   tr: Translate = _same, lang: str = "en") -> str:
+                   tr: Translate = _same, lang: str = "en", tables: Sequence[ReportTable] | None = None) -> str:
     """HTML of the report for a :class:`~coverage_planner.core.pipeline.MissionResult`.
 
     ``maps`` are (caption, PNG) pictures of the plan the QGIS floor draws (its print layout: the
     whole farm, then one per sub-area); ``map_png`` one picture only. They are embedded, so the file
     stands alone. ``exports`` (an :class:`~coverage_planner.core.export.ExportSummary`) adds the
-    ground-station files per sortie."""
+    ground-station files per sortie. ``tables`` replaces :func:`report_tables`' (a resumed mission's,
+    :func:`coverage_planner.core.replan.replan_tables`, whose ``replan`` table follows the summary)."""
     import base64
 
     title = title or tr("Spraying mission plan")
-    tables = {t.key: t for t in report_tables(res, inputs=inputs, tr=tr)}
+    tables = {t.key: t for t in (tables if tables is not None else report_tables(res, inputs=inputs, tr=tr))}
     ok = res.check.ok
     parts = [f"<h1>{html.escape(title)}</h1>",
              f'<p class="{"ok" if ok else "bad"}"><b>{html.escape(tr("Plan checker"))}: '
              f'{html.escape(tr("all checks passed") if ok else tr("FAILED"))}</b></p>',
              _html_table(tables["summary"])]
+    if "replan" in tables:
+        parts.append(_html_table(tables["replan"]))
     pictures = list(maps) or ([(tr("The plan"), map_png)] if map_png else [])
 
     def picture(caption: str, png: bytes) -> str:

@@ -236,8 +236,12 @@ class CarPlan:
 
 
 def plan_car(graph: RoadGraph, plans: Mapping[int, UavPlan], depot: Point, settings: MissionSettings, *,
-             witnesses: Mapping[int, Point], area_m2: float | None = None, progress: Progress) -> CarPlan:
+             witnesses: Mapping[int, Point], area_m2: float | None = None, progress: Progress,
+             end: Point | None = None) -> CarPlan:
     """Stops under radio range and battery for every sub-area, the tour over them, and the timeline.
+
+    The car starts at ``depot`` and comes back to it, or ends at ``end`` when given (a replanned
+    mission starts where the car stands and ends at the depot).
 
     ``witnesses`` are stops known to be feasible (the partition's, or the sorties' own
     take-off); ``area_m2`` is the sprayed area for the timeline's lower bound (default: the
@@ -257,7 +261,8 @@ def plan_car(graph: RoadGraph, plans: Mapping[int, UavPlan], depot: Point, setti
     stopped = {sid: apply_stops(p, stops[sid]) for sid, p in plans.items()}
     stops_s = time.perf_counter() - t
     t = time.perf_counter()
-    tour = plan_car_tour(graph, [stops[sid] for sid in stopped], depot, progress=SubProgress(progress, 0.7, 0.9))
+    tour = plan_car_tour(graph, [stops[sid] for sid in stopped], depot, progress=SubProgress(progress, 0.7, 0.9),
+                         end=end)
     if area_m2 is None:
         area_m2 = sum(s.spray_length for p in stopped.values() for s in p.sorties) * fleet.swath_width
     tl = mission_timeline(tour, stops, stopped, fleet, carspec, area_m2=area_m2)

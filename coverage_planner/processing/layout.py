@@ -152,7 +152,7 @@ class ReportLayout:
         for k, sid in enumerate(order, start=1):
             self._subarea_page(sid, k, n)
         self._timeline_page(timeline_svg)
-        self._tables_page(tr("Sub-areas, fleet and car"), ("subareas", "fleet", "inputs"))
+        self._tables_page(tr("Sub-areas, fleet and car"), ("replan", "subareas", "fleet", "inputs"))
         self._tables_page(tr("Sorties"), ("sorties",))
         self._tables_page(tr("Car legs and plan checker"), ("car", "checker"))
 

@@ -80,9 +80,11 @@ class CoveragePlannerProvider(QgsProcessingProvider):
         from .partition_farm import PartitionFarm
         from .plan_mission import PlanMission
         from .plan_uav_paths import PlanUavPaths
+        from .replan_remaining import ReplanRemaining
         from .route_car import RouteCar
 
         for alg in (GenerateTrails(), PlanMission(), PartitionFarm(), PlanUavPaths(), RouteCar(), ExportMission()):
             self.addAlgorithm(alg)
+        self.addAlgorithm(ReplanRemaining())  # issue 15
         if MODEL_FILE.exists():
             self.addAlgorithm(CoverageMissionModel())

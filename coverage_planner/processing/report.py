@@ -20,14 +20,15 @@ def frame_crs(res) -> QgsCoordinateReferenceSystem:
 
 def write_reports(res, rows: dict, crs, *, inputs: dict[str, str], exports, html_path: str | None,
                   pdf_path: str | None, warn: Callable[[str], None] | None = None,
-                  title: str | None = None) -> str | None:
+                  title: str | None = None, tables=None) -> str | None:
     """Builds the print layout once; writes the PDF to ``pdf_path`` (when given) and returns the
-    HTML (when ``html_path`` is given, else None). Paths are where to write now (staged)."""
+    HTML (when ``html_path`` is given, else None). Paths are where to write now (staged). ``tables``
+    replaces the mission's own (core.report.report_tables): a resumed mission's."""
     from ..core.report import mission_report, report_tables, timeline_svg
     from .layout import ReportLayout
 
     title = title or tr("Spraying mission plan")
-    tables = report_tables(res, inputs=inputs, tr=tr)
+    tables = tables if tables is not None else report_tables(res, inputs=inputs, tr=tr)
     layout = ReportLayout(rows, crs, tables, timeline_svg(res, tr=tr), order=res.tour.order, title=title, tr=tr,
                           map_crs=frame_crs(res), warn=warn)
     try:
@@ -36,6 +37,6 @@ def write_reports(res, rows: dict, crs, *, inputs: dict[str, str], exports, html
         if not html_path:
             return None
         return mission_report(res, title=title, inputs=inputs, maps=layout.map_images(), exports=exports, tr=tr,
-                              lang=ui_language())
+                              lang=ui_language(), tables=tables)
     finally:
         layout.close()
