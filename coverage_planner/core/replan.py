@@ -63,6 +63,11 @@ ADDED_SHARE = 0.01
 REMOVED_SHARE = 0.5
 #: New swaths over ground sprayed already are warned about above this many m² (round joins graze it).
 TWICE_WARN_M2 = 1.0
+#: The ground left is cut by the completed swaths taken this much (m) narrower each side: a strip exactly
+#: one swath wide between two completed trails (the trail of a sortie not flown) then keeps a trail of its
+#: own (an offset loop needs a little more than one swath), whose swath overlaps the sprayed ground by
+#: this much each side (counted in "sprayed twice").
+SEAM_M = 0.02
 
 
 # ---------------------------------------------------------------------------- the plan being resumed
@@ -349,7 +354,9 @@ def ground_left(farm: Farm, plan: _Plan, completed: Completed, sprayed: Sequence
     """The ground done (completed swaths and SPRAYED) and the ground left, field by field.
 
     Pieces of the ground left narrower than one swath, or whose coverable part is smaller than one
-    swath square, are left out (counted in ``slivers``). ``sprayed`` is in the local frame.
+    swath square, are left out (counted in ``slivers``). The ground left is cut by the completed
+    swaths less :data:`SEAM_M` each side; the figures (done, left, slivers) are of the swaths as
+    sprayed. ``sprayed`` is in the local frame.
     """
     w = swath_width
     keys = sorted(plan.trails)
@@ -358,12 +365,18 @@ def ground_left(farm: Farm, plan: _Plan, completed: Completed, sprayed: Sequence
     local = _lines_to_local(farm, lines_in)
     check_canceled(progress)
     done_keys = set(completed.sorties)
-    swaths = _bands([g for g, k in zip(local, owner) if k in done_keys], w / 2.0)
+    flown = [g for g, k in zip(local, owner) if k in done_keys]
     sprayed_u = as_multipolygon(shapely.union_all(list(sprayed))) if sprayed else MultiPolygon()
-    done = swaths if sprayed_u.is_empty else (sprayed_u if swaths.is_empty else swaths.union(sprayed_u))
+
+    def with_sprayed(swaths: BaseGeometry) -> BaseGeometry:
+        return swaths if sprayed_u.is_empty else (sprayed_u if swaths.is_empty else swaths.union(sprayed_u))
+
+    done = with_sprayed(_bands(flown, w / 2.0))  # what was sprayed: the figures
+    cut = with_sprayed(_bands(flown, w / 2.0 - SEAM_M)) if flown else done  # what the ground left is cut by
     check_canceled(progress)
     everything = _bands(local, w / 2.0)  # the plan's ground, for fields added and removed
     shapely.prepare(done)
+    shapely.prepare(cut)
     fields = []
     done_m2 = sprayed_m2 = left_m2 = sliver_m2 = 0.0
     slivers = 0
@@ -379,18 +392,21 @@ def ground_left(farm: Farm, plan: _Plan, completed: Completed, sprayed: Sequence
             added.append(AddedField(fa.fid, float(spray.area)))
         if not sprayed_u.is_empty:
             sprayed_m2 += float(spray.intersection(sprayed_u).area)
-        rest = spray.difference(done) if done.intersects(spray) else spray
-        rest_area = float(rest.area)
-        done_m2 += float(spray.area) - rest_area
+        if not done.intersects(spray):
+            left_m2 += float(spray.area)
+            fields.append(fa)
+            continue
+        done_m2 += float(spray.intersection(done).area)
         keep = []
-        for p in polygon_parts(rest):
+        for p in polygon_parts(spray.difference(cut)):
             if p.area >= min_keep and coverable(p, w).area >= min_keep:
                 keep.append(p)
-            else:
-                sliver_m2 += p.area
-                slivers += 1 if p.area >= 1.0 else 0
+                continue
+            dry = float(p.difference(done).area) if done.intersects(p) else float(p.area)
+            sliver_m2 += dry
+            slivers += 1 if dry >= 1.0 else 0
         left = as_multipolygon(MultiPolygon(keep)) if keep else MultiPolygon()
-        left_m2 += float(left.area)
+        left_m2 += float(left.difference(done).area) if keep else 0.0
         fields.append(replace(fa, sprayable=left))
     # The plan's ground no longer in FIELDS: a field removed (or redrawn smaller) since the plan.
     outlines = shapely.union_all([fa.outline for fa in farm.fields])

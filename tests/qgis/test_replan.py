@@ -26,7 +26,7 @@ pytestmark = [pytest.mark.qgis, pytest.mark.slow]
 sys.path.insert(0, str(ROOT / "scripts"))
 from plan_digest import layer_digest  # noqa: E402
 
-FAST = {"PARTITION_POPULATION": 60, "PARTITION_ITERATIONS": 6, "UAV_POPULATION": 20, "UAV_ITERATIONS": 1,
+FAST = {"PARTITION_POPULATION": 30, "PARTITION_ITERATIONS": 4, "UAV_POPULATION": 12, "UAV_ITERATIONS": 1,
         "MIQP_TIME_LIMIT_S": 10.0}
 OUTS = ("SUBAREAS", "TRAILS", "UAV_PATHS", "CAR_ROUTE", "STOPS")
 CONTRACT = {
@@ -54,6 +54,20 @@ def to_4326(g):
     return transform(Transformer.from_crs("EPSG:32654", "EPSG:4326", always_xy=True).transform, g)
 
 
+class Layers:
+    """The output layers of a run, read when a test asks (module fixtures hold paths, not QGIS layers:
+    layers freed with the last test's arguments crashed QGIS)."""
+
+    def __init__(self, res):
+        self.paths = {k: res[k] for k in OUTS}
+
+    def __getitem__(self, k):
+        return read(self.paths[k])
+
+    def items(self):
+        return [(k, read(p)) for k, p in self.paths.items()]
+
+
 def swaths(features):
     """The swaths of TRAILS features in UTM: half a swath each side, round ends."""
     return unary_union([to_utm(f.geometry()).buffer(HALF, quad_segs=16) for f in features])
@@ -64,10 +78,9 @@ def plan(run_alg, tmp_path_factory):
     """The sample farm's plan, its layers read back, its sub-areas in visit order."""
     tmp = tmp_path_factory.mktemp("plan")
     res, _ = run_alg("planmission", {**farm_layers(), "SEED": 3, **FAST, **outputs(tmp, "plan")})
-    lyr = {k: read(res[k]) for k in OUTS}
-    order = [f["subarea_id"] for f in sorted(lyr["SUBAREAS"].getFeatures(), key=lambda f: f["visit_order"])]
+    order = [f["subarea_id"] for f in sorted(read(res["SUBAREAS"]).getFeatures(), key=lambda f: f["visit_order"])]
     fields = unary_union([to_utm(f.geometry()) for f in farm_layers()["FIELDS"].getFeatures()])
-    return {"res": res, "layers": lyr, "order": order, "fields": fields, "tmp": tmp}
+    return {"res": res, "layers": Layers(res), "order": order, "fields": fields, "tmp": tmp}
 
 
 def replan_params(plan, completed, **extra):
@@ -82,15 +95,18 @@ def rest3(run_alg, plan):
     tmp = plan["tmp"]
     res, fb = run_alg("replanremaining", {**replan_params(plan, ",".join(map(str, done))), **outputs(tmp, "rest3"),
                                           "REPORT": str(tmp / "rest3.html")})
-    return {"res": res, "fb": fb, "done": done, "layers": {k: read(res[k]) for k in OUTS}}
+    return {"res": res, "fb": fb, "done": done, "layers": Layers(res)}
 
 
 def sprayed_half(plan, sid):
-    """A SPRAYED polygon: the western half of sub-area ``sid`` of the plan (UTM), and its layer."""
+    """A SPRAYED polygon: the western half of sub-area ``sid`` of the plan (UTM)."""
     sub = next(to_utm(f.geometry()) for f in plan["layers"]["SUBAREAS"].getFeatures() if f["subarea_id"] == sid)
     x0, y0, x1, y1 = sub.bounds
-    half = box(x0 - 20, y0 - 20, sub.centroid.x, y1 + 20)
-    return half, memory_layer("Polygon", "EPSG:4326", [to_4326(half).wkt], name="as_applied")
+    return box(x0 - 20, y0 - 20, sub.centroid.x, y1 + 20)
+
+
+def polygon_layer(utm_polygon):
+    return memory_layer("Polygon", "EPSG:4326", [to_4326(utm_polygon).wkt], name="as_applied")
 
 
 @pytest.fixture(scope="module")
@@ -100,11 +116,10 @@ def rest_k3(run_alg, plan):
     order = plan["order"]
     tmp = plan["tmp"]
     completed = ",".join(map(str, order[:6])) + f",{order[6]}:1"
-    half, layer = sprayed_half(plan, order[7])
-    res, fb = run_alg("replanremaining", {**replan_params(plan, completed, SPRAYED=layer, NUM_UAVS=3),
+    half = sprayed_half(plan, order[7])
+    res, fb = run_alg("replanremaining", {**replan_params(plan, completed, SPRAYED=polygon_layer(half), NUM_UAVS=3),
                                           **outputs(tmp, "k3"), "EXPORT_FOLDER": str(tmp / "export_k3")})
-    return {"res": res, "fb": fb, "half": half, "sprayed": layer, "completed": completed,
-            "layers": {k: read(res[k]) for k in OUTS}}
+    return {"res": res, "fb": fb, "half": half, "completed": completed, "layers": Layers(res)}
 
 
 # ---------------------------------------------------------------------------- the first three sub-areas done
@@ -214,8 +229,23 @@ def test_one_sortie_done_its_ground_is_not_sprayed_again_but_the_others_are(plan
     flown = swaths([f for f in trails if f["uav"] == 1])
     others = swaths([f for f in trails if f["uav"] != 1]).difference(flown.buffer(HALF))
     new = swaths(rest_k3["layers"]["TRAILS"].getFeatures())
-    assert new.intersection(flown).area <= 0.002 * flown.area
+    # the new swaths reach at most the 2 cm seam (core.replan.SEAM_M) into the ground flown, each side
+    length = sum(to_utm(f.geometry()).length for f in trails if f["uav"] == 1)
+    assert new.intersection(flown).area <= 2 * 0.02 * length + 1.0
     assert new.intersection(others).area >= 0.98 * others.area
+
+
+def test_ground_sprayed_twice_is_said(plan, rest_k3):
+    """TWICE_AREA_M2 is the new swaths over the ground flown and SPRAYED, measured here again."""
+    whole = set(plan["order"][:6])
+    one = plan["order"][6]
+    flown = swaths([f for f in plan["layers"]["TRAILS"].getFeatures()
+                    if f["subarea_id"] in whole or (f["subarea_id"] == one and f["uav"] == 1)])
+    new = swaths(rest_k3["layers"]["TRAILS"].getFeatures())
+    twice = new.intersection(flown.union(rest_k3["half"])).area
+    assert twice > 1.0  # the seams along the sortie flown
+    assert rest_k3["res"]["TWICE_AREA_M2"] == pytest.approx(twice, rel=0.05, abs=1.0)
+    assert any(f"{rest_k3['res']['TWICE_AREA_M2']:,.0f} m² is sprayed twice" in w for w in rest_k3["fb"].warnings)
 
 
 def test_one_uav_fewer(rest_k3):
@@ -244,11 +274,14 @@ def test_the_ground_station_files_are_those_of_the_new_sorties_only(rest_k3):
 
 
 def test_same_seed_same_rest(run_alg, plan, rest_k3):
+    """The last sub-area left (a small run, twice), with SPRAYED and K = 3: the same layers byte for byte."""
     tmp = plan["tmp"]
-    res, _ = run_alg("replanremaining", {**replan_params(plan, rest_k3["completed"], SPRAYED=rest_k3["sprayed"],
-                                                         NUM_UAVS=3), **outputs(tmp, "k3b")})
+    params = replan_params(plan, ",".join(map(str, plan["order"][:8])), SPRAYED=polygon_layer(rest_k3["half"]),
+                           NUM_UAVS=3)
+    a, _ = run_alg("replanremaining", {**params, **outputs(tmp, "same_a")})
+    b, _ = run_alg("replanremaining", {**params, **outputs(tmp, "same_b")})
     for k in OUTS:
-        assert layer_digest(res[k]) == layer_digest(rest_k3["res"][k]), k
+        assert layer_digest(a[k]) == layer_digest(b[k]), k
 
 
 # ---------------------------------------------------------------------------- bad input
@@ -263,8 +296,8 @@ def test_completed_naming_what_the_plan_has_not_is_refused(run_alg, plan, tmp_pa
     sid = plan["order"][0]
     fails(run_alg, plan, tmp_path, rf"COMPLETED names sortie {sid}:7, but PLAN_UAV_PATHS \('uav_paths_plan'\) has "
           rf"no sortie of UAV 7 in sub-area {sid} \(its UAVs there are 1, 2, 3, 4\)", completed=f"{sid}:7")
-    fails(run_alg, plan, tmp_path, r"COMPLETED names sub-area 99, but PLAN_UAV_PATHS .* has no sortie of sub-area 99 \(its sub-areas are 1, 2",
-          completed="1,99")
+    fails(run_alg, plan, tmp_path, r"COMPLETED names sub-area 99, but PLAN_UAV_PATHS .* has no sortie of sub-area "
+          r"99 \(its sub-areas are 1, 2", completed="1,99")
     fails(run_alg, plan, tmp_path, r"COMPLETED: 'x' is neither a sub-area id", completed="1,2,x")
 
 
