@@ -359,24 +359,24 @@ def ground_left(farm: Farm, plan: _Plan, completed: Completed, sprayed: Sequence
     sprayed. ``sprayed`` is in the local frame.
     """
     w = swath_width
+    half = w / 2.0
     keys = sorted(plan.trails)
     lines_in = [g for k in keys for _, g in plan.trails[k]]
     owner = [k for k in keys for _ in plan.trails[k]]
     local = _lines_to_local(farm, lines_in)
     check_canceled(progress)
     done_keys = set(completed.sorties)
-    flown = [g for g, k in zip(local, owner) if k in done_keys]
-    sprayed_u = as_multipolygon(shapely.union_all(list(sprayed))) if sprayed else MultiPolygon()
-
-    def with_sprayed(swaths: BaseGeometry) -> BaseGeometry:
-        return swaths if sprayed_u.is_empty else (sprayed_u if swaths.is_empty else swaths.union(sprayed_u))
-
-    done = with_sprayed(_bands(flown, w / 2.0))  # what was sprayed: the figures
-    cut = with_sprayed(_bands(flown, w / 2.0 - SEAM_M)) if flown else done  # what the ground left is cut by
+    flown = np.array([g for g, k in zip(local, owner) if k in done_keys], dtype=object)
+    sprayed_parts = [p for g in sprayed for p in polygon_parts(g)]
+    # One polygon per flown trail (its swath, and the same 2 cm narrower) and per SPRAYED part, in the
+    # same order, so that one tree finds both near a field: each field works on its neighbours only.
+    done_polys = np.array(list(shapely.buffer(flown, half, quad_segs=16)) + sprayed_parts, dtype=object)
+    cut_polys = np.array(list(shapely.buffer(flown, half - SEAM_M, quad_segs=16)) + sprayed_parts, dtype=object)
+    done_tree = shapely.STRtree(done_polys)
+    all_polys = shapely.buffer(np.array(local, dtype=object), half, quad_segs=16)  # the plan's ground
+    all_tree = shapely.STRtree(all_polys)
+    sprayed_u = shapely.union_all(sprayed_parts) if sprayed_parts else None
     check_canceled(progress)
-    everything = _bands(local, w / 2.0)  # the plan's ground, for fields added and removed
-    shapely.prepare(done)
-    shapely.prepare(cut)
     fields = []
     done_m2 = sprayed_m2 = left_m2 = sliver_m2 = 0.0
     slivers = 0
@@ -388,37 +388,44 @@ def ground_left(farm: Farm, plan: _Plan, completed: Completed, sprayed: Sequence
         if spray.is_empty:
             fields.append(fa)
             continue
-        if everything.is_empty or everything.intersection(spray).area < ADDED_SHARE * spray.area:
+        near = all_tree.query(spray, predicate="intersects")
+        if not len(near) or shapely.union_all(all_polys[near]).intersection(spray).area < ADDED_SHARE * spray.area:
             added.append(AddedField(fa.fid, float(spray.area)))
-        if not sprayed_u.is_empty:
+        if sprayed_u is not None:
             sprayed_m2 += float(spray.intersection(sprayed_u).area)
-        if not done.intersects(spray):
+        idx = done_tree.query(spray, predicate="intersects")
+        if not len(idx):
             left_m2 += float(spray.area)
             fields.append(fa)
             continue
-        done_m2 += float(spray.intersection(done).area)
-        keep = []
-        for p in polygon_parts(spray.difference(cut)):
-            if p.area >= min_keep and coverable(p, w).area >= min_keep:
-                keep.append(p)
-                continue
-            dry = float(p.difference(done).area) if done.intersects(p) else float(p.area)
-            sliver_m2 += dry
-            slivers += 1 if dry >= 1.0 else 0
+        done_f = shapely.union_all(done_polys[idx])
+        done_m2 += float(spray.intersection(done_f).area)
+        keep, drop = [], []
+        for p in polygon_parts(spray.difference(shapely.union_all(cut_polys[idx]))):
+            (keep if p.area >= min_keep and coverable(p, w).area >= min_keep else drop).append(p)
+        if drop:
+            dry = shapely.area(shapely.difference(np.array(drop, dtype=object), done_f))
+            sliver_m2 += float(dry.sum())
+            slivers += int(np.count_nonzero(dry >= 1.0))
         left = as_multipolygon(MultiPolygon(keep)) if keep else MultiPolygon()
-        left_m2 += float(left.difference(done).area) if keep else 0.0
+        left_m2 += float(left.difference(done_f).area) if keep else 0.0
         fields.append(replace(fa, sprayable=left))
     # The plan's ground no longer in FIELDS: a field removed (or redrawn smaller) since the plan.
     outlines = shapely.union_all([fa.outline for fa in farm.fields])
     shapely.prepare(outlines)
-    removed_m2 = float(everything.difference(outlines).area) if not everything.is_empty else 0.0
     per_sub: dict[int, list[float]] = {}
-    for g, (sid, _) in zip(local, owner):
-        out = 0.0 if outlines.contains(g) else float(g.difference(outlines).length)
+    outside = []
+    for i, (g, (sid, _)) in enumerate(zip(local, owner)):
+        out = 0.0
+        if not outlines.contains(g):
+            out = float(g.difference(outlines).length)
+            outside.append(i)
         acc = per_sub.setdefault(sid, [0.0, 0.0])
         acc[0] += out
         acc[1] += float(g.length)
+    removed_m2 = float(shapely.union_all(all_polys[outside]).difference(outlines).area) if outside else 0.0
     removed = tuple(sorted(s for s, (o, n) in per_sub.items() if n > 0 and o > REMOVED_SHARE * n))
+    done = shapely.union_all(done_polys) if len(done_polys) else Polygon()
     return Ground(replace(farm, fields=tuple(fields)), done, done_m2, sprayed_m2, left_m2, sliver_m2, slivers,
                   tuple(added), removed_m2 if removed_m2 > w * w else 0.0, removed)
 
