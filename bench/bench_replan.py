@@ -13,6 +13,7 @@ Run: ``make bench BENCH=replan`` (a few minutes: nine plans at the default GA si
 from __future__ import annotations
 
 import json
+import os
 import time
 from pathlib import Path
 
@@ -114,6 +115,8 @@ def main() -> None:
             f"{(m.timeline.mission_s - fresh.timeline.mission_s) / 60:+.1f}", f"{m.check.coverage:.4f}"]))
     print("replan s: replan_mission (reading the plan, the ground left, then partition, sorties, car, checker); "
           "fresh s: plan_mission of the same ground; whole farm s: the farm planned again from scratch.")
+    print(f"load average at the end: {', '.join(f'{v:.1f}' for v in os.getloadavg())} (others share these cores: "
+          "times are wall times)")
 
 
 if __name__ == "__main__":

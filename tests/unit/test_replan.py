@@ -19,6 +19,7 @@ from coverage_planner.core.replan import (
     parse_completed,
     read_plan,
     replan_mission,
+    replan_tables,
     resolve_completed,
 )
 from tests.farms import ll, ll_box, ll_line, mini_farm
@@ -170,3 +171,14 @@ def test_a_car_position_on_the_road_is_where_the_car_starts(farm):
     local = rep.mission.farm.frame.to_local(Point(ll(-12, 0)))
     assert np.hypot(route[0, 0] - local.x, route[0, 1] - local.y) < 13.0
     assert rep.mission.check.ok
+
+
+def test_a_field_removed_since_the_plan_is_not_planned_and_is_said(farm):
+    fields = [f for f in farm["fields"] if f[0] != 4]
+    rep = replan(farm, "", fields=fields)
+    field4 = next(fa for fa in farm["res"].farm.fields if fa.fid == 4)
+    assert rep.ground.removed_m2 == pytest.approx(field4.sprayable.area, rel=0.05)
+    assert not any(LineString(t.coords).intersects(field4.outline) for t in rep.mission.trails)
+    assert rep.ground.done_m2 == 0.0 and rep.start.source == "depot"
+    row = dict(next(t for t in replan_tables(rep) if t.key == "replan").rows)
+    assert row["plan's ground no longer in the fields"].startswith(f"{rep.ground.removed_m2:,.0f} m²")
