@@ -100,8 +100,9 @@ def main() -> None:
 
     print("\nreplanremaining vs a fresh plan of the same ground (planmission with the ground left as FIELDS; "
           "the car from and back to the depot)")
-    head = ("case", "left ha", "slivers m²", "twice m²", "replan s", "fresh s", "whole farm s", "sub-areas re/fresh",
-            "sorties re/fresh", "mission h re", "mission h fresh", "Δ mission min", "coverage re")
+    head = ("case", "left ha", "slivers m²", "twice m²", "replan s", "fresh s", "whole farm s",
+            "prepare s re/fresh", "UAVs s re/fresh", "sub-areas re/fresh", "sorties re/fresh", "mission h re",
+            "mission h fresh", "Δ mission min", "coverage re")
     print(" | ".join(head))
     print(" | ".join("---" for _ in head))
     for name, rep, re_s, fresh, fresh_s, m in out:
@@ -109,12 +110,16 @@ def main() -> None:
         print(" | ".join([
             name, f"{g.left_m2 / 10000:.2f}", f"{g.sliver_m2:,.0f}", f"{rep.twice_m2:,.0f}", f"{re_s:.1f}",
             f"{fresh_s:.1f}", f"{full_s:.1f}",
+            f"{m.timings['prepare_s']:.1f}/{fresh.timings['prepare_s']:.1f}",
+            f"{m.timings['uav_s']:.1f}/{fresh.timings['uav_s']:.1f}",
             f"{len(m.partition.subareas)}/{len(fresh.partition.subareas)}",
             f"{sum(len(p.sorties) for p in m.plans.values())}/{sum(len(p.sorties) for p in fresh.plans.values())}",
             f"{m.timeline.mission_s / 3600:.2f}", f"{fresh.timeline.mission_s / 3600:.2f}",
             f"{(m.timeline.mission_s - fresh.timeline.mission_s) / 60:+.1f}", f"{m.check.coverage:.4f}"]))
     print("replan s: replan_mission (reading the plan, the ground left, then partition, sorties, car, checker); "
-          "fresh s: plan_mission of the same ground; whole farm s: the farm planned again from scratch.")
+          "fresh s: plan_mission of the same ground; whole farm s: the farm planned again from scratch; prepare s: "
+          "the farm, the roads and (replan) the ground left; UAVs s: the sub-areas' sorties (seeded by sub-area id, "
+          "so the two plans' GA runs differ).")
     print(f"load average at the end: {', '.join(f'{v:.1f}' for v in os.getloadavg())} (others share these cores: "
           "times are wall times)")
 
