@@ -102,6 +102,7 @@ class ReplanRemaining(CoveragePlannerAlgorithm):
             layers[name] = (feats, layer_name)
         paths, paths_name = layers["PLAN_UAV_PATHS"]
         trails, trails_name = layers["PLAN_TRAILS"]
+        self.plan_layer_name = paths_name
         return PriorPlan(
             sorties=tuple(PlanSortieIn(fid, a["subarea_id"], a["uav"], a["end_s"], a["spray_m"], g)
                           for fid, g, a in paths),
@@ -167,7 +168,7 @@ class ReplanRemaining(CoveragePlannerAlgorithm):
             from .i18n import tr
             from .report import write_reports
 
-            inputs = {"FIELDS": fields_name, "PLAN_UAV_PATHS": plan.sorties_name, "COMPLETED": completed or "—",
+            inputs = {"FIELDS": fields_name, "PLAN_UAV_PATHS": self.plan_layer_name, "COMPLETED": completed or "—",
                       "CRS": crs.authid() or crs.description()}
             html = write_reports(res, rows, crs, inputs=inputs, exports=exports, html_path=report_path,
                                  pdf_path=self.staged_file(pdf_path) if pdf_path else None, warn=progress.warn,
