@@ -86,8 +86,8 @@ class NoFlyAreas:
         self._bounds = shapely.bounds(np.array(self.parts, dtype=object)).reshape(-1, 4)
         self._cache: dict[tuple[XY, XY], Leg | str] = {}  # a leg, or why there is none
         self._corners: dict[int, _Corners] = {}
-        self._blocks: dict[tuple[int, int], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
-        self._graphs: dict[tuple[int, ...], tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._blocks: dict[tuple[int, int, bool], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._graphs: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
 
     @property
     def empty(self) -> bool:
@@ -254,11 +254,11 @@ class NoFlyAreas:
             ok[moving[self._hits(lines)]] = False
         return ok
 
-    def _ensure_blocks(self, parts: Sequence[int]) -> None:
+    def _ensure_blocks(self, parts: Sequence[int], prune: bool = True) -> None:
         """Compute (in one bulk query) the visible tangent edges between the corners of every pair of
         ``parts`` not yet known. Visibility is against every grown area, so a pair's block holds for
         any search that meets it."""
-        todo = [(i, j) for k, i in enumerate(parts) for j in parts[k:] if (i, j) not in self._blocks]
+        todo = [(i, j) for k, i in enumerate(parts) for j in parts[k:] if (i, j, prune) not in self._blocks]
         if not todo:
             return
         if math.isfinite(self.span):  # parts further apart than `span` share no piece of a way
@@ -268,7 +268,7 @@ class NoFlyAreas:
             empty = (np.zeros(0, dtype=int), np.zeros(0, dtype=int), np.zeros(0))
             for (i, j), g in zip(todo, gap):
                 if g > self.span:
-                    self._blocks[(i, j)] = empty
+                    self._blocks[(i, j, prune)] = empty
             todo = [(i, j) for (i, j), g in zip(todo, gap) if g <= self.span]
         cand = []
         for i, j in todo:
@@ -277,7 +277,9 @@ class NoFlyAreas:
                 u, v = np.triu_indices(len(ci.xy), k=1)
             else:
                 u, v = np.divmod(np.arange(len(ci.xy) * len(cj.xy)), max(len(cj.xy), 1))
-            keep = ci.tangent(u, cj.xy[v]) & cj.tangent(v, ci.xy[u]) & np.any(ci.xy[u] != cj.xy[v], axis=1)
+            keep = np.any(ci.xy[u] != cj.xy[v], axis=1)
+            if prune:
+                keep &= ci.tangent(u, cj.xy[v]) & cj.tangent(v, ci.xy[u])
             if math.isfinite(self.span):
                 keep &= np.hypot(*(ci.xy[u] - cj.xy[v]).T) <= self.span
             cand.append((u[keep], v[keep]))
@@ -290,22 +292,22 @@ class NoFlyAreas:
             start += len(u)
             u, v = u[seg], v[seg]
             w = np.hypot(*(self._corners_of(i).xy[u] - self._corners_of(j).xy[v]).T)
-            self._blocks[(i, j)] = (u, v, w)
+            self._blocks[(i, j, prune)] = (u, v, w)
 
-    def _graph(self, parts: Sequence[int]) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    def _graph(self, parts: Sequence[int], prune: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """The corner nodes of ``parts`` (xy, and the node offset of each part) and the edges between them
         (rows, cols, lengths), cached by the set of parts."""
-        key = tuple(parts)
+        key = (*parts, prune)
         g = self._graphs.get(key)
         if g is None:
-            self._ensure_blocks(key)
-            sizes = [len(self._corners_of(i).xy) for i in key]
-            off = dict(zip(key, np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)))
-            xy = np.concatenate([self._corners_of(i).xy for i in key]) if key else np.zeros((0, 2))
+            self._ensure_blocks(parts, prune)
+            sizes = [len(self._corners_of(i).xy) for i in parts]
+            off = dict(zip(parts, np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)))
+            xy = np.concatenate([self._corners_of(i).xy for i in parts]) if len(parts) else np.zeros((0, 2))
             rows, cols, ws = [np.zeros(0, dtype=int)], [np.zeros(0, dtype=int)], [np.zeros(0)]
-            for k, i in enumerate(key):
-                for j in key[k:]:
-                    u, v, w = self._blocks[(i, j)]
+            for k, i in enumerate(parts):
+                for j in parts[k:]:
+                    u, v, w = self._blocks[(i, j, prune)]
                     rows.append(u + off[i])
                     cols.append(v + off[j])
                     ws.append(w)
@@ -314,7 +316,7 @@ class NoFlyAreas:
             g = self._graphs[key] = (xy, np.concatenate(rows), np.concatenate(cols), np.concatenate(ws))
         return g
 
-    def _ends(self, p: XY, parts: Sequence[int], memo: dict) -> tuple[np.ndarray, np.ndarray]:
+    def _ends(self, p: XY, parts: Sequence[int], memo: dict, prune: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """The corners of ``parts`` (graph order) that ``p`` sees along a tangent line, and how far."""
         idx, dist, base = [], [], 0
         todo = [i for i in parts if i not in memo]
@@ -323,7 +325,9 @@ class NoFlyAreas:
             cand = []
             for i in todo:
                 c = self._corners_of(i)
-                ok_k = c.tangent(np.arange(len(c.xy)), np.repeat(pts[None, :], len(c.xy), axis=0))
+                ok_k = np.ones(len(c.xy), dtype=bool)
+                if prune:
+                    ok_k &= c.tangent(np.arange(len(c.xy)), np.repeat(pts[None, :], len(c.xy), axis=0))
                 if math.isfinite(self.span):
                     ok_k &= np.hypot(*(c.xy - pts).T) <= self.span
                 k = np.flatnonzero(ok_k)
@@ -348,16 +352,22 @@ class NoFlyAreas:
         (the straight line a-b is blocked: :meth:`leg` asked). Only tangent edges are kept (a shortest
         path never bends at a corner it could cut); the corners' edges come from the cache, and ``a``
         and ``b`` join them by one bulk visibility query each (``memo`` keeps those per part)."""
+        memo = {} if memo is None else memo
+        path = self._search(a, b, parts, memo, True)
+        # the tangent rule holds for the areas' own corners; the nodes stand NODE_SLACK out, on a simplified
+        # outline, where a nearly straight stretch can need an edge the rule drops: then every edge is tried
+        return path if path is not None else self._search(a, b, parts, memo, False)
+
+    def _search(self, a: XY, b: XY, parts: Sequence[int], memo: dict, prune: bool) -> list[XY] | None:
         from scipy.sparse import coo_matrix
         from scipy.sparse.csgraph import dijkstra
 
-        memo = {} if memo is None else memo
-        xy, rows, cols, ws = self._graph(parts)
+        xy, rows, cols, ws = self._graph(parts, prune)
         n = len(xy)
         if n == 0:
             return None
-        ia, da = self._ends(a, parts, memo.setdefault("a", {}))
-        ib, db = self._ends(b, parts, memo.setdefault("b", {}))
+        ia, da = self._ends(a, parts, memo.setdefault(("a", prune), {}), prune)
+        ib, db = self._ends(b, parts, memo.setdefault(("b", prune), {}), prune)
         if not len(ia) or not len(ib):
             return None
         r = np.concatenate([rows, np.full(len(ia), n), ib])
@@ -392,7 +402,9 @@ class _Corners:
         d = other - u
         c1 = d[:, 0] * (self.prev[k, 1] - u[:, 1]) - d[:, 1] * (self.prev[k, 0] - u[:, 0])
         c2 = d[:, 0] * (self.nxt[k, 1] - u[:, 1]) - d[:, 1] * (self.nxt[k, 0] - u[:, 0])
-        tol = 1e-9 * (1.0 + np.hypot(d[:, 0], d[:, 1]))
+        # a neighbour up to NODE_SLACK across the line still counts as on it: the outline is simplified
+        # within half of that, and the line may run in the band between the outline and the area
+        tol = NODE_SLACK * np.hypot(d[:, 0], d[:, 1]) + 1e-9
         return ((c1 >= -tol) & (c2 >= -tol)) | ((c1 <= tol) & (c2 <= tol))
 
 

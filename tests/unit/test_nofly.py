@@ -79,3 +79,27 @@ def test_random_areas_never_entered(rects, clearance):
     assert leg.length >= 200.0 - 1e-9
     assert leg.path[0] == a and leg.path[-1] == b
     assert Point(a).distance(Point(b)) <= leg.length
+
+
+def test_a_way_along_a_wiggly_outline_is_found_and_as_short_as_with_every_edge():
+    """A wood whose long edges wiggle by centimetres (as OSM outlines do), with the field in a bay of it
+    and the car across the bay's wall: the only way round runs along nearly straight stretches, where
+    the tangent rule on the simplified node outline must not lose it (Bayreuth had such a leg)."""
+    import numpy as np
+    from shapely.geometry import Polygon
+
+    rng = np.random.default_rng(3)
+    xs = np.linspace(0.0, 300.0, 101)
+
+    def wiggle(y0):
+        return [(float(x), y0 + float(rng.uniform(-0.05, 0.05))) for x in xs]
+
+    outer = wiggle(0.0) + [(300.0, 200.0)] + wiggle(200.0)[::-1]
+    wood = Polygon(outer).difference(Polygon([(100, 40), (200, 40), (200, 250), (100, 250)]))  # a bay from the north
+    nf = NoFlyAreas([wood], 2.0)
+    a, b = (150.0, -20.0), (150.0, 100.0)  # the car south of the wood, the field in the bay
+    leg = nf.leg(a, b)
+    assert leg.detour and not nf.blocks(leg.path[0], leg.path[1])
+    full = nf._search(a, b, list(range(len(nf.parts))), {}, False)
+    full_len = sum(math.dist(p, q) for p, q in zip(full, full[1:]))
+    assert leg.length <= full_len * 1.01
