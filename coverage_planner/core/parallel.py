@@ -33,8 +33,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
-from .errors import Canceled, PlanningError
-from .progress import NullProgress, Progress
+from .errors import PlanningError
+from .progress import NullProgress, Progress, canceled_error
 
 #: Seconds between two looks at the cancel flag while tasks run.
 POLL_S = 0.2
@@ -150,7 +150,7 @@ def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1
 
     Raises
     ------
-    Canceled : the user cancelled (nothing of the pending tasks runs on).
+    Canceled : the user cancelled (:func:`progress.canceled_error`; nothing of the pending tasks runs on).
     EngineMissing : ``engine="dask"`` and dask is not installed.
     """
     progress = progress or NullProgress()
@@ -164,7 +164,7 @@ def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1
         out = []
         for k, a in enumerate(args):
             if progress.canceled():
-                raise Canceled("Canceled.")
+                raise canceled_error()
             out.append(_call(fn, a))
             done(k, out[-1])
             progress.set_fraction((k + 1) / len(args))
@@ -209,7 +209,7 @@ def _pool_pass(fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], n
             done, pending = wait(pending, timeout=POLL_S, return_when=FIRST_COMPLETED)
             if progress.canceled():
                 _terminate(pool)
-                raise Canceled("Canceled.")
+                raise canceled_error()
             for f in done:
                 try:
                     results[futures[f]] = f.result()
@@ -299,7 +299,7 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
                 client.cancel(futures)
                 if cluster is not None:
                     _kill_local_workers(client)
-                raise Canceled("Canceled.")
+                raise canceled_error()
             batch = it.next_batch(block=False)
             if not batch:
                 time.sleep(POLL_S)

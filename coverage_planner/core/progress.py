@@ -86,7 +86,12 @@ class SubProgress:
         return self.parent.canceled()
 
 
+def canceled_error() -> Canceled:
+    """What a run the user canceled raises (coded, so the floor shows it translated)."""
+    return Canceled.coded("CANCELED", "Canceled by the user; nothing was written.")
+
+
 def check_canceled(progress: Progress | None) -> None:
     """Raise :class:`Canceled` if the user asked to stop."""
     if progress is not None and progress.canceled():
-        raise Canceled.coded("CANCELED", "Canceled by the user; nothing was written.")
+        raise canceled_error()

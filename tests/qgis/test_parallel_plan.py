@@ -88,7 +88,7 @@ def test_cancel_during_a_parallel_run_stops_within_two_seconds_and_writes_nothin
     fb = c.make()
     outs = {k: str(tmp_path / f"{k.lower()}.gpkg") for k in DEMO_DIGESTS}
     # Paths, not layer objects: the exception's traceback would keep a layer alive past QGIS's exit (a crash).
-    with pytest.raises(QgsProcessingException, match="[Cc]ancel"):
+    with pytest.raises(QgsProcessingException, match="Canceled by the user; nothing was written"):
         run_alg("planmission", {**FILES, "SEED": 0, "WORKERS": 2, **outs,
                                 "REPORT": str(tmp_path / "report.html")}, feedback=fb)
     stopped = time.perf_counter()

@@ -36,12 +36,10 @@ class CancelAt(QgsProcessingFeedback):
             self.cancel()
 
 
-def farm_params(tmp_path):
+def farm_params(tmp_path, workers=1):
     # file paths, not layer objects: no QGIS layer may outlive QGIS (a segfault at exit)
     params = {k: str(FARM / f"{k.lower()}.geojson") for k in ("FIELDS", "OBSTACLES", "ROADS", "DEPOT")}
-    # WORKERS=1: cancel from the dialog during a parallel UAV stage is not honoured yet (an open defect of
-    # issue 12, in its note); processing.run cancels the parallel stage (test_parallel_plan)
-    params.update(SEED=3, WORKERS=1, **FAST)
+    params.update(SEED=3, WORKERS=workers, **FAST)
     outs = {k: str(tmp_path / f"{k.lower()}.gpkg") for k in OUTS}
     outs["REPORT"] = str(tmp_path / "report.html")
     return params, outs
@@ -77,14 +75,17 @@ def test_planmission_shows_named_steps_in_order(run_alg, provider, tmp_path):
 
 
 def test_cancel_from_the_dialog_leaves_no_output(provider, qgis_iface, tmp_path, monkeypatch):
-    """As a user does it: planmission's dialog, Run, then Cancel once the planning is under way."""
+    """As a user does it: planmission's dialog (its run in a background task), Run, then Cancel while the
+    UAV stage runs on two worker processes (once the first sub-area is reported done)."""
+    import multiprocessing
     import time
 
     from processing.gui.AlgorithmDialog import AlgorithmDialog
     from qgis.core import QgsApplication
     from qgis.PyQt.QtCore import QCoreApplication
+    from qgis.PyQt.QtWidgets import QTextEdit
 
-    params, outs = farm_params(tmp_path)
+    params, outs = farm_params(tmp_path, workers=2)
     for name in ("browserModel", "activeLayer"):  # pytest-qgis's iface leaves these to a MagicMock
         monkeypatch.setattr(qgis_iface, name, lambda: None, raising=False)
     dlg = AlgorithmDialog(QgsApplication.processingRegistry().createAlgorithmById("coverageplanner:planmission"),
@@ -92,26 +93,30 @@ def test_cancel_from_the_dialog_leaves_no_output(provider, qgis_iface, tmp_path,
     dlg.setParameters({**params, **outs})
     dlg.runAlgorithm()
     assert dlg.feedback is not None, [w.text() for w in dlg.messageBar().items()]  # running in a background task
-    texts: list[str] = []
-    dlg.feedback.progressTextChanged.connect(texts.append)
-    clicked = False
+    log = dlg.findChild(QTextEdit, "txtLog")  # the dialog's Log tab
+    clicked_at = None
+    workers_seen = 0
     deadline = time.time() + 180
     while dlg.feedback is not None and time.time() < deadline:  # the dialog drops its feedback when done
         QCoreApplication.processEvents()
-        if not clicked and any("Planning the UAV sorties" in t for t in texts):
+        if clicked_at is None and ": done (" in log.toPlainText():  # a worker finished a sub-area, others run
+            workers_seen = len(multiprocessing.active_children())
             assert dlg.cancelButton().isEnabled()
             dlg.cancelButton().click()
-            clicked = True
-        time.sleep(0.05)
-    assert clicked, texts
+            clicked_at = time.perf_counter()
+        time.sleep(0.02)
+    stopped = time.perf_counter()
+    assert clicked_at is not None, log.toPlainText()[-2000:]
+    assert workers_seen == 2, "the UAV stage did not run on two workers"
     assert dlg.feedback is None, "the run did not stop"
-    from qgis.PyQt.QtWidgets import QTextEdit
-
-    log = dlg.findChild(QTextEdit, "txtLog").toPlainText()  # the dialog's Log tab
-    assert "Canceled by the user; nothing was written." in log, log[-2000:]
+    assert stopped - clicked_at < 2.0
+    text = log.toPlainText()
+    assert "Canceled by the user; nothing was written." in text, text[-2000:]
+    assert "Execution completed" not in text and "Writing the outputs" not in text, text[-2000:]
     for name, path in outs.items():
         assert not os.path.exists(path), f"{name} written by a canceled run"
     assert sorted(os.listdir(tmp_path)) == []
+    assert not multiprocessing.active_children()  # no worker left
     dlg.close()
     dlg.deleteLater()
 
