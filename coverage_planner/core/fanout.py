@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
 from .model import MissionSettings, Point, Trail
-from .parallel import WORKER_LOST, Execution, Outcome, WorkerLost
+from .parallel import WORKER_LOST, Execution, Outcome, WorkerLost, WorkerPool
 from .progress import NullProgress, Progress, SubProgress, check_canceled
 from .steps import SubAreaPlan, plan_uavs
 
@@ -60,7 +60,7 @@ def plan_uavs_task(task: UavTask) -> tuple[SubAreaPlan, TaskLog]:
 
 
 def run_in_order(fn: Callable[[Any], tuple[Any, TaskLog]], tasks: Sequence[Any], labels: Sequence[str],
-                 execution: Execution, progress: Progress,
+                 execution: Execution | WorkerPool, progress: Progress,
                  in_process: Callable[[Any, Progress], Any] | None = None,
                  costs: Sequence[float] | None = None) -> list[Any]:
     """``fn(task)`` for every task through ``execution``, results in task order.
@@ -108,13 +108,14 @@ def run_in_order(fn: Callable[[Any], tuple[Any, TaskLog]], tasks: Sequence[Any],
 
 
 def plan_subareas(subareas: Sequence[tuple[int, Sequence[Trail], Point]], settings: MissionSettings,
-                  execution: Execution, progress: Progress) -> dict[int, SubAreaPlan]:
+                  execution: Execution | WorkerPool, progress: Progress) -> dict[int, SubAreaPlan]:
     """Every sub-area's UAV plan from its witness stop (take-off and landing there).
 
     Parameters
     ----------
     subareas : (sub-area id, trails, stop) of each sub-area, in the partition's order.
-    execution : WORKERS / ENGINE / DASK_SCHEDULER; the plans are the same whatever it is.
+    execution : WORKERS / ENGINE / DASK_SCHEDULER, or the plan's open pool of workers; the plans are
+        the same whatever it is.
     progress : a fraction per finished sub-area; cancel stops the workers.
 
     Raises

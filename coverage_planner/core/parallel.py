@@ -16,6 +16,10 @@ Engines:
   workers need this package (the core never imports qgis): ``pip install`` the wheel built from
   ``pyproject.toml`` on each worker, or ``Client.upload_file`` a zip of ``coverage_planner/``.
 
+One plan keeps one pool (:class:`WorkerPool`, from :meth:`Execution.open`): its local workers are
+spawned as the plan starts and serve each parallel step in turn (the partition's fitness
+evaluations and feasibility checks, then the sub-areas), so no step pays for a start-up.
+
 Cancel is polled every :data:`POLL_S` seconds: pending tasks are dropped and running local
 workers are terminated. A dead worker breaks its whole pool, so every task that pool lost runs
 again in a worker of its own, and once more if that worker dies too; then the task's outcome is
@@ -29,9 +33,10 @@ import shutil
 import sys
 import time
 from concurrent.futures import FIRST_COMPLETED, Future, wait
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Iterator, Sequence
 
 from .errors import PlanningError
 from .progress import NullProgress, Progress, canceled_error
@@ -80,6 +85,10 @@ class Execution:
     def in_process(self) -> bool:
         """True when tasks run here, one after the other (one worker, local engine)."""
         return self.engine == "local" and default_workers(self.workers) == 1
+
+    def open(self) -> WorkerPool:
+        """The workers of one plan (a context manager), kept for each of its parallel steps."""
+        return WorkerPool(self)
 
     def run(self, fn: Callable[[Any], Any], args: Sequence[Any], *, progress: Progress | None = None,
             on_done: Callable[[int, Outcome], None] | None = None) -> list[Outcome]:
@@ -177,50 +186,193 @@ def _ignore(k: int, outcome: Outcome) -> None:
 
 
 def _run_local(fn: Callable[[Any], Any], args: Sequence[Any], n: int, progress: Progress,
-               done: Callable[[int, Outcome], None]) -> list[Outcome]:
-    import multiprocessing
-
-    ctx = multiprocessing.get_context("spawn")
-    ctx.set_executable(python_executable())
+               done: Callable[[int, Outcome], None], pool: WorkerPool | None = None) -> list[Outcome]:
+    """``args`` on ``n`` spawned workers: those of ``pool`` (kept for the next step) or a pool of
+    their own (shut down at the end)."""
     results: dict[int, Outcome] = {}
-    broken = _pool_pass(fn, args, list(range(len(args))), n, ctx, results, progress, done)
+    todo = list(range(len(args)))
+    if pool is not None:
+        broken = pool._pass(fn, args, todo, results, progress, done)
+    else:
+        own = _new_pool(n)
+        try:
+            broken = _pool_pass(own, fn, args, todo, results, progress, done)
+        finally:
+            own.shutdown(wait=True, cancel_futures=True)
     # A dead worker breaks the whole pool, so which task killed it is unknown: every task the pool
     # lost runs again in a worker of its own, and a task whose own worker dies is retried once more.
     for k in broken:
-        if _pool_pass(fn, args, [k], 1, ctx, results, progress, done) and _pool_pass(fn, args, [k], 1, ctx, results,
-                                                                                       progress, done):
+        if _alone(fn, args, k, results, progress, done) and _alone(fn, args, k, results, progress, done):
             results[k] = Outcome(error=WorkerLost(f"task {k + 1}: its worker process died on every try."))
             done(k, results[k])
     return [results[k] for k in range(len(args))]
 
 
-def _pool_pass(fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], n: int, ctx,
-               results: dict[int, Outcome], progress: Progress, done_cb: Callable[[int, Outcome], None]) -> list[int]:
-    """Runs ``todo`` in a spawn pool of ``n``; fills ``results``; returns the tasks a dead worker broke."""
+def _new_pool(n: int):
+    """A process pool of ``n`` workers started with the spawn method and an explicit Python."""
+    import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
-    from concurrent.futures.process import BrokenProcessPool
 
-    pool = ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=one_thread_per_worker)
-    futures: dict[Future, int] = {pool.submit(_call, fn, args[k]): k for k in todo}
-    broken: list[int] = []
+    ctx = multiprocessing.get_context("spawn")
+    ctx.set_executable(python_executable())
+    return ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=one_thread_per_worker)
+
+
+def _alone(fn: Callable[[Any], Any], args: Sequence[Any], k: int, results: dict[int, Outcome], progress: Progress,
+           done: Callable[[int, Outcome], None]) -> bool:
+    """Task ``k`` in a worker of its own; True when that worker died too."""
+    pool = _new_pool(1)
     try:
-        pending = set(futures)
-        while pending:
-            done, pending = wait(pending, timeout=POLL_S, return_when=FIRST_COMPLETED)
-            if progress.canceled():
-                _terminate(pool)
-                raise canceled_error()
-            for f in done:
-                try:
-                    results[futures[f]] = f.result()
-                except BrokenProcessPool:
-                    broken.append(futures[f])
-                    continue
-                done_cb(futures[f], results[futures[f]])
-            progress.set_fraction(len(results) / len(args))
+        return bool(_pool_pass(pool, fn, args, [k], results, progress, done))
     finally:
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _pool_pass(pool, fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], results: dict[int, Outcome],
+               progress: Progress, done_cb: Callable[[int, Outcome], None] | None,
+               fraction: bool = True) -> list[int]:
+    """Runs ``todo`` on ``pool``; fills ``results``; returns the tasks a dead worker broke (the pool
+    is then broken too). On cancel the pool is terminated and :class:`Canceled` raised. ``fraction``
+    False leaves the progress bar to the caller (cancel is still polled)."""
+    from concurrent.futures.process import BrokenProcessPool
+
+    try:
+        futures: dict[Future, int] = {pool.submit(_call, fn, args[k]): k for k in todo}
+    except BrokenProcessPool:
+        return sorted(todo)
+    broken: list[int] = []
+    pending = set(futures)
+    while pending:
+        done, pending = wait(pending, timeout=POLL_S, return_when=FIRST_COMPLETED)
+        if progress.canceled():
+            _terminate(pool)
+            raise canceled_error()
+        for f in done:
+            try:
+                results[futures[f]] = f.result()
+            except BrokenProcessPool:
+                broken.append(futures[f])
+                continue
+            if done_cb is not None:
+                done_cb(futures[f], results[futures[f]])
+        if fraction:
+            progress.set_fraction(len(results) / len(args))
     return sorted(broken)
+
+
+class WorkerPool:
+    """The worker processes of one plan, started once and used by each of its parallel steps: the
+    partition's fitness evaluations and feasibility checks, then the sub-areas' UAV plans.
+
+    Opened by :meth:`Execution.open` (a context manager; closing it stops the workers). On the
+    local engine the workers are spawned at once and import the planner while the plan's first
+    steps run here, so no step waits for a start-up of its own. One worker (WORKERS=1) opens no
+    process: everything runs here. ENGINE=dask sends :meth:`run`'s tasks (sub-areas, farms) to the
+    cluster and evaluates the partition here (:attr:`size` 1: its many small tasks are not worth a
+    trip to a cluster).
+
+    Results never depend on the pool: :meth:`map` gives back what ``fn`` gives here, in order.
+    """
+
+    def __init__(self, execution: Execution) -> None:
+        self.execution = execution
+        self._pool = None
+        local = execution.engine == "local"
+        #: Workers of :meth:`map` (1: in this process).
+        self.size = default_workers(execution.workers) if local else 1
+
+    @property
+    def in_process(self) -> bool:
+        """True when tasks run here, one after the other (as :attr:`Execution.in_process`)."""
+        return self.execution.in_process
+
+    def start(self) -> WorkerPool:
+        """Spawns the local workers now (each imports the planner), without waiting for them."""
+        if self.size > 1 and self._pool is None:
+            self._pool = _new_pool(self.size)
+            for _ in range(self.size):
+                self._pool.submit(_warm_up)
+        return self
+
+    def close(self, now: bool = False) -> None:
+        """Stops the workers: after their running tasks, or ``now`` (killed; a failed plan does not
+        wait for a worker's start-up). A canceled pool is already gone."""
+        pool, self._pool = self._pool, None
+        if pool is not None and now:
+            _terminate(pool)
+        elif pool is not None:
+            pool.shutdown(wait=True, cancel_futures=True)
+
+    def __enter__(self) -> WorkerPool:
+        return self.start()
+
+    def __exit__(self, exc_type, exc, tb) -> None:
+        self.close(now=exc_type is not None)
+
+    def run(self, fn: Callable[[Any], Any], args: Sequence[Any], *, progress: Progress | None = None,
+            on_done: Callable[[int, Outcome], None] | None = None) -> list[Outcome]:
+        """:meth:`Execution.run` on these workers (a dead worker's tasks are retried as there)."""
+        ex = self.execution
+        if ex.engine != "local" or self.size == 1 or len(args) <= 1:
+            return ex.run(fn, args, progress=progress, on_done=on_done)
+        return _run_local(fn, args, self.size, progress or NullProgress(), on_done or _ignore, pool=self)
+
+    def map(self, fn: Callable[[Any], Any], args: Sequence[Any], progress: Progress | None = None) -> list[Any]:
+        """``fn(arg)`` for every arg, results in order, no progress fraction (the caller reports its own);
+        cancel is polled every :data:`POLL_S`. The first task's PlanningError (in task order) is raised.
+
+        Raises
+        ------
+        PlanningError : the first failed task's, or :class:`WorkerLost` when a worker died twice on a task.
+        Canceled : the user cancelled (the workers are stopped).
+        """
+        progress = progress or NullProgress()
+        if self.size == 1 or len(args) <= 1:
+            return [fn(a) for a in args]
+        results: dict[int, Outcome] = {}
+        broken = self._pass(fn, args, list(range(len(args))), results, progress, None, fraction=False)
+        for k in broken:
+            if _alone(fn, args, k, results, progress, None) and _alone(fn, args, k, results, progress, None):
+                raise WorkerLost(f"task {k + 1}: {WORKER_LOST}")
+        out = []
+        for k in range(len(args)):
+            if results[k].error is not None:
+                raise results[k].error
+            out.append(results[k].result)
+        return out
+
+    def _pass(self, fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], results: dict[int, Outcome],
+              progress: Progress, done: Callable[[int, Outcome], None] | None, fraction: bool = True) -> list[int]:
+        """:func:`_pool_pass` on this pool (started if need be); a broken or canceled pool is dropped
+        (the next step starts a new one)."""
+        if self._pool is None:
+            self._pool = _new_pool(self.size)
+        try:
+            broken = _pool_pass(self._pool, fn, args, todo, results, progress, done, fraction)
+        except BaseException:
+            dead, self._pool = self._pool, None
+            _terminate(dead)
+            raise
+        if broken:
+            dead, self._pool = self._pool, None
+            dead.shutdown(wait=True, cancel_futures=True)
+        return broken
+
+
+#: What a worker imports as it starts (:meth:`WorkerPool.start`): the planner and its solvers.
+WARM_UP_MODULES = ("coverage_planner.core.partition", "coverage_planner.core.fanout", "cvxpy", "pyscipopt",
+                   "ortools.constraint_solver.pywrapcp")
+
+
+def _warm_up() -> None:
+    """Imports :data:`WARM_UP_MODULES` (an optional one that is missing is the task's business)."""
+    import importlib
+
+    for name in WARM_UP_MODULES:
+        try:
+            importlib.import_module(name)
+        except ImportError:
+            pass
 
 
 #: Thread pools of numerical libraries a worker keeps to one thread (Dask's nannies set the same):
@@ -269,6 +421,17 @@ def _drain(queue, timeout: float = 2.0) -> None:
             break
     if feeder is not None:
         feeder.join(timeout=max(0.0, end - time.monotonic()))
+
+
+@contextmanager
+def open_pool(execution: Execution | WorkerPool | None) -> Iterator[WorkerPool]:
+    """The pool of one plan: ``execution``'s own (WORKERS=1 when None), closed on exit, or an
+    already open pool, which its owner closes."""
+    if isinstance(execution, WorkerPool):
+        yield execution
+        return
+    with (execution or Execution(workers=1)).open() as pool:
+        yield pool
 
 
 def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: str,
@@ -337,4 +500,4 @@ def _kill_local_workers(client) -> None:
 
 
 __all__ = ["DASK_INSTALL", "ENGINES", "WORKER_LOST", "EngineMissing", "Execution", "Outcome", "WorkerLost",
-           "default_workers", "python_executable", "run_tasks"]
+           "WorkerPool", "default_workers", "open_pool", "python_executable", "run_tasks"]

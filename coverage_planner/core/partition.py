@@ -477,6 +477,27 @@ def _cell_stats(
     return areas, perims, radii
 
 
+def _cell_stats_task(task: tuple[_Samples, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`_cell_stats` of a slice of the population in a worker (top-level: workers import it)."""
+    smp, pop = task
+    return _cell_stats(smp, pop, None)
+
+
+def _population_stats(
+    smp: _Samples, pop: np.ndarray, progress: Progress | None, workers: Any
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`_cell_stats` of the whole population, in slices on ``workers`` (an open
+    :class:`parallel.WorkerPool`) when it has more than one. Each chromosome's figures depend
+    on its own seeds only (nothing is summed across rows), so the slices give the same bits."""
+    parts = workers.size if workers is not None else 1
+    if parts <= 1 or len(pop) < 2 * parts:
+        return _cell_stats(smp, pop, progress)
+    cuts = np.linspace(0, len(pop), parts + 1).round().astype(int)
+    light = replace(smp, geom=None, tree=None)  # what the figures read (the prepared geometry stays here)
+    got = workers.map(_cell_stats_task, [(light, pop[a:b]) for a, b in zip(cuts[:-1], cuts[1:])], progress)
+    return tuple(np.concatenate([g[k] for g in got]) for k in range(3))  # type: ignore[return-value]
+
+
 def partition_fitness(
     areas: np.ndarray, perimeters: np.ndarray, weights: Sequence[float] = (1.0, 1.0, 1.0)
 ) -> np.ndarray:
@@ -572,9 +593,14 @@ def _lloyd(smp: _Samples, pop: np.ndarray, steps: int) -> np.ndarray:
 
 
 def _run_ga(
-    smp: _Samples, n: int, opts: _GaOptions, rng: np.random.Generator, progress: Progress | None
+    smp: _Samples, n: int, opts: _GaOptions, rng: np.random.Generator, progress: Progress | None,
+    workers: Any = None,
 ) -> tuple[np.ndarray, list[float], list[float]]:
-    """The GA of paper Section IV. Returns the best seeds (centred) and fitness history."""
+    """The GA of paper Section IV. Returns the best seeds (centred) and fitness history.
+
+    ``workers`` (an open :class:`parallel.WorkerPool`, or None) evaluates each generation's
+    chromosomes in slices; the random choices stay here, so the run is the same without it.
+    """
     n_pop = opts.population
     p = smp.w / smp.w.sum()
     pop = np.empty((n_pop, n, 2))
@@ -591,7 +617,7 @@ def _run_ga(
     fit = np.zeros(n_pop)
     for gen in range(opts.iterations + 1):
         check_canceled(progress)
-        areas, perims, radii = _cell_stats(smp, pop, progress)
+        areas, perims, radii = _population_stats(smp, pop, progress, workers)
         fit = partition_fitness(areas, perims, opts.weights)
         if opts.penalty > 0:
             viol = constraint_violation(areas, radii, area_cap=opts.area_cap, radius_cap=opts.radius_cap)
@@ -898,6 +924,31 @@ class _Checker:
         )
 
 
+def _check_task(task: tuple[_Checker, tuple[FieldPart, ...], str]) -> _Check:
+    """One candidate sub-area's feasibility check in a worker (top-level: workers import it)."""
+    checker, pieces, label = task
+    return checker._check(pieces, label)
+
+
+def _check_cells(checker: _Checker, cells: Sequence[Sequence[FieldPart]], label: str, progress: Progress | None,
+                 workers: Any) -> list[_Check]:
+    """:meth:`_Checker.check` of every cell, in cell order: on ``workers`` (an open
+    :class:`parallel.WorkerPool`) when it has more than one and there is more than one cell.
+    A check depends on its cell and the checker alone, so where it runs changes nothing."""
+    check_canceled(progress)
+    if workers is None or workers.size <= 1 or len(cells) <= 1:
+        out = []
+        for cell in cells:
+            check_canceled(progress)
+            out.append(checker.check(cell, label))
+        return out
+    t0 = time.perf_counter()
+    out = workers.map(_check_task, [(checker, tuple(cell), label) for cell in cells], progress)
+    checker.calls += len(cells)
+    checker.seconds += time.perf_counter() - t0
+    return out
+
+
 # --------------------------------------------------------------------------- unfixable inputs
 
 
@@ -958,15 +1009,34 @@ def _check_reachable(
         )
 
 
-def _trail_lengths(
-    pieces: Sequence[FieldPart], fleet: Fleet, tools: PartitionTools, narrow: str, progress: Progress | None
-) -> list[float]:
-    """Offset-trail length of every whole piece (m)."""
+def _trail_length_task(task: tuple[PartitionTools, Sequence[FieldPart], float, str]) -> list[float]:
+    """Offset-trail length (m) of each whole piece of ``task`` (top-level: workers import it)."""
+    tools, pieces, swath, narrow = task
     out = []
     for fid, p in pieces:
-        check_canceled(progress)
-        res = tools.offset_trails(p, fleet.swath_width, narrow=narrow, field_id=fid, first_id=1)
+        res = tools.offset_trails(p, swath, narrow=narrow, field_id=fid, first_id=1)
         out.append(float(sum(t.length for t in res.trails)))
+    return out
+
+
+def _trail_lengths(
+    pieces: Sequence[FieldPart], fleet: Fleet, tools: PartitionTools, narrow: str, progress: Progress | None,
+    workers: Any = None,
+) -> list[float]:
+    """Offset-trail length of every whole piece (m): in turn, or in slices of pieces on ``workers``."""
+    parts = workers.size if workers is not None else 1
+    if parts <= 1 or len(pieces) < 2:
+        out = []
+        for piece in pieces:
+            check_canceled(progress)
+            out.extend(_trail_length_task((tools, [piece], fleet.swath_width, narrow)))
+        return out
+    # interleaved slices: neighbouring pieces are often alike in size
+    slices = [list(pieces[k::parts]) for k in range(parts)]
+    got = workers.map(_trail_length_task, [(tools, sl, fleet.swath_width, narrow) for sl in slices], progress)
+    out = [0.0] * len(pieces)
+    for k, lengths in enumerate(got):
+        out[k::parts] = lengths
     return out
 
 
@@ -1103,6 +1173,7 @@ class _Search:
     progress: Progress | None  # cancel
     prog: Progress  # fractions and messages
     count: int  # sub-areas so far, the groups not yet searched at their start count
+    workers: Any = None  # an open parallel.WorkerPool: fitness and checks in slices (the same results)
     runs: list[GaRun] = field(default_factory=list)
     timing: dict = field(default_factory=lambda: {"grid_s": 0.0, "ga_s": 0.0, "clip_s": 0.0})
 
@@ -1116,7 +1187,7 @@ class _Search:
         self.timing["grid_s"] += time.perf_counter() - tg
         tg = time.perf_counter()
         rng = np.random.default_rng([self.seed, *key])
-        best, bh, mh = _run_ga(smp, n, replace(self.opts, area_cap=a_cap), rng, sub)
+        best, bh, mh = _run_ga(smp, n, replace(self.opts, area_cap=a_cap), rng, sub, self.workers)
         dt = time.perf_counter() - tg
         self.timing["ga_s"] += dt
         self.runs.append(GaRun(label, n, dt, len(smp.xy), tuple(bh), tuple(mh)))
@@ -1127,11 +1198,7 @@ class _Search:
         return [[(pcs[k][0], g) for k, g in cell] for cell in cells]
 
     def _check_all(self, cells: Sequence[Sequence[FieldPart]], label: str) -> list[_Check]:
-        checks = []
-        for cell in cells:
-            check_canceled(self.progress)
-            checks.append(self.checker.check(cell, label))
-        return checks
+        return _check_cells(self.checker, cells, label, self.progress, self.workers)
 
     def first_partition(self, wi: int, group: _Group, ga_prog: Progress) -> list[_Check]:
         """The group partitioned at its start count, again with the same count (another seed) when
@@ -1193,9 +1260,7 @@ class _Search:
                     f"{_describe(bad)} cannot be split further and is not feasible: {bad.reason}."
                 )
             self.count += len(cells) - 1
-            for cell in cells:
-                check_canceled(self.progress)
-                c = self.checker.check(cell, group.label)
+            for c in self._check_all(cells, group.label):
                 (accepted.append(c) if c.ok else queue.append(c))
         return accepted
 
@@ -1227,6 +1292,7 @@ def partition_farm(
     snap_fraction: float = 0.3,
     tools: PartitionTools | None = None,
     progress: Progress | None = None,
+    workers: Any = None,
 ) -> PartitionResult:
     """Split the sprayable farm into sub-areas one battery cycle of the fleet can cover.
 
@@ -1272,6 +1338,10 @@ def partition_farm(
         join. 0 keeps the Voronoi cells as they are.
     tools : the trail and sortie functions of the feasibility check (default: the planner's).
     progress : reports a fraction per GA generation; cancel is honoured.
+    workers : an open :class:`parallel.WorkerPool` (or None: all here): each GA generation's
+        fitness, the candidate sub-areas' feasibility checks and the fields' trail lengths run
+        in slices on its workers. The random choices and the search's decisions stay here, and
+        each evaluation depends only on its own candidate, so the partition is the same.
 
     Returns
     -------
@@ -1324,7 +1394,7 @@ def partition_farm(
     # Offset trails are a few % longer than area / swath (corners, centre passes): the spray
     # length of the whole fields is a second lower bound on the count, and sets the GA's area cap.
     tl = time.perf_counter()
-    length_of = _trail_lengths(pieces, fleet, tools, narrow, progress)
+    length_of = _trail_lengths(pieces, fleet, tools, narrow, progress, workers)
     t_length = time.perf_counter() - tl
     work, n_start = _plan_groups(pieces, clusters, length_of, fleet, max_group, bisect_fill)
     limit = max_subareas if max_subareas is not None else max(4 * n_start, n_start + 10)
@@ -1342,6 +1412,7 @@ def partition_farm(
         checker=_Checker(fleet, radius, stops, tools, narrow, max(1, int(stop_tries))),
         stops=stops, radius=radius, margin=margin, limit=limit, n_start=n_start, n_initial=n_initial,
         repartitions=repartitions, retries=retries, progress=progress, prog=prog, count=n_start,
+        workers=workers,
     )
     accepted: list[tuple[int, _Check]] = []
     done_area = 0.0

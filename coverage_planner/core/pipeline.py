@@ -25,7 +25,7 @@ from .fanout import plan_subareas
 from .geometry import Farm, prepare_farm
 from .model import NARROW_MODES, PATTERNS, CarTour, Fleet, MissionSettings, Point, SubAreaStops, Trail, UavPlan
 from .outputs import CarRouteLeg, Row
-from .parallel import Execution
+from .parallel import Execution, WorkerPool, open_pool
 from .partition import PartitionResult
 from .progress import NullProgress, Progress, SubProgress, begin_step, check_canceled
 from .roads import RoadGraph
@@ -369,25 +369,35 @@ def plan_mission(
     settings: MissionSettings | None = None,
     progress: Progress | None = None,
     no_fly: Sequence[FeatureIn] = (),
-    execution: Execution | None = None,
+    execution: Execution | WorkerPool | None = None,
 ) -> MissionResult:
     """The whole plan: prepare, partition, per sub-area UAV plan, car stops and tour, timeline, check.
 
     All geometry is in ``crs`` (the QGIS floor reprojects every layer into the FIELDS CRS).
     ``no_fly``: the NO_FLY polygons (buildings, woods, corridors), flown round at CLEARANCE.
-    ``execution`` (WORKERS, ENGINE; default one worker, here) is where the sub-areas' UAV
-    plans run; the plan is the same whatever it is.
+    ``execution`` (WORKERS, ENGINE; default one worker, here) is where the partition's fitness
+    evaluations and feasibility checks and the sub-areas' UAV plans run: one pool of workers,
+    started as the plan starts (or an open :class:`parallel.WorkerPool`, kept open). The plan
+    is the same whatever it is.
 
     Raises
     ------
     PlanningError : a subclass with an actionable message (bad input, infeasible fleet, roads).
     PlanCheckError : the finished plan fails a check (it is never returned).
     """
+    settings = settings or MissionSettings()
+    progress = progress or NullProgress()
+    with open_pool(execution) as workers:  # spawned now: they start up while the farm is prepared
+        return _plan_mission(fields, obstacles, roads, depot, crs, settings, progress, no_fly, workers)
+
+
+def _plan_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn], roads: Sequence[RoadIn],
+                  depot: BaseGeometry | None, crs: str, settings: MissionSettings, progress: Progress,
+                  no_fly: Sequence[FeatureIn], workers: WorkerPool) -> MissionResult:
+    """:func:`plan_mission` on open workers."""
     from .partition import partition_farm
 
-    settings = settings or MissionSettings()
     fleet = settings.fleet
-    progress = progress or NullProgress()
     timings: dict[str, float] = {}
     t_all = t = time.perf_counter()
 
@@ -407,7 +417,7 @@ def plan_mission(
         [(fa.fid, fa.sprayable) for fa in farm.fields if not fa.sprayable.is_empty],
         fleet, stop_candidates=prep.candidates, seed=settings.seed,
         population=settings.partition_population, iterations=settings.partition_iterations,
-        progress=SubProgress(progress, *_SPAN["partition"]),
+        progress=SubProgress(progress, *_SPAN["partition"]), workers=workers,
     )
     if not any(sa.trails for sa in part.subareas):
         raise InputError(no_trail_message(farm, fleet))
@@ -421,7 +431,7 @@ def plan_mission(
     begin_step(progress, "uavs")
     uav: dict[int, SubAreaPlan] = plan_subareas(
         [(sa.subarea_id, sa.trails, stop) for sa, stop in zip(part.subareas, part.stops)], settings,
-        execution or Execution(workers=1), SubProgress(progress, *_SPAN["uavs"]))
+        workers, SubProgress(progress, *_SPAN["uavs"]))
     timings["uav_s"] = time.perf_counter() - t
 
     # 3. the car: stops under radio range and battery, the tour over sub-areas, the timeline

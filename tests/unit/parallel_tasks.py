@@ -47,3 +47,8 @@ def slow_big(payload: bytes) -> int:
     """30 s on a task whose argument is bigger than a pipe holds (queued ones block the pool's feeder)."""
     time.sleep(30)
     return len(payload)
+
+
+def pid(_: object) -> int:
+    """The worker's process id."""
+    return os.getpid()

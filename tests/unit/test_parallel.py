@@ -117,3 +117,91 @@ def test_python_exits_after_a_cancel_with_big_tasks_queued(tmp_path):
                           env={**os.environ, "PYTHONPATH": str(root)})
     assert proc.stdout.strip() == "canceled", proc.stderr[-2000:]
     assert time.perf_counter() - t < 4.0 + 20.0  # cancel at 4 s, then exit (spawn and imports included)
+
+
+# ---------------------------------------------------------------------------- one pool for a whole plan
+
+
+def test_a_plans_pool_maps_in_order_keeps_its_workers_and_retries_a_dead_one(tmp_path):
+    import multiprocessing
+
+    from coverage_planner.core.parallel import Execution
+
+    with Execution(workers=2).open() as pool:
+        assert pool.size == 2
+        assert pool.map(tasks.square, range(7)) == [x * x for x in range(7)]
+        pids = {p for _ in range(3) for p in pool.map(tasks.pid, range(6))}
+        assert len(pids) <= 2 and os.getpid() not in pids  # the same two workers, call after call
+        assert pool.map(tasks.die_once, [str(tmp_path / "a"), str(tmp_path / "b")]) == ["second try"] * 2
+        assert pool.map(tasks.square, range(3)) == [0, 1, 4]  # a new pool after the broken one
+        with pytest.raises(InfeasibleError, match="farm 1"):
+            pool.map(tasks.refuse_odd, range(4))
+        with pytest.raises(WorkerLost):
+            pool.map(tasks.die_always, [1, 2])
+    assert not multiprocessing.active_children()
+    with Execution(workers=1).open() as here:
+        assert here.size == 1 and here.map(tasks.pid, range(2)) == [os.getpid()] * 2
+
+
+def _spread_farm():
+    import numpy as np
+    from shapely.geometry import MultiPolygon, box
+
+    farm = MultiPolygon([box(0, 0, 150, 120), box(160, 0, 300, 120), box(0, 140, 300, 200)])
+    xs = np.arange(0, 301, 10.0)
+    stops = np.vstack([np.column_stack([xs, np.full_like(xs, -5.0)]), np.column_stack([xs, np.full_like(xs, 205.0)])])
+    return farm, stops
+
+
+def test_the_partition_on_two_workers_is_the_partition_in_this_process():
+    """Its GA's fitness, the candidates' feasibility checks and the fields' trail lengths run on the
+    workers; the random choices and the search stay here: the same sub-areas, stops, witness sorties
+    and fitness histories, bit for bit."""
+    import shapely
+
+    from coverage_planner.core.parallel import Execution
+    from coverage_planner.core.partition import partition_farm
+    from tests.unit.test_partition import SMALL
+
+    farm, stops = _spread_farm()
+    kw = dict(stop_candidates=stops, seed=1, population=40, iterations=6)
+    with Execution(workers=2).open() as pool:
+        sent: list[str] = []
+        real = pool.map
+        pool.map = lambda fn, args, progress=None: (sent.append(fn.__name__), real(fn, args, progress))[1]
+        two = partition_farm(farm, SMALL, workers=pool, **kw)
+    one = partition_farm(farm, SMALL, **kw)
+    assert {"_cell_stats_task", "_check_task", "_trail_length_task"} <= set(sent)
+    assert [shapely.to_wkb(s.geometry) for s in one.subareas] == [shapely.to_wkb(s.geometry) for s in two.subareas]
+    assert one.subareas == two.subareas and one.stops == two.stops and one.sorties == two.sorties
+    assert [r.best for r in one.ga_runs] == [r.best for r in two.ga_runs]
+    assert [r.mean for r in one.ga_runs] == [r.mean for r in two.ga_runs]
+    assert one.timings["checks"] == two.timings["checks"]
+
+
+def test_cancel_during_a_partition_on_workers_stops_them_within_two_seconds():
+    import multiprocessing
+
+    from shapely.geometry import box
+
+    from coverage_planner.core.model import Fleet
+    from coverage_planner.core.parallel import Execution
+    from coverage_planner.core.partition import partition_farm
+
+    class CancelAfterAGeneration(NullProgress):
+        """Cancels once the GA has reported a generation (the workers are up and evaluating)."""
+
+        asked_at: float | None = None
+
+        def canceled(self) -> bool:
+            if self.fraction > 0 and self.asked_at is None:
+                self.asked_at = time.perf_counter()
+            return self.asked_at is not None
+
+    p = CancelAfterAGeneration()
+    with pytest.raises(Canceled, match="Canceled by the user"):
+        with Execution(workers=2).open() as pool:
+            partition_farm(box(0, 0, 1010, 611.1), Fleet(), seed=0, population=4000, iterations=200,
+                           workers=pool, progress=p)
+    assert p.asked_at is not None and time.perf_counter() - p.asked_at < 2.0
+    assert not multiprocessing.active_children()
