@@ -476,6 +476,42 @@
             <translation>、{} % を予備として残す</translation>
         </message>
         <message>
+            <source>status</source>
+            <translation>状態</translation>
+        </message>
+        <message>
+            <source>fields</source>
+            <translation>圃場数</translation>
+        </message>
+        <message>
+            <source>mission h</source>
+            <translation>作業時間 (h)</translation>
+        </message>
+        <message>
+            <source>coverage</source>
+            <translation>カバレッジ</translation>
+        </message>
+        <message>
+            <source>car km</source>
+            <translation>車両 km</translation>
+        </message>
+        <message>
+            <source>why not planned</source>
+            <translation>計画できなかった理由</translation>
+        </message>
+        <message>
+            <source>Farms</source>
+            <translation>農場</translation>
+        </message>
+        <message>
+            <source>planned</source>
+            <translation>計画済み</translation>
+        </message>
+        <message>
+            <source>failed</source>
+            <translation>失敗</translation>
+        </message>
+        <message>
             <source>&amp;Coverage planner</source>
             <translation>散布計画ツール(&amp;C)</translation>
         </message>
@@ -498,10 +534,6 @@
         <message>
             <source>agriculture</source>
             <translation>農業</translation>
-        </message>
-        <message>
-            <source>coverage</source>
-            <translation>カバレッジ</translation>
         </message>
         <message>
             <source>farm</source>
@@ -724,16 +756,12 @@
             <translation>CAR_ROUTE（'{}'）に M 値（作業開始からの秒）がありません。planmission が書き出した CAR_ROUTE を指定するか、CAR_ROUTE を空欄にしてください。</translation>
         </message>
         <message>
-            <source>Farms</source>
-            <translation>農場</translation>
-        </message>
-        <message>
             <source>Farm attribute of the fields (one mission per farm; DEPOT and ROADS may carry it too)</source>
             <translation>圃場の農場属性（農場ごとに1ミッション。DEPOTとROADSにも同じ属性を付けられます）</translation>
         </message>
         <message>
-            <source>REPORT_PDF is not written with FARM_FIELD (one layout per farm is not made yet): the HTML REPORT has a section per farm.</source>
-            <translation>FARM_FIELD を使うと REPORT_PDF は書き出されません（農場ごとのレイアウトはまだ作られません）。HTML の REPORT に農場ごとの節があります。</translation>
+            <source>every farm planned</source>
+            <translation>すべての農場を計画しました</translation>
         </message>
         <message>
             <source>{} farms in FIELDS ('{}' by {}): {}.</source>
@@ -744,8 +772,12 @@
             <translation>{1} 農場のうち {0} 農場を計画しました{2}。サブエリア {3}、出撃 {4}（合計）。</translation>
         </message>
         <message>
-            <source>EXPORT_FOLDER is not written for a run of many farms (FARM_FIELD {}): leave EXPORT_FOLDER empty and run exportmission on one farm's layers (filter them by farm_id), or plan that farm alone.</source>
-            <translation>複数農場の実行（FARM_FIELD {}）では EXPORT_FOLDER は書き出されません。EXPORT_FOLDER を空にして、1つの農場のレイヤ（farm_id で絞り込み）に exportmission を実行するか、その農場だけを計画してください。</translation>
+            <source>Spraying plans: {} farms</source>
+            <translation>散布計画：{} 農場</translation>
+        </message>
+        <message>
+            <source>Spraying plans: {} farms ({})</source>
+            <translation>散布計画：{} 農場（{}）</translation>
         </message>
         <message>
             <source>FARM_FIELD '{}' is not an attribute of FIELDS: pick the attribute that names each field's farm.</source>
@@ -762,6 +794,22 @@
         <message>
             <source>farm {} was not planned and is missing from every output: {}</source>
             <translation>農場 {} は計画できず、どの出力にも含まれていません：{}</translation>
+        </message>
+        <message>
+            <source>{} farm(s) not planned: {}</source>
+            <translation>計画できなかった農場 {} 件：{}</translation>
+        </message>
+        <message>
+            <source>farm {}: ground-station files in {}</source>
+            <translation>農場 {}：地上局ファイルは {} にあります</translation>
+        </message>
+        <message>
+            <source>EXPORT_FOLDER ({}) holds a file named {}, where farm {}'s ground-station files go: move the file, or choose another folder.</source>
+            <translation>EXPORT_FOLDER（{0}）に {1} という名前のファイルがあり、農場 {2} の地上局ファイルを置けません。そのファイルを移動するか、別のフォルダを選んでください。</translation>
+        </message>
+        <message>
+            <source>Farm {}</source>
+            <translation>農場 {}</translation>
         </message>
         <message>
             <source>Reading the layers</source>

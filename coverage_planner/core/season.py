@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import html
 import math
+import re
 from dataclasses import dataclass, replace
 from enum import Enum
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import shapely
 from shapely.geometry.base import BaseGeometry
@@ -27,6 +28,7 @@ from .outputs import GeometryKind, Layer, Row
 from .parallel import WORKER_LOST, Execution, Outcome, WorkerLost
 from .pipeline import FeatureIn, MissionResult, mission_rows, mission_summary, plan_mission
 from .progress import Progress, SubProgress, check_canceled
+from .report import ReportTable
 from .steps import RoadIn
 
 FarmFeatureIn = tuple[Any, BaseGeometry | None, Any]  # (feature id, geometry, farm value)
@@ -307,11 +309,52 @@ def season_report(plans: Sequence[FarmPlan], *, farm_field: str, documents: Sequ
             f"<style>{style}</style></head><body>{''.join(parts)}</body></html>")
 
 
+#: Names Windows keeps for devices: never a folder name, whatever the extension.
+_RESERVED = {"CON", "PRN", "AUX", "NUL", *(f"COM{i}" for i in range(1, 10)), *(f"LPT{i}" for i in range(1, 10))}
+
+
+def farm_folders(farm_ids: Sequence[str]) -> dict[str, str]:
+    """A sub-folder name for each farm (EXPORT_FOLDER with FARM_FIELD): the farm's value with the
+    characters no file system takes (``<>:"/\\|?*``, control characters; trailing dots and spaces)
+    made ``_``, ``farm_`` before a name Windows reserves or an empty one, and ``_2``, ``_3``, ... after
+    a name an earlier farm took, letter case ignored (Windows and macOS ignore it). Farm order decides."""
+    out: dict[str, str] = {}
+    taken: set[str] = set()
+    for fid in farm_ids:
+        name = re.sub(r'[<>:"/\\|?*\x00-\x1f]', "_", str(fid)).strip().rstrip(". ")
+        if not name or name.split(".")[0].upper() in _RESERVED:
+            name = f"farm_{name}"
+        base, k = name, 1
+        while name.casefold() in taken:
+            k += 1
+            name = f"{base}_{k}"
+        taken.add(name.casefold())
+        out[fid] = name
+    return out
+
+
+def season_table(plans: Sequence[FarmPlan], tr: Callable[[str], str] = str) -> ReportTable:
+    """The table of every farm (failed ones first, with why) for REPORT_PDF's first page."""
+    head = ("farm_id", tr("status"), tr("fields"), tr("sub-areas"), tr("sorties"), tr("mission h"), tr("coverage"),
+            tr("car km"), tr("why not planned"))
+    rows = []
+    for p in sorted(plans, key=lambda q: q.status is FarmStatus.PLANNED):
+        if p.result is None:
+            rows.append((p.task.farm_id, tr("failed"), str(len(p.task.fields)), "", "", "", "", "", p.error))
+            continue
+        s = mission_summary(p.result)
+        rows.append((p.task.farm_id, tr("planned"), str(len(p.task.fields)), str(s["SUBAREA_COUNT"]),
+                     str(s["SORTIE_COUNT"]), f"{s['MISSION_TIME_S'] / 3600:.2f}", f"{s['COVERAGE']:.4f}",
+                     f"{s['CAR_DISTANCE_M'] / 1000:,.2f}", ""))
+    return ReportTable("farms", tr("Farms"), head, tuple(rows))
+
+
 def _between(document: str, start: str, end: str) -> str:
     """The text of ``document`` between the first ``start`` and the last ``end`` (all of it if absent)."""
     i, j = document.find(start), document.rfind(end)
     return document[i + len(start):j] if i >= 0 and j > i else document
 
 
-__all__ = ["FARMS", "FarmPlan", "FarmStatus", "FarmTask", "farm_key", "farm_rows", "plan_farm_task", "plan_farms",
-           "season_report", "season_rows", "season_summary", "split_farms", "with_farm_id"]
+__all__ = ["FARMS", "FarmPlan", "FarmStatus", "FarmTask", "farm_folders", "farm_key", "farm_rows", "plan_farm_task",
+           "plan_farms", "season_report", "season_rows", "season_summary", "season_table", "split_farms",
+           "with_farm_id"]

@@ -586,6 +586,10 @@ class PlanExport:
         self.folder = folder
         self._args = None
 
+    def sub_folder(self, name: str) -> PlanExport:
+        """The export of one farm (FARM_FIELD) into ``name`` inside this folder, made when written."""
+        return PlanExport(self.folder / name)
+
     @classmethod
     def from_parameters(cls, alg, parameters, context):
         v = parameters.get("EXPORT_FOLDER")
@@ -603,7 +607,8 @@ class PlanExport:
             missions = build_missions(match_plan(sorties, trails, stops), ExportSettings(speed=speed), no_fly=rings)
         except ExportError as e:
             raise QgsProcessingException(format_error(e)) from e
-        check_existing(self.folder, plan_digest(sorties), False, "EXPORT_FOLDER")
+        if self.folder.is_dir():  # a farm's sub-folder is made only when written
+            check_existing(self.folder, plan_digest(sorties), False, "EXPORT_FOLDER")
         self._args = (missions, sorties, legs, stops, next_six_local())
         self.missions = missions
         return summary_of(str(self.folder), missions)
@@ -615,6 +620,7 @@ class PlanExport:
         missions, sorties, legs, stops, start = self._args
         if feedback is not None:
             warn_items(missions, feedback.pushWarning)
+        self.folder.mkdir(parents=True, exist_ok=True)
         write_export(self.folder, missions, sorties, legs, stops, start, overwrite=False, name="EXPORT_FOLDER",
                      feedback=feedback)
         return str(self.folder)

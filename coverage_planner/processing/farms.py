@@ -1,5 +1,6 @@
 """planmission with FARM_FIELD (issue 12): one mission per farm value, every layer with farm_id,
-a FARMS layer and a report that name the farms that could not be planned."""
+a FARMS layer and a report that name the farms that could not be planned; EXPORT_FOLDER gets a
+sub-folder per planned farm, REPORT_PDF a page of all farms and then each planned farm's pages."""
 
 from __future__ import annotations
 
@@ -46,8 +47,10 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
     """The whole run with FARM_FIELD: read, split into farms, plan them, write every layer with farm_id."""
     from ..core.errors import PlanningError
     from ..core.outputs import MISSION_LAYERS
+    from ..core.pipeline import mission_rows
     from ..core.season import (
         FARMS,
+        farm_folders,
         farm_rows,
         plan_farms,
         season_report,
@@ -61,10 +64,7 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
     from .parallel_params import execution_from
     from .plan_mission import MissionParameters, read_roads
 
-    if PlanExport.from_parameters(alg, parameters, context):
-        raise QgsProcessingException(alg.tr(
-            "EXPORT_FOLDER is not written for a run of many farms (FARM_FIELD {}): leave EXPORT_FOLDER empty and run "
-            "exportmission on one farm's layers (filter them by farm_id), or plan that farm alone.").format(farm_field))
+    export = PlanExport.from_parameters(alg, parameters, context)  # checks EXPORT_FOLDER before planning
     if not _has_field(alg, parameters, "FIELDS", context, farm_field):
         raise QgsProcessingException(alg.tr(
             "FARM_FIELD '{}' is not an attribute of FIELDS: pick the attribute that names each field's farm.").format(
@@ -107,23 +107,43 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
             "; ".join(f"farm {p.task.farm_id}: {p.error}" for p in failed)))
 
     rows = season_rows(plans)
+    planned = [p for p in plans if p.result is not None]
+    per_farm = {p.task.farm_id: mission_rows(p.result) for p in planned}
+    exports = {}
+    if export:  # a sub-folder per planned farm, its files built now and written after the layers
+        names = farm_folders([p.task.farm_id for p in planned])
+        for p in planned:
+            sub = export.sub_folder(names[p.task.farm_id])
+            if sub.folder.exists() and not sub.folder.is_dir():
+                raise QgsProcessingException(alg.tr(
+                    "EXPORT_FOLDER ({}) holds a file named {}, where farm {}'s ground-station files go: move the "
+                    "file, or choose another folder.").format(export.folder, sub.folder.name, p.task.farm_id))
+            exports[p.task.farm_id] = (sub, sub.prepare(per_farm[p.task.farm_id], crs, context,
+                                                        p.result.settings.fleet.speed, no_fly))
     report_path = alg.parameterAsFileOutput(parameters, "REPORT", context)
-    if parameters.get("REPORT_PDF") and alg.parameterAsFileOutput(parameters, "REPORT_PDF", context):
-        progress.warn(alg.tr("REPORT_PDF is not written with FARM_FIELD (one layout per farm is not made yet): "
-                             "the HTML REPORT has a section per farm."))
+    pdf_path = (alg.parameterAsFileOutput(parameters, "REPORT_PDF", context)
+                if parameters.get("REPORT_PDF") else "")
     html = None
-    if report_path:
-        from ..core.pipeline import mission_rows
+    if report_path or pdf_path:
         from .report import write_reports
 
-        # each farm's section: its own print layout's maps (legend, scale bar, north arrow) and tables
-        documents = [write_reports(p.result, mission_rows(p.result), crs,
-                                   inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description(),
-                                           farm_field: p.task.farm_id},
-                                   exports=None, html_path=report_path, pdf_path=None, warn=progress.warn,
-                                   title=f"Farm {p.task.farm_id}")
-                     for p in plans if p.result is not None]
-        html = season_report(plans, farm_field=farm_field, documents=documents)
+        book = farms_book(alg, plans, farm_field, crs, planned[0].result) if pdf_path else None
+        try:
+            # each farm's section: its own print layout's maps (legend, scale bar, north arrow) and tables
+            documents = [write_reports(p.result, per_farm[p.task.farm_id], crs,
+                                       inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description(),
+                                               farm_field: p.task.farm_id},
+                                       exports=exports[p.task.farm_id][1] if p.task.farm_id in exports else None,
+                                       html_path=report_path, pdf_path=None, warn=progress.warn,
+                                       title=alg.tr("Farm {}").format(p.task.farm_id), book=book)
+                         for p in planned]
+            if book is not None:
+                book.export_pdf(alg.staged_file(pdf_path))
+        finally:
+            if book is not None:
+                book.close()
+        if report_path:
+            html = season_report(plans, farm_field=farm_field, documents=documents)
     # All farms computed and checked: only now write, so a failure leaves nothing half-written.
     out = {}
     for name, layer in MISSION_LAYERS.items():
@@ -133,6 +153,13 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
                                   farm_rows(plans))
     if html is not None:
         out["REPORT"] = alg.write_text(report_path, html)
+    if pdf_path:
+        out["REPORT_PDF"] = pdf_path
+    if export:
+        for fid, (sub, _) in exports.items():
+            sub.write(feedback)
+            progress.info(alg.tr("farm {}: ground-station files in {}").format(fid, sub.folder))
+        out["EXPORT_FOLDER"] = str(export.folder)
     for p in plans:
         ws = (p.result.warnings if p.result is not None else ()) + p.log.warnings
         for w in ws:
@@ -149,4 +176,23 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
     return out
 
 
-__all__ = ["add_farm_parameter", "add_farms_output", "compute_farms", "write_one_farm"]
+def farms_book(alg: CoveragePlannerAlgorithm, plans, farm_field: str, crs, first):
+    """REPORT_PDF's book for many farms, its first page the table of every farm (the farms' pages follow)."""
+    from ..core.season import season_table
+    from .i18n import tr
+    from .layout import MARGIN, PAGE_W, ReportBook
+    from .report import frame_crs
+
+    failed = [p.task.farm_id for p in plans if p.result is None]
+    book = ReportBook(alg.tr("Spraying plans: {} farms").format(len(plans)), frame_crs(first))
+    page = book.new_page()
+    book.label(alg.tr("Spraying plans: {} farms ({})").format(len(plans), farm_field), page, 6, 15, True, 9)
+    book.label(alg.tr("{} farm(s) not planned: {}").format(len(failed), ", ".join(failed)) if failed
+               else alg.tr("every farm planned"), page, 16, 10, True)
+    # farm, status, fields, sub-areas, sorties, mission h, coverage, car km (mm); why not planned takes the rest
+    book.table(season_table(plans, tr), page, MARGIN, 24, PAGE_W - 2 * MARGIN, 7.5, fit=True,
+               widths=(34, 16, 12, 16, 14, 16, 16, 16), fill=True)
+    return book
+
+
+__all__ = ["add_farm_parameter", "farms_book", "add_farms_output", "compute_farms", "write_one_farm"]

@@ -6,6 +6,9 @@ Pages: the whole plan; one per sub-area in visit order with its sorties; the tim
 paper's tables; the sub-areas, fleet and sorties; the car legs and the plan checker. The layers are
 memory copies of the outputs with the outputs' own styles (resources/styles), in a project of the
 layout's own, so nothing touches the user's project (and the layout can be built off the main thread).
+
+A :class:`ReportBook` is one layout that holds several plans' pages one after the other (planmission's
+REPORT_PDF with FARM_FIELD: a page with the table of farms, then each planned farm's pages).
 """
 
 from __future__ import annotations
@@ -34,6 +37,7 @@ from qgis.core import (
     QgsPrintLayout,
     QgsProject,
     QgsRectangle,
+    QgsRenderContext,
     QgsTableCell,
     QgsTextFormat,
     QgsUnitTypes,
@@ -115,34 +119,137 @@ def _text_format(size: float, bold: bool = False) -> QgsTextFormat:
     return fmt
 
 
+class ReportBook:
+    """One print layout (A4 landscape pages) and the project its layers live in, for one plan or for
+    several one after the other (:class:`ReportLayout` with ``book``). :meth:`close` frees them."""
+
+    def __init__(self, title: str, crs) -> None:
+        self.project = QgsProject()
+        self.project.setCrs(crs)
+        self.project.setEllipsoid("WGS84")
+        self.layout = QgsPrintLayout(self.project)
+        self.layout.initializeDefaults()
+        self.layout.setName(title)
+        self.trees: list[QgsLayerTree] = []  # the legends' trees: a legend does not own its tree
+        self._tmp = tempfile.TemporaryDirectory(prefix="coverage_planner_report_")
+        self._used_first = False  # the page initializeDefaults() made is the first page
+        self._files = 0
+
+    def new_page(self) -> int:
+        """A new page at the end; its index."""
+        pages = self.layout.pageCollection()
+        if self._used_first:
+            page = QgsLayoutItemPage(self.layout)
+            page.setPageSize("A4", QgsLayoutItemPage.Orientation.Landscape)
+            pages.addPage(page)
+        self._used_first = True
+        return pages.pageCount() - 1
+
+    def file(self, name: str) -> Path:
+        """A path of its own for a file a page shows (e.g. a chart), removed by :meth:`close`."""
+        self._files += 1
+        return Path(self._tmp.name) / f"{self._files}_{name}"
+
+    def label(self, text: str, page: int, y: float, size: float = 9, bold: bool = False, h: float = 6) -> None:
+        """A line of text across the page at ``y`` (mm)."""
+        _label(self.layout, text, page, MARGIN, y, PAGE_W - 2 * MARGIN, h, size, bold)
+
+    def table(self, t: ReportTable, page: int, x: float, y: float, w: float, size: float, *,
+              fit: bool = False, widths: Sequence[float] | None = None, fill: bool = False) -> float:
+        """Places ``t`` (its title above it) at ``x, y`` on ``page``; long tables run on over new
+        pages; ``fit``: the columns share the width ``w``, or take ``widths`` (mm, the last column
+        the rest of ``w``), and text wraps in them; ``fill``: the table takes the rest of the page
+        and runs on over new pages however many lines its wrapped rows take. Returns the y below it."""
+        from qgis.core import QgsLayoutTable
+
+        _label(self.layout, t.title, page, x, y, w, 6, size + 2, True)
+        y += 6.5
+        table = QgsLayoutItemManualTable.create(self.layout)
+        table.setIncludeTableHeader(True)
+        columns = [QgsLayoutTableColumn(h) for h in t.head]
+        if fit:
+            pad = 2 * 0.8  # the cell margins
+            given = [float(v) for v in (widths or ())][: len(columns) - 1]
+            if given:
+                cols = [v - pad for v in given] + [w - 1 - sum(given) - pad]
+            else:
+                cols = [(w - 1) / len(columns) - pad] * len(columns)
+            table.setColumnWidths(cols)  # a manual table's own widths (its headers' are not used)
+            table.setWrapBehavior(QgsLayoutTable.WrapBehavior.WrapText)
+        table.setHeaders(columns)
+        table.setTableContents([[QgsTableCell(c) for c in r] for r in t.rows])
+        table.setContentTextFormat(_text_format(size))
+        table.setHeaderTextFormat(_text_format(size, True))
+        table.setCellMargin(0.8)
+        table.setGridStrokeWidth(0.15)
+        row_h = size * 0.3528 * 1.15 + 2 * 0.8 + 0.15
+        need = (len(t.rows) + (2 if fit else 1)) * row_h + 1
+        room = PAGE_H - MARGIN - y - (6 if t.note else 0)
+        if fill:
+            need = room + 1.0
+        frame = QgsLayoutFrame(self.layout, table)
+        frame.attemptMove(QgsLayoutPoint(x, y, MM), True, False, page)
+        frame.attemptResize(QgsLayoutSize(w, min(need, room), MM))
+        table.addFrame(frame)
+        if need > room:
+            table.setResizeMode(QgsLayoutMultiFrame.ResizeMode.RepeatUntilFinished)
+        self.layout.addMultiFrame(table)
+        table.recalculateFrameSizes()
+        bottom = y + min(need, room)
+        if t.note:
+            _label(self.layout, t.note, page, x, bottom + 1, w, 5, size)
+            bottom += 6
+        return bottom
+
+    def export_pdf(self, path: str) -> None:
+        """Writes the layout as a PDF; raises OSError when it cannot."""
+        exporter = QgsLayoutExporter(self.layout)
+        settings = QgsLayoutExporter.PdfExportSettings()
+        settings.dpi = 200
+        settings.rasterizeWholeImage = False
+        settings.forceVectorOutput = False
+        settings.textRenderFormat = QgsRenderContext.TextFormatAlwaysText  # searchable text
+        result = exporter.exportToPdf(path, settings)
+        if result != QgsLayoutExporter.ExportResult.Success:
+            raise OSError(f"{path}: the PDF could not be written ({exporter.errorMessage() or result})")
+
+    def close(self) -> None:
+        """Frees the layout before its project (the layout refers to it) and removes the charts' files."""
+        self.layout = None  # first: its legends use the trees, its maps the layers
+        self.trees = []
+        if self.project is not None:
+            self.project.clear()
+        self.project = None
+        self._tmp.cleanup()
+
+
 class ReportLayout:
     """The print layout of a plan's report.
 
     ``rows`` are the output layers' rows (core.pipeline.mission_rows), ``tables`` the report's
     (core.report.report_tables), ``timeline_svg`` its chart; ``tr`` translates what the pages say.
+    ``book``: the pages go at the end of that :class:`ReportBook`, which its owner exports and closes
+    (default: a book of its own, exported by :meth:`export_pdf` and freed by :meth:`close`).
     """
 
     def __init__(self, rows: dict, crs, tables: Sequence[ReportTable], timeline_svg: str, *,
-                 order: Sequence[int], title: str, tr: Callable[[str], str], map_crs=None, warn=None) -> None:
+                 order: Sequence[int], title: str, tr: Callable[[str], str], map_crs=None, warn=None,
+                 book: ReportBook | None = None) -> None:
         from qgis.core import QgsCoordinateTransform
 
         self.tr = tr
         self.tables = {t.key: t for t in tables}
-        self.project = QgsProject()
         # Maps in the plan's metric frame (a lon/lat map is stretched), measured on the ellipsoid.
         self.map_crs = map_crs if map_crs is not None and map_crs.isValid() else crs
-        self.project.setCrs(self.map_crs)
-        self.project.setEllipsoid("WGS84")
+        self._own = book is None
+        self.book = ReportBook(title, self.map_crs) if book is None else book
+        self.project = self.book.project
+        self.layout = self.book.layout
         self.to_map = QgsCoordinateTransform(crs, self.map_crs, self.project)
-        self.layout = QgsPrintLayout(self.project)
-        self.layout.initializeDefaults()
-        self.layout.setName(title)
         self.crs = crs
         self.rows = rows
         self.warn = warn
         self.maps: list[MapPage] = []
-        self._trees: list[QgsLayerTree] = []  # the legends' trees: a legend does not own its tree
-        self._tmp = tempfile.TemporaryDirectory(prefix="coverage_planner_report_")
         self.layers = {name: _memory_layer(name, tr(label), crs, rows[name], warn) for name, label in DRAWN}
         self.project.addMapLayers(list(self.layers.values()), False)
         n = len(order)
@@ -158,15 +265,7 @@ class ReportLayout:
 
     # -- pages ---------------------------------------------------------------------
     def _new_page(self) -> int:
-        pages = self.layout.pageCollection()
-        if self._used_first:
-            page = QgsLayoutItemPage(self.layout)
-            page.setPageSize("A4", QgsLayoutItemPage.Orientation.Landscape)
-            pages.addPage(page)
-        self._used_first = True
-        return pages.pageCount() - 1
-
-    _used_first = False  # the page initializeDefaults() made is the first page
+        return self.book.new_page()
 
     def _map_page(self, page_hint: int, heading: str, subarea: int | None, extent: QgsRectangle, caption: str,
                   side: ReportTable | None = None) -> None:
@@ -225,7 +324,7 @@ class ReportLayout:
         tree = QgsLayerTree()
         for lyr in reversed(layers):
             tree.addLayer(lyr)
-        self._trees.append(tree)
+        self.book.trees.append(tree)
         legend.model().setRootGroup(tree)
         self.layout.addLayoutItem(legend)
         legend.attemptMove(QgsLayoutPoint(MARGIN + mw + 5, 22, MM), True, False, page)
@@ -268,7 +367,7 @@ class ReportLayout:
         tr = self.tr
         page = self._new_page()
         _label(self.layout, tr("Timeline"), page, MARGIN, 6, PAGE_W - 2 * MARGIN, 9, 15, True)
-        path = Path(self._tmp.name) / "timeline.svg"
+        path = self.book.file("timeline.svg")
         path.write_text(svg, encoding="utf-8")
         pic = QgsLayoutItemPicture(self.layout)
         pic.setPicturePath(str(path))
@@ -290,41 +389,7 @@ class ReportLayout:
 
     def _table(self, t: ReportTable, page: int, x: float, y: float, w: float, size: float, *,
                fit: bool = False) -> float:
-        """Places ``t`` (its title above it) at ``x, y`` on ``page``; long tables run on over new
-        pages; ``fit``: the columns share the width ``w`` (headers wrap). Returns the y below it."""
-        from qgis.core import QgsLayoutTable
-
-        _label(self.layout, t.title, page, x, y, w, 6, size + 2, True)
-        y += 6.5
-        table = QgsLayoutItemManualTable.create(self.layout)
-        table.setIncludeTableHeader(True)
-        columns = [QgsLayoutTableColumn(h) for h in t.head]
-        if fit:
-            for c in columns:
-                c.setWidth((w - 1) / len(columns) - 2 * 0.8)
-            table.setWrapBehavior(QgsLayoutTable.WrapBehavior.WrapText)
-        table.setHeaders(columns)
-        table.setTableContents([[QgsTableCell(c) for c in r] for r in t.rows])
-        table.setContentTextFormat(_text_format(size))
-        table.setHeaderTextFormat(_text_format(size, True))
-        table.setCellMargin(0.8)
-        table.setGridStrokeWidth(0.15)
-        row_h = size * 0.3528 * 1.15 + 2 * 0.8 + 0.15
-        need = (len(t.rows) + (2 if fit else 1)) * row_h + 1
-        room = PAGE_H - MARGIN - y - (6 if t.note else 0)
-        frame = QgsLayoutFrame(self.layout, table)
-        frame.attemptMove(QgsLayoutPoint(x, y, MM), True, False, page)
-        frame.attemptResize(QgsLayoutSize(w, min(need, room), MM))
-        table.addFrame(frame)
-        if need > room:
-            table.setResizeMode(QgsLayoutMultiFrame.ResizeMode.RepeatUntilFinished)
-        self.layout.addMultiFrame(table)
-        table.recalculateFrameSizes()
-        bottom = y + min(need, room)
-        if t.note:
-            _label(self.layout, t.note, page, x, bottom + 1, w, 5, size)
-            bottom += 6
-        return bottom
+        return self.book.table(t, page, x, y, w, size, fit=fit)
 
     # -- output --------------------------------------------------------------------
     def map_images(self, dpi: float = 96) -> list[tuple[str, bytes]]:
@@ -344,26 +409,17 @@ class ReportLayout:
         return out
 
     def export_pdf(self, path: str) -> None:
-        """Writes the layout as a PDF; raises OSError when it cannot."""
-        exporter = QgsLayoutExporter(self.layout)
-        settings = QgsLayoutExporter.PdfExportSettings()
-        settings.dpi = 200
-        settings.rasterizeWholeImage = False
-        settings.forceVectorOutput = False
-        result = exporter.exportToPdf(path, settings)
-        if result != QgsLayoutExporter.ExportResult.Success:
-            raise OSError(f"{path}: the PDF could not be written ({exporter.errorMessage() or result})")
+        """Writes its book as a PDF (all of the book's pages); raises OSError when it cannot."""
+        self.book.export_pdf(path)
 
     def close(self) -> None:
-        """Frees the layout before its project (the layout refers to it) and removes the chart's file."""
+        """Drops its pages' references; frees its book when the book is its own."""
         self.maps = []
-        self.layout = None  # first: its legends use the trees, its maps the layers
-        self._trees = []
+        self.layout = None
         self.layers = {}
-        if self.project is not None:
-            self.project.clear()
         self.project = None
-        self._tmp.cleanup()
+        if self._own:
+            self.book.close()
 
 
 def _north_arrow_svg() -> str | None:
@@ -392,4 +448,4 @@ def _nice_segment(metres: float) -> float:
     return min((m * k for m in (1, 2, 2.5, 5, 10)), key=lambda v: abs(v - metres))
 
 
-__all__ = ["MapPage", "ReportLayout"]
+__all__ = ["MapPage", "ReportBook", "ReportLayout"]

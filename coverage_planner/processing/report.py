@@ -20,16 +20,17 @@ def frame_crs(res) -> QgsCoordinateReferenceSystem:
 
 def write_reports(res, rows: dict, crs, *, inputs: dict[str, str], exports, html_path: str | None,
                   pdf_path: str | None, warn: Callable[[str], None] | None = None,
-                  title: str | None = None) -> str | None:
+                  title: str | None = None, book=None) -> str | None:
     """Builds the print layout once; writes the PDF to ``pdf_path`` (when given) and returns the
-    HTML (when ``html_path`` is given, else None). Paths are where to write now (staged)."""
+    HTML (when ``html_path`` is given, else None). Paths are where to write now (staged).
+    ``book`` (a :class:`layout.ReportBook`): the plan's pages go at its end, for its owner to export."""
     from ..core.report import mission_report, report_tables, timeline_svg
     from .layout import ReportLayout
 
     title = title or tr("Spraying mission plan")
     tables = report_tables(res, inputs=inputs, tr=tr)
     layout = ReportLayout(rows, crs, tables, timeline_svg(res, tr=tr), order=res.tour.order, title=title, tr=tr,
-                          map_crs=frame_crs(res), warn=warn)
+                          map_crs=frame_crs(res), warn=warn, book=book)
     try:
         if pdf_path:
             layout.export_pdf(pdf_path)

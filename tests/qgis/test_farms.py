@@ -66,7 +66,8 @@ def batch(run_alg, tmp_path_factory):
     f, o, r, d = season()
     outs = {k: str(tmp / f"{k.lower()}.gpkg") for k in (*LAYERS, "FARMS")}
     res, fb = run_alg("planmission", {**layers(f, o, r, d), **FAST, "FARM_FIELD": "farm", "WORKERS": 2, **outs,
-                                      "REPORT": str(tmp / "report.html")})
+                                      "REPORT": str(tmp / "report.html"), "REPORT_PDF": str(tmp / "report.pdf"),
+                                      "EXPORT_FOLDER": str(tmp / "ground")})
     return res, fb, outs, tmp
 
 
@@ -175,3 +176,81 @@ def test_no_fly_reaches_every_farm(run_alg, tmp_path):
     farms = {a["farm_id"]: a for _, a in features(str(tmp_path / "farms.gpkg"))}
     assert "The DEPOT point lies within CLEARANCE" in farms["east"]["message"]
     assert farms["west"]["status"] == "planned"
+
+
+def test_export_folder_has_a_sub_folder_per_planned_farm_that_reads_back(batch):
+    """Each planned farm's ground-station files in EXPORT_FOLDER/<farm_id>, read back with pymavlink,
+    QGC's .plan rules and gpxpy against that farm's UAV_PATHS and CAR_ROUTE (as OGR reads them)."""
+    import json
+
+    import gpxpy
+    from shapely import wkb
+    from shapely.geometry import Polygon
+
+    from tests.export_checks import dist_m, load_plan, nav_polyline, read_fence, read_waypoints
+
+    def dedup(pts):
+        out = []
+        for p in pts:
+            if not out or dist_m(out[-1], p) > 1e-6:
+                out.append(p)
+        return out
+
+    res, fb, outs, tmp = batch
+    ground = tmp / "ground"
+    assert res["EXPORT_FOLDER"] == str(ground)
+    assert sorted(p.name for p in ground.iterdir()) == ["east", "west"]  # the failed farm has none
+    for farm in ("east", "west"):
+        folder = ground / farm
+        paths = [(g, a) for g, a in features(outs["UAV_PATHS"]) if a["farm_id"] == farm]
+        assert paths and f"farm {farm}: ground-station files in {folder}" in fb.infos
+        manifest = json.loads((folder / "export_manifest.json").read_text(encoding="utf-8"))
+        assert len(manifest["sorties"]) == len(paths)
+        gpx = gpxpy.parse((folder / "mission.gpx").read_text(encoding="utf-8"))
+        tracks = {t.name: [p for seg in t.segments for p in seg.points] for t in gpx.tracks}
+        assert len(tracks) == len(paths) + 1 and "car" in tracks
+        for g, a in paths:
+            line = [c[:2] for c in wkb.loads(g).coords]
+            stem = folder / f"subarea_{a['subarea_id']}_uav_{a['uav']}"
+            wps = read_waypoints(stem.with_suffix(".waypoints"))
+            nav = nav_polyline([(w.command, w.x, w.y) for w in wps])
+            want = dedup(line)
+            assert len(nav) == len(want) and max(dist_m(p, q) for p, q in zip(nav, want)) < 0.1, (farm, stem)
+            _, mission = load_plan(stem.with_suffix(".plan"))
+            assert [it["command"] for it in mission["items"]] == [w.command for w in wps][1:]
+            fence = Polygon([(w.y, w.x) for w in read_fence(stem.with_suffix(".fence")) if w.command == 5001])
+            assert all(fence.contains(Point(p)) for p in line)
+            trk = tracks[f"sub-area {a['subarea_id']} UAV {a['uav']}"]
+            assert len(trk) == len(line)
+            assert max(dist_m((p.longitude, p.latitude), q) for p, q in zip(trk, line)) < 0.1
+
+
+def test_report_pdf_has_the_farms_page_then_each_planned_farms_pages(batch):
+    """REPORT_PDF read back with poppler (pdfinfo, pdftotext): page 1 the table of every farm, the failed
+    one with why; then each planned farm's pages (its plan, a page per sub-area, timeline, 3 table pages)."""
+    import subprocess
+
+    res, _, outs, tmp = batch
+    pdf = tmp / "report.pdf"
+    assert res["REPORT_PDF"] == str(pdf)
+    info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True, check=True).stdout
+    pages = int(next(line.split()[-1] for line in info.splitlines() if line.startswith("Pages:")))
+    subareas = {a["farm_id"]: a["subareas"] for _, a in features(outs["FARMS"]) if a["status"] == "planned"}
+    assert pages == 1 + sum(n + 5 for n in subareas.values())
+
+    def text(page: int) -> str:
+        return subprocess.run(["pdftotext", "-layout", "-f", str(page), "-l", str(page), str(pdf), "-"],
+                              capture_output=True, text=True, check=True).stdout
+
+    first = text(1)
+    assert "Spraying plans: 3 farms (farm)" in first and "1 farm(s) not planned: far" in first
+    assert all(f in first for f in ("east", "west", "far", "failed", "planned"))
+    page = 2
+    for farm in ("east", "west"):  # farm order
+        head = text(page)
+        assert head.lstrip().startswith(f"Farm {farm}"), (page, head[:200])
+        assert f"{subareas[farm]} sub-areas in visit order" in head
+        for k in range(1, subareas[farm] + 1):
+            assert "(visit " in text(page + k)
+        page += subareas[farm] + 5
+    assert page == pages + 1
