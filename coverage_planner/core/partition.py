@@ -86,6 +86,7 @@ class PartitionResult:
     timings: dict = field(default_factory=dict, compare=False)
     warnings: tuple[str, ...] = ()
     narrow_area: float = 0.0  # m² the trails leave dry because it is narrower than one swath
+    left_out: tuple[BaseGeometry, ...] = ()  # pieces only the NO_FLY areas make infeasible (named in warnings)
 
     @property
     def fitness_history(self) -> tuple[tuple[float, ...], ...]:
@@ -1176,6 +1177,7 @@ class _Search:
     workers: Any = None  # an open parallel.WorkerPool: fitness and checks in slices (the same results)
     runs: list[GaRun] = field(default_factory=list)
     timing: dict = field(default_factory=lambda: {"grid_s": 0.0, "ga_s": 0.0, "clip_s": 0.0})
+    left_out: list[_Check] = field(default_factory=list)  # pieces only the NO_FLY areas make infeasible
 
     def split(self, pcs: Sequence[FieldPart], n: int, label: str, key: tuple[int, ...], sub: Progress | None,
               a_cap: float) -> list[list[FieldPart]]:
@@ -1231,6 +1233,19 @@ class _Search:
         self.count += len(best_try) - n0
         return best_try
 
+    def _walled_by_no_fly(self, bad: _Check, label: str) -> bool:
+        """Whether only the NO_FLY areas make ``bad`` (a sub-area no split can cure) infeasible: with the
+        same fleet flying straight over them it would hold. Such a piece (a bay of a wood that no
+        parking place reaches within radio range and battery) is left out and named, not the farm."""
+        import copy
+        from dataclasses import replace as _replace
+
+        if not self.fleet.has_no_fly or bad.kind != FailureKind.BATTERY:
+            return False
+        straight = copy.copy(self.checker)
+        straight.fleet = _replace(self.fleet, no_fly=None)
+        return straight.check(list(bad.pieces), label).ok
+
     def repair(self, wi: int, group: _Group, checks: Sequence[_Check], hi: float) -> list[_Check]:
         """The feasible sub-areas of ``checks``, each failing one split in two (else three) until all hold.
 
@@ -1256,6 +1271,10 @@ class _Search:
                 if len(cells) >= 2:
                     break
             if len(cells) < 2:
+                if self._walled_by_no_fly(bad, group.label):
+                    self.left_out.append(bad)
+                    self.count -= 1
+                    continue
                 raise InfeasibleError(
                     f"{_describe(bad)} cannot be split further and is not feasible: {bad.reason}."
                 )
@@ -1432,6 +1451,12 @@ def partition_farm(
         key=lambda t: (t[0], round(t[1].geometry.centroid.x, 3), round(t[1].geometry.centroid.y, 3))
     )
     subareas, stop_pts, sorties, warnings = _finalise([c for _, c in accepted])
+    left = tuple(search.left_out)
+    warnings = tuple(
+        f"FIELDS feature {', '.join(sorted({str(fid) for fid, _ in c.pieces}))}: a piece of {c.geometry.area:,.0f} m² "
+        f"is left out: no parking place reaches it round the NO_FLY areas (grown by CLEARANCE {fleet.clearance:g} m) "
+        f"within radio range and one battery ({c.reason}); check NO_FLY and CLEARANCE, or add a road nearer it."
+        for c in left) + tuple(warnings)
     timing.update(
         reach_s=t_reach,
         length_s=t_length,
@@ -1452,6 +1477,7 @@ def partition_farm(
         radio_radius=radius,
         area=total_area,
         ga_runs=tuple(runs),
+        left_out=tuple(c.geometry for c in left),
         timings=timing,
         warnings=tuple(notes) + warnings,
         narrow_area=float(sum(c.narrow_area for _, c in accepted)),

@@ -333,6 +333,25 @@ def leave_out_walled(farm: Farm, fleet: Fleet, candidates: np.ndarray) -> tuple[
     return replace(farm, fields=tuple(fields)), notes
 
 
+def without_pieces(farm: Farm, pieces: Sequence[BaseGeometry]) -> Farm:
+    """The farm with ``pieces`` (sub-areas the partition left out) no longer to spray."""
+    from dataclasses import replace
+
+    import shapely
+    from shapely.geometry import MultiPolygon
+
+    from .geometry import polygon_parts
+
+    gone = shapely.union_all(list(pieces)).buffer(1e-3, join_style="mitre")
+    fields = []
+    for fa in farm.fields:
+        if fa.sprayable.is_empty or not fa.sprayable.intersects(gone):
+            fields.append(fa)
+            continue
+        fields.append(replace(fa, sprayable=MultiPolygon(polygon_parts(fa.sprayable.difference(gone)))))
+    return replace(farm, fields=tuple(fields))
+
+
 def _check_no_fly_cover(farm: Farm, *, obstacles_only: Farm | None, clearance: float) -> None:
     """A field that the NO_FLY areas (grown by CLEARANCE) cover whole is refused by name."""
     if obstacles_only is None:
@@ -452,7 +471,11 @@ def _plan_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn], r
         population=settings.partition_population, iterations=settings.partition_iterations,
         progress=SubProgress(progress, *_SPAN["partition"]), workers=workers,
     )
+    if part.left_out:
+        farm = without_pieces(farm, part.left_out)
     if not any(sa.trails for sa in part.subareas):
+        if part.left_out:
+            raise InputError(part.warnings[0])
         raise InputError(no_trail_message(farm, fleet))
     timings["partition_s"] = time.perf_counter() - t
     progress.info(f"Partition: {part.n_final} sub-areas (the paper's count {part.n_initial}) in "

@@ -282,6 +282,26 @@ def test_a_field_whose_only_way_in_leaves_radio_range_is_left_out_by_name():
     assert any(t.field_id == 1 for t in res.trails) and res.check.ok
 
 
+def test_a_piece_only_the_no_fly_detour_makes_too_far_for_one_battery_is_left_out_by_name():
+    """A small field behind a long wall of wood: radio reaches it round the wall's end, but that way
+    costs more than one (short) battery, which the straight flight over the wall would not. The
+    partition leaves that piece out and names it; the rest of the farm plans and passes the checker."""
+    from coverage_planner.core.model import Fleet, MissionSettings
+    from coverage_planner.core.pipeline import plan_mission
+
+    near, far = box(0, 0, 120, 60), box(170, 0, 200, 30)
+    wall = box(140, -300, 150, 300)
+    road = LineString([(-100, -60), (130, -60)])
+    fleet = Fleet(flight_time=1000.0 / 6.0 / 60.0, spray_time=1.5, acceleration=0.0, comm_radius=600.0)
+    quick = MissionSettings(fleet=fleet, partition_population=20, partition_iterations=3, uav_population=8,
+                            uav_iterations=1)
+    res = plan_mission([(1, near), (2, far)], [], [(road, "track")], None, crs="EPSG:32654",
+                       no_fly=[(1, wall)], settings=quick)
+    assert any(w.startswith("FIELDS feature 2: a piece of") and "is left out" in w for w in res.warnings)
+    assert not any(t.field_id == 2 for t in res.trails) and any(t.field_id == 1 for t in res.trails)
+    assert res.check.ok
+
+
 def test_a_field_the_no_fly_areas_cover_is_refused_by_name():
     plan_mission, field, other, road = _ring_farm()
     with pytest.raises(InputError, match="FIELDS feature 2: the NO_FLY areas, grown by CLEARANCE"):
