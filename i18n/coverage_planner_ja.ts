@@ -4,6 +4,178 @@
     <context>
         <name>CoveragePlanner</name>
         <message>
+            <source>no better access points than the input's (SCIP: {status})</source>
+            <translation>入力の進入点より良い進入点がありません（SCIP: {status}）</translation>
+        </message>
+        <message>
+            <source>the new access points break a limit: {problems}</source>
+            <translation>新しい進入点は制限を超えます: {problems}</translation>
+        </message>
+        <message>
+            <source>kept the GA plan: the refined plan failed its check ({problems})</source>
+            <translation>GA の計画を維持: 改良した計画がチェックに通りませんでした（{problems}）</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: the plan has no sorties to refine.</source>
+            <translation>作業区画 {sid}: 計画に改良する飛行がありません。</translation>
+        </message>
+        <message>
+            <source>start must be 'dp' or 'input' (got {value!r}).</source>
+            <translation>start は 'dp' か 'input' でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>MIQP settings: need time_limit_s &gt; 0, node_limit &gt;= 1, mip_gap &gt;= 0, abs_gap &gt;= 0, start_spacing &gt; 0 and prune_rounds &gt;= 0.</source>
+            <translation>MIQP の設定: time_limit_s &gt; 0、node_limit &gt;= 1、mip_gap &gt;= 0、abs_gap &gt;= 0、start_spacing &gt; 0、prune_rounds &gt;= 0 が必要です。</translation>
+        </message>
+        <message>
+            <source>objective must be 'squared' or 'euclidean' (got {value!r}).</source>
+            <translation>objective は 'squared' か 'euclidean' でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>new access points on {kept} of {n} sorties: total flight {change}</source>
+            <translation>{n} 回の飛行のうち {kept} 回で新しい進入点を採用: 総飛行 {change}</translation>
+        </message>
+        <message>
+            <source>the real flight would not get shorter ({new} vs {old}): the squared-distance objective is only a proxy</source>
+            <translation>実際の飛行は短くなりません（{new} と {old}）: 距離の二乗の目的関数は近似にすぎません</translation>
+        </message>
+        <message>
+            <source>the real flight would not get quicker ({new} vs {old}): the squared-distance objective is only a proxy</source>
+            <translation>実際の飛行は速くなりません（{new} と {old}）: 距離の二乗の目的関数は近似にすぎません</translation>
+        </message>
+        <message>
+            <source>the new sortie fails its check: {problems}</source>
+            <translation>新しい飛行はチェックに通りません: {problems}</translation>
+        </message>
+        <message>
+            <source>UAV {uav}: {reason}</source>
+            <translation>UAV {uav}: {reason}</translation>
+        </message>
+        <message>
+            <source>kept the GA plan: no sortie got shorter ({reasons})</source>
+            <translation>GA の計画を維持: 短くなった飛行がありません（{reasons}）</translation>
+        </message>
+        <message>
+            <source>kept the GA plan: no sortie got shorter</source>
+            <translation>GA の計画を維持: 短くなった飛行がありません</translation>
+        </message>
+        <message>
+            <source>SCIP stopped on its {cap:g} s safety cap for UAV {uavs} (the machine is slow or busy): these access points may differ from run to run</source>
+            <translation>UAV {uavs} で SCIP が安全上限の {cap:g} 秒で停止しました（計算機が遅いか混んでいます）: この進入点は実行ごとに変わることがあります</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: the plan flies trail {trail}, which is not given.</source>
+            <translation>作業区画 {sid}: 計画が散布経路 {trail} を飛びますが、その経路は与えられていません。</translation>
+        </message>
+        <message>
+            <source>UAV {uav} kept its GA access points: {reason}</source>
+            <translation>UAV {uav} は GA の進入点を維持: {reason}</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: there are no trails to plan (is the sub-area empty?).</source>
+            <translation>作業区画 {sid}: 計画する散布経路がありません（作業区画が空ではありませんか）。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: two trails share an id; trail ids must be unique.</source>
+            <translation>作業区画 {sid}: 2 本の散布経路が同じ ID です。散布経路の ID は一意でなければなりません。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: its trails need {need:,.2f} km of spraying but {k} UAVs spray {cap:,.2f} km in one battery cycle (one tank each); make the sub-area smaller or add UAVs.</source>
+            <translation>作業区画 {sid}: 散布経路には {need:,.2f} km の散布が必要ですが、{k} 機の UAV が 1 バッテリーサイクル（各 1 タンク）で散布できるのは {cap:,.2f} km です。作業区画を小さくするか、UAV を増やしてください。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: the assignment failed its check: {problems}</source>
+            <translation>作業区画 {sid}: 割り当てがチェックに通りません: {problems}</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: {capped} of {solves} routing solves stopped on their time limit (the machine is slow or busy), so this plan may differ from run to run; raise the solve time limit to make it repeatable</source>
+            <translation>作業区画 {sid}: {solves} 回の経路計算のうち {capped} 回が時間制限で停止しました（計算機が遅いか混んでいます）。この計画は実行ごとに変わることがあります。再現させるには計算の時間制限を上げてください</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: {idle} of {k} UAVs have nothing to fly and stay on the car</source>
+            <translation>作業区画 {sid}: {k} 機中 {idle} 機の UAV は飛ぶものがなく車両に残ります</translation>
+        </message>
+        <message>
+            <source>GA settings: need population &gt;= 2 and 1 &lt;= elites &lt; population (got {population}, {elites}).</source>
+            <translation>GA の設定: population &gt;= 2 かつ 1 &lt;= elites &lt; population が必要です（入力値: {population}、{elites}）。</translation>
+        </message>
+        <message>
+            <source>GA settings: crossover_rate and mutation_rate must be in [0, 1].</source>
+            <translation>GA の設定: crossover_rate と mutation_rate は [0, 1] の範囲でなければなりません。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: no assignment of its {n} trails{left} ({need:,.2f} km of spraying) to {k} UAVs keeps every sortie within one tank ({tank:,.0f} m) and one battery ({battery:,.0f} m, car legs included); make the sub-area smaller or move the car closer.</source>
+            <translation>作業区画 {sid}: {n} 本の散布経路{left}（散布 {need:,.2f} km）を {k} 機の UAV に割り当てて、どの飛行も 1 タンク（{tank:,.0f} m）と 1 バッテリー（{battery:,.0f} m、車両との往復を含む）に収める方法がありません。作業区画を小さくするか、車両を近づけてください。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: trail {trail} is {length:,.2f} km long but one tank sprays {tank:,.2f} km; split it into arcs first (split_long_trails).</source>
+            <translation>作業区画 {sid}: 散布経路 {trail} は {length:,.2f} km ありますが、1 タンクで散布できるのは {tank:,.2f} km です。先に弧に分割してください（split_long_trails）。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: trail {trail} ({length:,.0f} m) is too far from the car: a sortie flying only it is about {sortie:,.0f} m but one battery flies {battery:,.0f} m; move the take-off/landing point closer.</source>
+            <translation>作業区画 {sid}: 散布経路 {trail}（{length:,.0f} m）は車両から遠すぎます。この経路だけを飛ぶ飛行でも約 {sortie:,.0f} m ですが、1 バッテリーで飛べるのは {battery:,.0f} m です。離着陸地点を近づけてください。</translation>
+        </message>
+        <message>
+            <source>the GA found nothing better than the greedy baseline</source>
+            <translation>GA は貪欲法の基準解より良い解を見つけられませんでした</translation>
+        </message>
+        <message>
+            <source> (the best found leaves {missing} out)</source>
+            <translation>（見つかった最良の解でも {missing} 本が残ります）</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: {where}, beyond the {radius:,.0f} m radio range. Add the farm track that serves it to ROADS, or raise COMM_RADIUS if your radios reach farther.</source>
+            <translation>作業区画 {sid}: {where}。{radius:,.0f} m の通信範囲の外です。この区画に通じる農道を ROADS に加えるか、無線がもっと届くなら COMM_RADIUS を上げてください。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: no road stops keep every UAV within the {radius:,.0f} m radio range: {m} parking spot{spots} within range of the sub-area (nearest {d:,.0f} m away), {checks} pair{pairs} checked{closest}. Re-plan the sub-area smaller, add roads to ROADS, or raise COMM_RADIUS if your radios reach farther.</source>
+            <translation>作業区画 {sid}: どの道路上の停車地点の組でも、すべての UAV を {radius:,.0f} m の通信範囲内に保てません。作業区画の範囲内の駐車候補 {m} 箇所（最寄り {d:,.0f} m）、{checks} 組を確認{closest}。作業区画を小さく計画し直すか、ROADS に道路を加えるか、無線がもっと届くなら COMM_RADIUS を上げてください。</translation>
+        </message>
+        <message>
+            <source>radio_margin must be at least 0 m and less than COMM_RADIUS ({radius:g} m); got {value!r}.</source>
+            <translation>radio_margin は 0 m 以上で COMM_RADIUS（{radius:g} m）未満でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: no sortie flies anything, so there is nothing to stop for.</source>
+            <translation>作業区画 {sid}: 何かを飛ぶ飛行がないため、停車する理由がありません。</translation>
+        </message>
+        <message>
+            <source>no road the car may park on</source>
+            <translation>車両が駐車できる道路がありません</translation>
+        </message>
+        <message>
+            <source>the nearest road the car may park on is {d:,.0f} m from where the UAVs fly</source>
+            <translation>車両が駐車できる最寄りの道路は UAV が飛ぶ場所から {d:,.0f} m です</translation>
+        </message>
+        <message>
+            <source>; the closest pair leaves a UAV {d:,.0f} m from the car</source>
+            <translation>。最も近い組でも UAV が車両から {d:,.0f} m 離れます</translation>
+        </message>
+        <message>
+            <source>; no pair lets every battery last (the car legs make a sortie longer than {battery:,.0f} m) or lets the car reach the landing stop before the first landing</source>
+            <translation>。どの組でも、すべてのバッテリーが持たないか（車両との往復で飛行が {battery:,.0f} m を超えます）、最初の着陸までに車両が着陸地点に着けません</translation>
+        </message>
+        <message>
+            <source>The car cannot reach every sub-area from the depot: {which} (the depot's network is {km:.1f} km). Join the pieces in ROADS (a missing link, or tracks drawn without a shared vertex: snap them or node the layer at crossings), or move the depot.</source>
+            <translation>車両がデポからすべての作業区画に行けません: {which}（デポの道路網は {km:.1f} km）。ROADS の途切れをつないでください（欠けた道路、または頂点を共有せずに描いた道路: スナップするか、交差点でレイヤにノードを作ってください）。またはデポを移してください。</translation>
+        </message>
+        <message>
+            <source>OR-Tools found no car tour ({status}).</source>
+            <translation>OR-Tools が車両の巡回経路を見つけられませんでした（{status}）。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}, UAV {uav}: the sortie sprays {spray:,.0f} m but one tank sprays {tank:,.0f} m, wherever the car stops: re-plan the sub-area.</source>
+            <translation>作業区画 {sid}、UAV {uav}: この飛行は {spray:,.0f} m 散布しますが、1 タンクで散布できるのは {tank:,.0f} m です。車両がどこに停まっても同じです。作業区画を計画し直してください。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: its roads ({km:.1f} km, nearest {d:,.0f} m away) are not connected to the depot's road network</source>
+            <translation>作業区画 {sid}: その道路（{km:.1f} km、最寄り {d:,.0f} m）はデポの道路網とつながっていません</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: the partition's car stop is {d:,.0f} m from the nearest place the car may park on the depot's roads; that place was checked instead.</source>
+            <translation>作業区画 {sid}: 分割で決めた車両の停車地点は、デポの道路上で車両が駐車できる最寄りの場所から {d:,.0f} m 離れています。代わりにその場所を確認しました。</translation>
+        </message>
+        <message>
             <source>no UAV path enters a NO_FLY area or its clearance</source>
             <translation>どのUAV経路も飛行禁止区域とその離隔距離に入らない</translation>
         </message>
@@ -48,6 +220,38 @@
             <translation>散布経路が散布可能区域内にあること</translation>
         </message>
         <message>
+            <source>{n} path(s)</source>
+            <translation>{n} 経路</translation>
+        </message>
+        <message>
+            <source>0 within {keep:g} m</source>
+            <translation>{keep:g} m 以内は 0</translation>
+        </message>
+        <message>
+            <source>{n} stop(s)</source>
+            <translation>{n} 地点</translation>
+        </message>
+        <message>
+            <source>{n} trail(s) flown by no UAV (e.g. trail {trail})</source>
+            <translation>どの UAV も飛ばない散布経路が {n} 本（例: 散布経路 {trail}）</translation>
+        </message>
+        <message>
+            <source>sorties fly trails that are not in the plan: {ids}</source>
+            <translation>計画にない散布経路を飛ぶ飛行があります: {ids}</translation>
+        </message>
+        <message>
+            <source>{n} problem(s)</source>
+            <translation>{n} 件の問題</translation>
+        </message>
+        <message>
+            <source>≤ {m:,.0f} m (one tank)</source>
+            <translation>≤ {m:,.0f} m（1 タンク）</translation>
+        </message>
+        <message>
+            <source>{n} sorties</source>
+            <translation>{n} 回の飛行</translation>
+        </message>
+        <message>
             <source>longest flight of a sortie</source>
             <translation>1 回の飛行で最長の飛行距離</translation>
         </message>
@@ -56,8 +260,264 @@
             <translation>1出撃の最長飛行時間（コーナーでの減速を含む）</translation>
         </message>
         <message>
+            <source>{n} violation(s)</source>
+            <translation>{n} 件の違反</translation>
+        </message>
+        <message>
+            <source>{m:.3f} m off</source>
+            <translation>{m:.3f} m 外れ</translation>
+        </message>
+        <message>
+            <source>monotone</source>
+            <translation>単調</translation>
+        </message>
+        <message>
+            <source>{m:.2f} m outside</source>
+            <translation>{m:.2f} m はみ出し</translation>
+        </message>
+        <message>
+            <source>0 m (tolerance {tol} m)</source>
+            <translation>0 m（許容 {tol} m）</translation>
+        </message>
+        <message>
+            <source>the car's times run backwards</source>
+            <translation>車両の時刻が逆行します</translation>
+        </message>
+        <message>
+            <source>the car route leaves the roads by {m:.2f} m</source>
+            <translation>車両の経路が道路から {m:.2f} m 外れます</translation>
+        </message>
+        <message>
+            <source>{name}: {value} (limit {limit}); {detail}</source>
+            <translation>{name}: {value}（制限 {limit}）; {detail}</translation>
+        </message>
+        <message>
+            <source>{name}: {value} (limit {limit})</source>
+            <translation>{name}: {value}（制限 {limit}）</translation>
+        </message>
+        <message>
+            <source>≤ {m:,.0f} m (one battery)</source>
+            <translation>≤ {m:,.0f} m（1 バッテリー）</translation>
+        </message>
+        <message>
+            <source>≤ {min:,.2f} min (one battery)</source>
+            <translation>≤ {min:,.2f} 分（1 バッテリー）</translation>
+        </message>
+        <message>
+            <source>the longest flies {m:,.0f} m at up to {speed:g} m/s, {acc:g} m/s² to speed up and slow down</source>
+            <translation>最長の飛行は {m:,.0f} m、最高 {speed:g} m/s、加減速 {acc:g} m/s²</translation>
+        </message>
+        <message>
+            <source>yes</source>
+            <translation>はい</translation>
+        </message>
+        <message>
+            <source>no</source>
+            <translation>いいえ</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}, UAV {uav}: times run backwards</source>
+            <translation>作業区画 {sid}、UAV {uav}: 時刻が逆行します</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: UAV {uav} is {m:,.0f} m from the car at {min:.1f} min, beyond the {radius:,.0f} m radio range</source>
+            <translation>作業区画 {sid}: UAV {uav} が {min:.1f} 分に車両から {m:,.0f} m 離れ、{radius:,.0f} m の通信範囲を超えます</translation>
+        </message>
+        <message>
+            <source>sortie {k} comes within {d:.2f} m of NO_FLY area {area}</source>
+            <translation>飛行 {k} が飛行禁止区域 {area} に {d:.2f} m まで近づきます</translation>
+        </message>
+        <message>
+            <source>sub-area {sid} takeoff stop {d:.2f} m from a NO_FLY area</source>
+            <translation>作業区画 {sid} の離陸地点が飛行禁止区域から {d:.2f} m</translation>
+        </message>
+        <message>
+            <source>sub-area {sid} landing stop {d:.2f} m from a NO_FLY area</source>
+            <translation>作業区画 {sid} の着陸地点が飛行禁止区域から {d:.2f} m</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}, UAV {uav}: {m:,.0f} m at {min:.1f} min</source>
+            <translation>作業区画 {sid}、UAV {uav}: {min:.1f} 分に {m:,.0f} m</translation>
+        </message>
+        <message>
             <source>The Python package '{package}' is not installed in the Python that runs QGIS. Install it from Plugins &gt; Coverage planner &gt; Install Python packages… (outside QGIS: pip install -r requirements.txt).</source>
             <translation>Python パッケージ '{package}' が QGIS を動かす Python にインストールされていません。プラグイン &gt; 散布計画ツール &gt; Python パッケージのインストール… からインストールしてください（QGIS の外では: pip install -r requirements.txt）。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: {message}</source>
+            <translation>作業区画 {sid}: {message}</translation>
+        </message>
+        <message>
+            <source>{layer} feature {fid}</source>
+            <translation>{layer} の地物 {fid}</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}</source>
+            <translation>作業区画 {sid}</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}, UAV {uav}</source>
+            <translation>作業区画 {sid}、UAV {uav}</translation>
+        </message>
+        <message>
+            <source>{text}</source>
+            <translation>{text}</translation>
+        </message>
+        <message>
+            <source>UAV_PATHS sortie sub-area {sid}, UAV {uav} (feature {fid})</source>
+            <translation>UAV_PATHS の飛行 作業区画 {sid}、UAV {uav}（地物 {fid}）</translation>
+        </message>
+        <message>
+            <source>SPRAY_ALTITUDE must be more than 0 m and at most {top:g} m above the take-off point (got {value:g} m): spraying UAVs fly 2-5 m above the crop.</source>
+            <translation>SPRAY_ALTITUDE は離陸地点から 0 m より高く {top:g} m 以下でなければなりません（入力値: {value:g} m）。散布用 UAV は作物の 2～5 m 上を飛びます。</translation>
+        </message>
+        <message>
+            <source>TRANSIT_ALTITUDE must be more than 0 m and at most 120 m (got {value:g} m); leave it empty to fly transit at SPRAY_ALTITUDE.</source>
+            <translation>TRANSIT_ALTITUDE は 0 m より高く 120 m 以下でなければなりません（入力値: {value:g} m）。空欄にすると移動も SPRAY_ALTITUDE で飛びます。</translation>
+        </message>
+        <message>
+            <source>FIRMWARE must be one of {choices} (got {value!r}).</source>
+            <translation>FIRMWARE は {choices} のいずれかでなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>SPEED must be greater than 0 m/s (got {value!r}).</source>
+            <translation>SPEED は 0 m/s より大きくなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>FENCE_MARGIN must be 0 m or more (got {value!r}).</source>
+            <translation>FENCE_MARGIN は 0 m 以上でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>UAV_PATHS sortie sub-area {sid}, UAV {uav}</source>
+            <translation>UAV_PATHS の飛行 作業区画 {sid}、UAV {uav}</translation>
+        </message>
+        <message>
+            <source>UAV_PATHS has no features: give the UAV_PATHS layer of a planmission run.</source>
+            <translation>UAV_PATHS に地物がありません。planmission の実行で出力した UAV_PATHS レイヤを指定してください。</translation>
+        </message>
+        <message>
+            <source>{label}: its trails reach its take-off or landing point; the path must go from the car to the trails and back.</source>
+            <translation>{label}: 散布経路が離陸地点または着陸地点に達しています。経路は車両から散布経路へ行って戻らなければなりません。</translation>
+        </message>
+        <message>
+            <source>UAV_PATHS has two sorties for sub-area {sid}, UAV {uav} (features {a} and {b}): give the layer of one planmission run.</source>
+            <translation>UAV_PATHS に作業区画 {sid}、UAV {uav} の飛行が 2 つあります（地物 {a} と {b}）。1 回の planmission の実行のレイヤを指定してください。</translation>
+        </message>
+        <message>
+            <source>{label} has fewer than two vertices: it is not a flight.</source>
+            <translation>{label} の頂点が 2 つ未満です。飛行ではありません。</translation>
+        </message>
+        <message>
+            <source>{label} has no M values (seconds since mission start at every vertex): give the UAV_PATHS layer planmission wrote (a LineStringM), not a copy saved without M.</source>
+            <translation>{label} に M 値（各頂点のミッション開始からの秒数）がありません。planmission が書き出した UAV_PATHS レイヤ（LineStringM）を指定してください。M なしで保存したコピーは使えません。</translation>
+        </message>
+        <message>
+            <source>{label}: its M values (s since mission start) decrease along the line; the layer was edited or reversed: export the planmission output as written.</source>
+            <translation>{label}: M 値（ミッション開始からの秒数）が線に沿って減っています。レイヤが編集されたか反転されています。planmission の出力をそのまま書き出してください。</translation>
+        </message>
+        <message>
+            <source>{label}: start_s ({start:.1f} s) is not the M of its first vertex ({m:.1f} s): the attributes do not belong to this line.</source>
+            <translation>{label}: start_s（{start:.1f} 秒）が最初の頂点の M（{m:.1f} 秒）と一致しません。属性がこの線のものではありません。</translation>
+        </message>
+        <message>
+            <source>{label}: end_s ({end:.1f} s) is not the M of its last vertex ({m:.1f} s): the attributes do not belong to this line.</source>
+            <translation>{label}: end_s（{end:.1f} 秒）が最後の頂点の M（{m:.1f} 秒）と一致しません。属性がこの線のものではありません。</translation>
+        </message>
+        <message>
+            <source>TRAILS feature {fid} (trail {trail}) belongs to sub-area {sid}, UAV {uav}, but UAV_PATHS has no such sortie: give the TRAILS and UAV_PATHS of the same planmission run.</source>
+            <translation>TRAILS の地物 {fid}（散布経路 {trail}）は作業区画 {sid}、UAV {uav} のものですが、UAV_PATHS にその飛行がありません。同じ planmission の実行の TRAILS と UAV_PATHS を指定してください。</translation>
+        </message>
+        <message>
+            <source>TRAILS feature {fid} (trail {trail}) has fewer than two vertices.</source>
+            <translation>TRAILS の地物 {fid}（散布経路 {trail}）の頂点が 2 つ未満です。</translation>
+        </message>
+        <message>
+            <source>{label} has no trails in TRAILS: give the TRAILS and UAV_PATHS of the same planmission run.</source>
+            <translation>{label} の散布経路が TRAILS にありません。同じ planmission の実行の TRAILS と UAV_PATHS を指定してください。</translation>
+        </message>
+        <message>
+            <source>TRAILS feature {fid} (trail {trail}, seq {seq}) of sub-area {sid}, UAV {uav} is not part of {label} where its seq puts it: give the TRAILS and UAV_PATHS of the same planmission run, unedited.</source>
+            <translation>TRAILS の地物 {fid}（散布経路 {trail}、seq {seq}、作業区画 {sid}、UAV {uav}）が、seq が示す位置で {label} の一部になっていません。同じ planmission の実行の、編集していない TRAILS と UAV_PATHS を指定してください。</translation>
+        </message>
+        <message>
+            <source>STOPS: the landing stop of sub-area {sid} is {d:,.0f} m from where {label} ends: give the STOPS of the same planmission run (or leave STOPS empty).</source>
+            <translation>STOPS: 作業区画 {sid} の着陸地点が、{label} の終点から {d:,.0f} m 離れています。同じ planmission の実行の STOPS を指定してください（または STOPS を空にしてください）。</translation>
+        </message>
+        <message>
+            <source>STOPS: the takeoff stop of sub-area {sid} is {d:,.0f} m from where {label} starts: give the STOPS of the same planmission run (or leave STOPS empty).</source>
+            <translation>STOPS: 作業区画 {sid} の離陸地点が、{label} の始点から {d:,.0f} m 離れています。同じ planmission の実行の STOPS を指定してください（または STOPS を空にしてください）。</translation>
+        </message>
+        <message>
+            <source>sub-area</source>
+            <translation>作業区画</translation>
+        </message>
+        <message>
+            <source>UAV</source>
+            <translation>UAV</translation>
+        </message>
+        <message>
+            <source>mission items</source>
+            <translation>ミッション項目</translation>
+        </message>
+        <message>
+            <source>files</source>
+            <translation>ファイル</translation>
+        </message>
+        <message>
+            <source>In {folder}. Whole mission: {files}.</source>
+            <translation>フォルダ {folder}。ミッション全体: {files}。</translation>
+        </message>
+        <message>
+            <source>Ground-station files</source>
+            <translation>地上局ファイル</translation>
+        </message>
+        <message>
+            <source>{label}: {why}</source>
+            <translation>{label}: {why}</translation>
+        </message>
+        <message>
+            <source>{label}: failed ({k} of {n}).</source>
+            <translation>{label}: 失敗（{n} 件中 {k} 件目）。</translation>
+        </message>
+        <message>
+            <source>{label}: done ({k} of {n}).</source>
+            <translation>{label}: 完了（{n} 件中 {k} 件目）。</translation>
+        </message>
+        <message>
+            <source>{label} has no area left after repair (self-intersecting or collapsed ring): redraw it (Vertex tool / Check Geometries) and run again.</source>
+            <translation>{label} は修復後に面積が残りません（自己交差または潰れたリング）。描き直して（頂点ツール / ジオメトリのチェック）、もう一度実行してください。</translation>
+        </message>
+        <message>
+            <source>The layer has no CRS: set the layer's CRS (Layer Properties &gt; Source) and run again.</source>
+            <translation>レイヤに CRS がありません。レイヤの CRS を設定して（レイヤのプロパティ &gt; ソース）、もう一度実行してください。</translation>
+        </message>
+        <message>
+            <source>No geometry to choose a local projection from.</source>
+            <translation>局所投影を選ぶためのジオメトリがありません。</translation>
+        </message>
+        <message>
+            <source>The layer's CRS is {crs} (degrees) but its coordinates run from ({minx:.6g}, {miny:.6g}) to ({maxx:.6g}, {maxy:.6g}), which are not longitudes and latitudes: set the layer's true CRS (Layer Properties &gt; Source) and run again.</source>
+            <translation>レイヤの CRS は {crs}（度）ですが、座標が ({minx:.6g}, {miny:.6g}) から ({maxx:.6g}, {maxy:.6g}) まであり、経度・緯度ではありません。レイヤの正しい CRS を設定して（レイヤのプロパティ &gt; ソース）、もう一度実行してください。</translation>
+        </message>
+        <message>
+            <source>{label} has no geometry: delete the feature or draw its polygon.</source>
+            <translation>{label} にジオメトリがありません。地物を削除するか、ポリゴンを描いてください。</translation>
+        </message>
+        <message>
+            <source>{label} is a {type}, not a polygon: use a polygon layer for fields and obstacles.</source>
+            <translation>{label} は {type} で、ポリゴンではありません。圃場と散布禁止区域にはポリゴンレイヤを使ってください。</translation>
+        </message>
+        <message>
+            <source>{label}: invalid geometry ({reason}) repaired; area {before:,.1f} -&gt; {after:,.1f} in layer units</source>
+            <translation>{label}: 不正なジオメトリ（{reason}）を修復しました。面積 {before:,.1f} -&gt; {after:,.1f}（レイヤの単位）</translation>
+        </message>
+        <message>
+            <source>The {layer} layer has no features: add at least one field polygon.</source>
+            <translation>{layer} レイヤに地物がありません。圃場のポリゴンを 1 つ以上加えてください。</translation>
+        </message>
+        <message>
+            <source>The layer's coordinates ({minx:.6g}, {miny:.6g}) to ({maxx:.6g}, {maxy:.6g}) lie outside what its CRS {crs} can project: set the layer's true CRS (Layer Properties &gt; Source).</source>
+            <translation>レイヤの座標 ({minx:.6g}, {miny:.6g}) から ({maxx:.6g}, {maxy:.6g}) は、CRS {crs} で投影できる範囲の外です。レイヤの正しい CRS を設定してください（レイヤのプロパティ &gt; ソース）。</translation>
         </message>
         <message>
             <source>{name} must be a number greater than 0 (got {value!r}).</source>
@@ -76,12 +536,236 @@
             <translation>SPRAY_TIME（{spray:g} 分）は FLIGHT_TIME（{flight:g} 分）を超えられません。散布は飛行の一部です。</translation>
         </message>
         <message>
+            <source>APPLICATION_RATE must be 0 (off) or a number of litres per hectare above 0 (got {value!r}).</source>
+            <translation>APPLICATION_RATE は 0（指定なし）か、0 より大きいヘクタールあたりのリットル数でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
             <source>RESERVE must be between 0 and 90 % of FLIGHT_TIME (got {value!r}).</source>
             <translation>RESERVE は FLIGHT_TIME の 0～90 % でなければなりません（入力値: {value!r}）。</translation>
         </message>
         <message>
+            <source>ACCELERATION must be 0 (the paper's constant speed) or a number of m/s² above 0 (got {value!r}).</source>
+            <translation>ACCELERATION は 0（論文の等速）か、0 より大きい m/s² の数値でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>CLEARANCE must be 0 or more metres from the NO_FLY areas (got {value!r}).</source>
+            <translation>CLEARANCE は飛行禁止区域から 0 m 以上でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>SERVICE_TIME must be 0 or more minutes (got {value!r}).</source>
+            <translation>SERVICE_TIME は 0 分以上でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>sprays {spray:,.0f} m ({litres:,.1f} L) but one tank sprays {tank:,.0f} m</source>
+            <translation>{spray:,.0f} m（{litres:,.1f} L）散布しますが、1 タンクで散布できるのは {tank:,.0f} m です</translation>
+        </message>
+        <message>
+            <source>flies {flight:,.2f} min but one battery flies {battery:,.2f} min</source>
+            <translation>{flight:,.2f} 分飛びますが、1 バッテリーで飛べるのは {battery:,.2f} 分です</translation>
+        </message>
+        <message>
+            <source>flies {flight:,.0f} m but one battery flies {battery:,.0f} m</source>
+            <translation>{flight:,.0f} m 飛びますが、1 バッテリーで飛べるのは {battery:,.0f} m です</translation>
+        </message>
+        <message>
+            <source>the point ({x:.1f}, {y:.1f}) of the local frame is within CLEARANCE ({c:g} m) of a NO_FLY area: no UAV may take off, spray or turn there.</source>
+            <translation>局所座標の点 ({x:.1f}, {y:.1f}) は飛行禁止区域から CLEARANCE（{c:g} m）以内です。そこでは UAV は離陸・散布・旋回できません。</translation>
+        </message>
+        <message>
+            <source>no way from ({ax:.1f}, {ay:.1f}) to ({bx:.1f}, {by:.1f}) in the local frame keeps CLEARANCE ({c:g} m) from the NO_FLY areas: they close every way between.</source>
+            <translation>局所座標の ({ax:.1f}, {ay:.1f}) から ({bx:.1f}, {by:.1f}) まで、飛行禁止区域から CLEARANCE（{c:g} m）を保つ道がありません。飛行禁止区域が間の道をすべてふさいでいます。</translation>
+        </message>
+        <message>
+            <source>install them into the Python that runs QGIS: python3 -m pip install '{pin}' (in this project: .venv/bin/python -m pip install '{pin}').</source>
+            <translation>QGIS を動かす Python にインストールしてください: python3 -m pip install '{pin}'（このプロジェクトでは: .venv/bin/python -m pip install '{pin}'）。</translation>
+        </message>
+        <message>
+            <source>the worker process planning it died on both tries (out of memory, a crash in a solver, or a worker Python that cannot load the planner's packages): plan it again with fewer WORKERS, or WORKERS=1.</source>
+            <translation>これを計画するワーカープロセスが 2 回とも終了しました（メモリ不足、ソルバーのクラッシュ、または計画ツールのパッケージを読み込めないワーカーの Python）。WORKERS を減らすか、WORKERS=1 にしてもう一度計画してください。</translation>
+        </message>
+        <message>
+            <source>No Python interpreter for the worker processes next to {exe}: set WORKERS to 1.</source>
+            <translation>{exe} のそばにワーカープロセス用の Python インタプリタがありません。WORKERS を 1 にしてください。</translation>
+        </message>
+        <message>
+            <source>ENGINE must be one of {choices} (got {value!r}).</source>
+            <translation>ENGINE は {choices} のいずれかでなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>WORKERS must be a whole number of at least 0 (0 = every core; got {value!r}).</source>
+            <translation>WORKERS は 0 以上の整数でなければなりません（0 = すべてのコア、入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>ENGINE=dask needs the Python packages dask and distributed: {install} Or use ENGINE=local.</source>
+            <translation>ENGINE=dask には Python パッケージ dask と distributed が必要です: {install} または ENGINE=local を使ってください。</translation>
+        </message>
+        <message>
+            <source>Canceled.</source>
+            <translation>中止しました。</translation>
+        </message>
+        <message>
+            <source>task {k}: its worker process died on every try.</source>
+            <translation>タスク {k}: ワーカープロセスが毎回終了しました。</translation>
+        </message>
+        <message>
+            <source>task {k} failed on the Dask cluster: {error}</source>
+            <translation>タスク {k} が Dask クラスタで失敗しました: {error}</translation>
+        </message>
+        <message>
+            <source>the sub-area of {area:,.0f} m² in field(s) {shown}</source>
+            <translation>圃場 {shown} の {area:,.0f} m² の作業区画</translation>
+        </message>
+        <message>
+            <source>{subarea}: {why}</source>
+            <translation>{subarea}: {why}</translation>
+        </message>
+        <message>
+            <source>No feasible partition with up to {limit} sub-areas (the area alone needs {paper}; the search started from {start}). Still failing: {lines}. Raise max_subareas, add roads nearer the fields, or check the fleet figures.</source>
+            <translation>作業区画 {limit} 個以内で実現できる分割がありません（面積だけで {paper} 個必要、探索は {start} 個から開始）。まだ通らないもの: {lines}。max_subareas を上げるか、圃場の近くに道路を加えるか、機体の値を確認してください。</translation>
+        </message>
+        <message>
+            <source>stop_candidates must be an (m, 2) array of x, y in metres (got shape {shape}).</source>
+            <translation>stop_candidates は x, y（m）の (m, 2) 配列でなければなりません（形状: {shape}）。</translation>
+        </message>
+        <message>
+            <source>The road layer gives no place where the car can park: add drivable roads near the fields, or plan without roads (the car may then park anywhere).</source>
+            <translation>道路レイヤに車両が駐車できる場所がありません。圃場の近くに走行できる道路を加えるか、道路なしで計画してください（その場合、車両はどこにでも駐車できます）。</translation>
+        </message>
+        <message>
+            <source>stop_candidates has coordinates that are not finite numbers.</source>
+            <translation>stop_candidates に有限の数値でない座標があります。</translation>
+        </message>
+        <message>
+            <source>battery: its {n} trails ({total:,.0f} m) do not pack into {k} sorties of {spray:,.0f} m spray and {flight:,.0f} m flight</source>
+            <translation>バッテリー: {n} 本の散布経路（{total:,.0f} m）を、散布 {spray:,.0f} m・飛行 {flight:,.0f} m の飛行 {k} 回に収められません</translation>
+        </message>
+        <message>
+            <source>{lines}{more}. COMM_RADIUS is {radio:,.0f} m and the planner keeps {margin:,.0f} m of it as a margin for GNSS error and where the car parks, so every sprayed point must be within {radius:,.0f} m of a stop: add a road or track near the field, raise COMM_RADIUS, or leave the field out.</source>
+            <translation>{lines}{more}。COMM_RADIUS は {radio:,.0f} m で、計画ツールは GNSS の誤差と車両の駐車位置のために {margin:,.0f} m を余裕として取るので、散布するすべての点は停車地点から {radius:,.0f} m 以内でなければなりません。圃場の近くに道路か農道を加えるか、COMM_RADIUS を上げるか、その圃場を外してください。</translation>
+        </message>
+        <message>
+            <source>field {fid}: its farthest point is {b:,.0f} m from the nearest road, so the flight there and back ({both:,.0f} m) alone uses up one battery ({battery:,.0f} m, FLIGHT_TIME {minutes:g} min at {speed:g} m/s): add a road or track nearer the field.</source>
+            <translation>圃場 {fid}: 最も遠い点が最寄りの道路から {b:,.0f} m あり、往復（{both:,.0f} m）だけで 1 バッテリー（{battery:,.0f} m、FLIGHT_TIME {minutes:g} 分、{speed:g} m/s）を使い切ります。圃場の近くに道路か農道を加えてください。</translation>
+        </message>
+        <message>
+            <source>snap_fraction must be at least 0 and less than 1 (got {value!r}).</source>
+            <translation>snap_fraction は 0 以上 1 未満でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>{name} must be between {lo:g} and {hi:g} (got {value!r}).</source>
+            <translation>{name} は {lo:g} から {hi:g} の間でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>{name} must be a number of at least 0 (got {value!r}).</source>
+            <translation>{name} は 0 以上の数値でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>weights must be three numbers &gt;= 0, not all 0 (got {value!r}).</source>
+            <translation>weights は 0 以上の 3 つの数値で、すべてが 0 ではいけません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>{name} must be greater than 0 (got {value!r}).</source>
+            <translation>{name} は 0 より大きくなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>narrow must be 'skip' or 'centreline' (got {value!r}).</source>
+            <translation>narrow は 'skip' か 'centreline' でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>fleet must be a Fleet.</source>
+            <translation>fleet は Fleet でなければなりません。</translation>
+        </message>
+        <message>
+            <source>There is nothing to spray: the fields (minus obstacles) have no area.</source>
+            <translation>散布するものがありません: 圃場（散布禁止区域を除く）に面積がありません。</translation>
+        </message>
+        <message>
+            <source>{name} must be a whole number of at least {lo}{why} (got {value!r}).</source>
+            <translation>{name} は {lo} 以上の整数でなければなりません{why}（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>The farm needs at least {n} sub-areas ({area:,.0f} m² at {cap:,.0f} m² per battery cycle of {k} UAVs) but max_subareas is {limit}: raise max_subareas.</source>
+            <translation>この農場には作業区画が少なくとも {n} 個必要です（{area:,.0f} m²、UAV {k} 機の 1 バッテリーサイクルあたり {cap:,.0f} m²）が、max_subareas は {limit} です。max_subareas を上げてください。</translation>
+        </message>
+        <message>
+            <source>battery: its trails are {total:,.0f} m long but {k} tanks spray {cap:,.0f} m</source>
+            <translation>バッテリー: 散布経路の長さは {total:,.0f} m ですが、{k} タンクで散布できるのは {cap:,.0f} m です</translation>
+        </message>
+        <message>
+            <source>battery: one trail with the flight to it and back is {worst:,.0f} m but one battery flies {battery:,.0f} m</source>
+            <translation>バッテリー: 1 本の散布経路とその往復で {worst:,.0f} m ですが、1 バッテリーで飛べるのは {battery:,.0f} m です</translation>
+        </message>
+        <message>
+            <source> (and {n} more fields)</source>
+            <translation>（ほかに {n} 圃場）</translation>
+        </message>
+        <message>
+            <source>field {fid} reaches {far:,.0f} m from the nearest road (stop candidate); every sprayed point must be within {radius:,.0f} m of a stop (COMM_RADIUS {radio:,.0f} m less a {margin:,.0f} m margin): add a road or track near the field, raise COMM_RADIUS, or leave it out.</source>
+            <translation>圃場 {fid} は最寄りの道路（停車候補）から {far:,.0f} m まで広がっています。散布するすべての点は停車地点から {radius:,.0f} m 以内でなければなりません（COMM_RADIUS {radio:,.0f} m から余裕 {margin:,.0f} m を引いた値）。圃場の近くに道路か農道を加えるか、COMM_RADIUS を上げるか、その圃場を外してください。</translation>
+        </message>
+        <message>
+            <source>the nearest stop candidate is {d:,.0f} m from its centre, more than the radio radius {radius:,.0f} m</source>
+            <translation>最寄りの停車候補が中心から {d:,.0f} m で、通信半径 {radius:,.0f} m を超えます</translation>
+        </message>
+        <message>
+            <source>from the best stop candidate its farthest point is {d:,.0f} m away; the radio radius is {radius:,.0f} m</source>
+            <translation>最良の停車候補からでも最も遠い点が {d:,.0f} m あります。通信半径は {radius:,.0f} m です</translation>
+        </message>
+        <message>
+            <source>cluster {c} group {g}</source>
+            <translation>クラスタ {c} グループ {g}</translation>
+        </message>
+        <message>
+            <source>cluster {c}</source>
+            <translation>クラスタ {c}</translation>
+        </message>
+        <message>
+            <source>{subarea} cannot be split further and is not feasible: {why}.</source>
+            <translation>{subarea} はこれ以上分割できず、実現できません: {why}。</translation>
+        </message>
+        <message>
+            <source>field {fid} overlaps field(s) {others} by {lost:,.0f} m²: the overlap is planned once, with the earlier field</source>
+            <translation>圃場 {fid} は圃場 {others} と {lost:,.0f} m² 重なっています。重なりは先の圃場で 1 回だけ計画します</translation>
+        </message>
+        <message>
+            <source>it is {d:,.0f} m across: no parking point is within {radius:,.0f} m of all of it</source>
+            <translation>差し渡しが {d:,.0f} m あります。全体から {radius:,.0f} m 以内の駐車地点がありません</translation>
+        </message>
+        <message>
+            <source>radio: {why}</source>
+            <translation>通信: {why}</translation>
+        </message>
+        <message>
+            <source>field {fid} is {near:,.0f} m from the nearest road (stop candidate)</source>
+            <translation>圃場 {fid} は最寄りの道路（停車候補）から {near:,.0f} m 離れています</translation>
+        </message>
+        <message>
+            <source>field {fid} reaches {far:,.0f} m from the nearest road (stop candidate); its nearest point is {near:,.0f} m away</source>
+            <translation>圃場 {fid} は最寄りの道路（停車候補）から {far:,.0f} m まで広がっています。最も近い点は {near:,.0f} m です</translation>
+        </message>
+        <message>
+            <source>{label}: trying {n} sub-areas: all fit.</source>
+            <translation>{label}: {n} 個の作業区画を試行中: すべて収まります。</translation>
+        </message>
+        <message>
+            <source>{label}: trying {n} sub-areas: {bad} do not fit one battery cycle yet, searching on ({why}).</source>
+            <translation>{label}: {n} 個の作業区画を試行中: {bad} 個がまだ 1 バッテリーサイクルに収まらないため探索を続けます（{why}）。</translation>
+        </message>
+        <message>
+            <source>No trail fits in any field: {names} is narrower than one {w:g} m swath everywhere (or smaller than one swath square). Check SWATH_WIDTH (metres, e.g. 6.5 for a DJI T16), or that FIELDS holds the fields and not their outlines as thin slivers.</source>
+            <translation>どの圃場にも散布経路が入りません: {names} はどこも散布幅 1 本（{w:g} m）より狭いか、散布幅の正方形より小さいです。SWATH_WIDTH（メートル、例: DJI T16 なら 6.5）を確認するか、FIELDS が細い輪郭線ではなく圃場そのものであることを確認してください。</translation>
+        </message>
+        <message>
             <source>SWATH_WIDTH must be greater than 0 m (got {value!r}).</source>
             <translation>SWATH_WIDTH は 0 m より大きくなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>PATTERN must be one of {choices} (got {value!r}).</source>
+            <translation>PATTERN は {choices} のいずれかでなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>NARROW_PARTS must be one of {choices} (got {value!r}).</source>
+            <translation>NARROW_PARTS は {choices} のいずれかでなければなりません（入力値: {value!r}）。</translation>
         </message>
         <message>
             <source>Nothing is left to spray: the obstacles cover every field.</source>
@@ -90,6 +774,50 @@
         <message>
             <source>The depot's piece of the road network has no place where the car may park.</source>
             <translation>デポのある道路網の部分に、車両が駐車できる場所がありません。</translation>
+        </message>
+        <message>
+            <source>{names}: the NO_FLY areas, grown by CLEARANCE ({c:g} m), close every way into the field from the roads where the car may park, so no UAV can reach it: check NO_FLY (a wood drawn round the field, a gap narrower than twice CLEARANCE), lower CLEARANCE, or leave the field out.</source>
+            <translation>{names}: CLEARANCE（{c:g} m）だけ広げた飛行禁止区域が、車両が駐車できる道路から圃場への道をすべてふさいでいるため、どの UAV も届きません。NO_FLY を確認するか（圃場を囲んで描いた林、CLEARANCE の 2 倍より狭い隙間）、CLEARANCE を下げるか、その圃場を外してください。</translation>
+        </message>
+        <message>
+            <source>FIELDS feature {fid} is left out (all or part of it): the NO_FLY areas, grown by CLEARANCE ({c:g} m), close every way into it from the roads where the car may park; check NO_FLY (a wood drawn round the field, a gap narrower than twice CLEARANCE), lower CLEARANCE, or leave the field out.</source>
+            <translation>FIELDS の地物 {fid}（の全部または一部）を外しました: CLEARANCE（{c:g} m）だけ広げた飛行禁止区域が、車両が駐車できる道路からそこへの道をすべてふさいでいます。NO_FLY を確認するか（圃場を囲んで描いた林、CLEARANCE の 2 倍より狭い隙間）、CLEARANCE を下げるか、その圃場を外してください。</translation>
+        </message>
+        <message>
+            <source>{names} and more</source>
+            <translation>{names} ほか</translation>
+        </message>
+        <message>
+            <source>{names}: the NO_FLY areas, grown by CLEARANCE ({c:g} m), cover the whole field, so no UAV may spray it: leave it out of FIELDS, check that NO_FLY holds only buildings, woods and corridors (not the fields), or lower CLEARANCE.</source>
+            <translation>{names}: CLEARANCE（{c:g} m）だけ広げた飛行禁止区域が圃場全体を覆うため、どの UAV も散布できません。その圃場を FIELDS から外すか、NO_FLY が建物・林・通路だけ（圃場ではない）であることを確認するか、CLEARANCE を下げてください。</translation>
+        </message>
+        <message>
+            <source>The car cannot reach every field from the depot: the roads next to {which} are on a piece of the road network not connected to the depot's. Join the pieces in ROADS (a missing track or a junction without a shared vertex), or plan those fields separately.</source>
+            <translation>車両がデポからすべての圃場に行けません: {which} の隣の道路は、デポの道路網とつながっていない部分にあります。ROADS の途切れをつなぐか（欠けた農道、頂点を共有しない交差点）、それらの圃場を別に計画してください。</translation>
+        </message>
+        <message>
+            <source>Partition: {n} sub-areas (the paper's count {paper}) in {s:.1f} s.</source>
+            <translation>分割: 作業区画 {n} 個（論文の個数 {paper}）、{s:.1f} 秒。</translation>
+        </message>
+        <message>
+            <source>The plan checker rejected the plan, so nothing was written: {problems}</source>
+            <translation>計画チェックが計画を却下したため、何も書き出していません: {problems}</translation>
+        </message>
+        <message>
+            <source>The DEPOT point</source>
+            <translation>DEPOT の点</translation>
+        </message>
+        <message>
+            <source>the farm's centre</source>
+            <translation>農場の中心</translation>
+        </message>
+        <message>
+            <source>{label} ({area:,.0f} m²)</source>
+            <translation>{label}（{area:,.0f} m²）</translation>
+        </message>
+        <message>
+            <source>field {fid} (the nearest road the car can reach from the depot is {d:,.0f} m away)</source>
+            <translation>圃場 {fid}（デポから車両が行ける最寄りの道路まで {d:,.0f} m）</translation>
         </message>
         <message>
             <source>Canceled by the user; nothing was written.</source>
@@ -188,10 +916,6 @@
             <translation>入力</translation>
         </message>
         <message>
-            <source>sub-area</source>
-            <translation>作業区画</translation>
-        </message>
-        <message>
             <source>visit</source>
             <translation>訪問順</translation>
         </message>
@@ -230,10 +954,6 @@
         <message>
             <source>zigzag</source>
             <translation>ジグザグ</translation>
-        </message>
-        <message>
-            <source>UAV</source>
-            <translation>UAV</translation>
         </message>
         <message>
             <source>length m</source>
@@ -476,6 +1196,434 @@
             <translation>、{} % を予備として残す</translation>
         </message>
         <message>
+            <source>The car cannot reach sub-area{s} {names} from {label}: their roads are on a separate piece of the road network ({km}) from the depot's ({depot_km:.1f} km). Join the pieces in ROADS (a missing link, or a track drawn without a shared vertex: snap it, or node the layer at crossings), or move the depot.</source>
+            <translation>車両が {label} から作業区画 {names} に行けません: その道路はデポの道路網（{depot_km:.1f} km）とは別の部分（{km}）にあります。ROADS の途切れをつなぐか（欠けた道路、または頂点を共有せずに描いた道路: スナップするか、交差点でレイヤにノードを作ってください）、デポを移してください。</translation>
+        </message>
+        <message>
+            <source>The parking spacing along roads must be more than 0 m (got {value!r}).</source>
+            <translation>道路沿いの駐車候補の間隔は 0 m より大きくなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>{label} has {n} lines but none of a drivable class ({found}): the car drives only on {drivable}. Use a layer with the farm tracks and roads the car can take, or add their class to the drivable classes.</source>
+            <translation>{label} には {n} 本の線がありますが、車が走れる種類のものがありません（{found}）。車両が走るのは {drivable} だけです。車両が通れる農道と道路のレイヤを使うか、その種類を走行可能な種類に加えてください。</translation>
+        </message>
+        <message>
+            <source>No road joins node {a} at ({ax:.0f}, {ay:.0f}) and node {b} at ({bx:.0f}, {by:.0f}): they are on separate pieces of the road network.</source>
+            <translation>ノード {a}（{ax:.0f}, {ay:.0f}）とノード {b}（{bx:.0f}, {by:.0f}）を結ぶ道路がありません。道路網の別々の部分にあります。</translation>
+        </message>
+        <message>
+            <source>{label} is a {type}, not a line: use a line layer of roads and farm tracks.</source>
+            <translation>{label} は {type} で、線ではありません。道路と農道の線レイヤを使ってください。</translation>
+        </message>
+        <message>
+            <source>the depot</source>
+            <translation>デポ</translation>
+        </message>
+        <message>
+            <source>no class</source>
+            <translation>種類なし</translation>
+        </message>
+        <message>
+            <source>farm {farm}: failed ({k} of {n}).</source>
+            <translation>農場 {farm}: 失敗（{n} 件中 {k} 件目）。</translation>
+        </message>
+        <message>
+            <source>FIELDS features {shown} have no {field} value ({n} of {total}): give every field its farm in {field}, or leave FARM_FIELD empty to plan one farm.</source>
+            <translation>FIELDS の地物 {shown} に {field} の値がありません（{total} 件中 {n} 件）。すべての圃場の {field} に農場を入れるか、1 つの農場として計画するなら FARM_FIELD を空にしてください。</translation>
+        </message>
+        <message>
+            <source>farm {farm}: planned ({k} of {n}).</source>
+            <translation>農場 {farm}: 計画済み（{n} 件中 {k} 件目）。</translation>
+        </message>
+        <message>
+            <source>farm</source>
+            <translation>圃場</translation>
+        </message>
+        <message>
+            <source>status</source>
+            <translation>状態</translation>
+        </message>
+        <message>
+            <source>fields</source>
+            <translation>圃場数</translation>
+        </message>
+        <message>
+            <source>mission h</source>
+            <translation>作業時間 h</translation>
+        </message>
+        <message>
+            <source>coverage</source>
+            <translation>カバレッジ</translation>
+        </message>
+        <message>
+            <source>car km</source>
+            <translation>車両 km</translation>
+        </message>
+        <message>
+            <source>planned in s</source>
+            <translation>計画時間 s</translation>
+        </message>
+        <message>
+            <source>why not planned</source>
+            <translation>計画できなかった理由</translation>
+        </message>
+        <message>
+            <source>Spraying plans: {} farms</source>
+            <translation>散布作業計画: {} 農場</translation>
+        </message>
+        <message>
+            <source>DEPOT has two points with {field} = {key}: keep one depot per farm.</source>
+            <translation>DEPOT に {field} = {key} の点が 2 つあります。農場ごとにデポは 1 つにしてください。</translation>
+        </message>
+        <message>
+            <source>planned</source>
+            <translation>計画済み</translation>
+        </message>
+        <message>
+            <source>every farm planned</source>
+            <translation>すべての農場を計画しました</translation>
+        </message>
+        <message>
+            <source>{} farm(s) not planned: {}</source>
+            <translation>計画できなかった農場 {} 件: {}</translation>
+        </message>
+        <message>
+            <source>its path has fewer than two points</source>
+            <translation>経路の点が 2 つ未満です</translation>
+        </message>
+        <message>
+            <source>its path does not start at its entry and end at its exit</source>
+            <translation>経路が進入点で始まり退出点で終わっていません</translation>
+        </message>
+        <message>
+            <source>its path is not the open trail flown end to end</source>
+            <translation>経路が開いた散布経路を端から端まで飛んでいません</translation>
+        </message>
+        <message>
+            <source>a loop must be left where it was entered</source>
+            <translation>ループは入った点で出なければなりません</translation>
+        </message>
+        <message>
+            <source>its path is {path:,.1f} m long but the loop is {loop:,.1f} m (not flown whole)</source>
+            <translation>経路の長さは {path:,.1f} m ですが、ループは {loop:,.1f} m です（全周を飛んでいません）</translation>
+        </message>
+        <message>
+            <source>its path leaves the trail (a point is {dist:.3g} m off it)</source>
+            <translation>経路が散布経路から外れています（ある点が {dist:.3g} m 離れています）</translation>
+        </message>
+        <message>
+            <source>its path skips a corner of the loop</source>
+            <translation>経路がループの角を飛ばしています</translation>
+        </message>
+        <message>
+            <source>two trails share an id</source>
+            <translation>2 本の散布経路が同じ ID です</translation>
+        </message>
+        <message>
+            <source>{n} sorties but the fleet has {k} UAVs (one sortie each per cycle)</source>
+            <translation>飛行が {n} 回ありますが、機体は {k} 機です（1 サイクルに各 1 回）</translation>
+        </message>
+        <message>
+            <source>{label}: UAV number must be 1..{k}</source>
+            <translation>{label}: UAV 番号は 1..{k} でなければなりません</translation>
+        </message>
+        <message>
+            <source>{label}: the sortie {problem}</source>
+            <translation>{label}: この飛行は{problem}</translation>
+        </message>
+        <message>
+            <source>UAV {uav} flies {n} sorties in one battery cycle</source>
+            <translation>UAV {uav} が 1 バッテリーサイクルで {n} 回飛行します</translation>
+        </message>
+        <message>
+            <source>trail {trail} ({length:,.0f} m) is not flown</source>
+            <translation>散布経路 {trail}（{length:,.0f} m）を飛ぶ機体がありません</translation>
+        </message>
+        <message>
+            <source>{label}: flies trail {trail}, which is not one of the sub-area's trails</source>
+            <translation>{label}: 散布経路 {trail} を飛びますが、作業区画の散布経路ではありません</translation>
+        </message>
+        <message>
+            <source>{label}: trail {trail}: {why}</source>
+            <translation>{label}: 散布経路 {trail}: {why}</translation>
+        </message>
+        <message>
+            <source>{label}: trail {trail}: its path repeats a point</source>
+            <translation>{label}: 散布経路 {trail}: 経路に同じ点が繰り返されています</translation>
+        </message>
+        <message>
+            <source>trail {trail} is flown by {n} UAVs ({uavs})</source>
+            <translation>散布経路 {trail} を {n} 機の UAV が飛びます（{uavs}）</translation>
+        </message>
+        <message>
+            <source>trail {trail} is flown {n} times</source>
+            <translation>散布経路 {trail} を {n} 回飛びます</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: {what} {d:,.0f} m from the car's stop, beyond the {radius:,.0f} m radio range (COMM_RADIUS), at {at} in the layer's CRS. Give the sub-area a stop nearer its middle (STOPS or ROADS), make it smaller, or raise COMM_RADIUS if your radios reach farther.</source>
+            <translation>作業区画 {sid}: {what} {d:,.0f} m 車両の停車地点から離れ、{radius:,.0f} m の通信範囲（COMM_RADIUS）を超えます。位置はレイヤの CRS で {at}。作業区画の中央近くに停車地点を与えるか（STOPS または ROADS）、作業区画を小さくするか、無線がもっと届くなら COMM_RADIUS を上げてください。</translation>
+        </message>
+        <message>
+            <source>its centroid (no STOPS and no ROADS: the car is assumed to park there)</source>
+            <translation>その重心（STOPS も ROADS もないため、車両はそこに駐車するものとします）</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: no stop to plan it from.</source>
+            <translation>作業区画 {sid}: 計画の起点になる停車地点がありません。</translation>
+        </message>
+        <message>
+            <source>The fitness has three weights W1, W2, W3 (got {n}).</source>
+            <translation>適応度の重みは W1、W2、W3 の 3 つです（入力値: {n} 個）。</translation>
+        </message>
+        <message>
+            <source>W1, W2 and W3 are all 0: at least one weight of the fitness must be above 0.</source>
+            <translation>W1、W2、W3 がすべて 0 です。適応度の重みの少なくとも 1 つは 0 より大きくなければなりません。</translation>
+        </message>
+        <message>
+            <source>Nothing is left to spray: the obstacles and NO_FLY areas cover every field.</source>
+            <translation>散布する場所が残っていません。散布禁止区域と飛行禁止区域がすべての圃場を覆っています。</translation>
+        </message>
+        <message>
+            <source>{n} sub-area ids for {m} sub-areas.</source>
+            <translation>作業区画 {m} 個に対して作業区画 ID が {n} 個です。</translation>
+        </message>
+        <message>
+            <source>the parking place on ROADS nearest the whole sub-area</source>
+            <translation>作業区画全体に最も近い ROADS 上の駐車地点</translation>
+        </message>
+        <message>
+            <source>the centre of its smallest enclosing circle (no STOPS and no ROADS: the car is assumed to park there)</source>
+            <translation>最小包含円の中心（STOPS も ROADS もないため、車両はそこに駐車するものとします）</translation>
+        </message>
+        <message>
+            <source> (the GA keeps its best fifth each generation)</source>
+            <translation>（GA は各世代で上位 5 分の 1 を残します）</translation>
+        </message>
+        <message>
+            <source>SUBAREAS has no features: run partitionfarm first, or draw the sub-areas.</source>
+            <translation>SUBAREAS に地物がありません。先に partitionfarm を実行するか、作業区画を描いてください。</translation>
+        </message>
+        <message>
+            <source>No sub-area has a trail: every sub-area is narrower than one swath.</source>
+            <translation>どの作業区画にも散布経路がありません。すべての作業区画が散布幅 1 本より狭いです。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: the UAV plan failed its check, so nothing was written: {problems}</source>
+            <translation>作業区画 {sid}: UAV の計画がチェックに通らなかったため、何も書き出していません: {problems}</translation>
+        </message>
+        <message>
+            <source>{layer} feature {fid} has no whole-number {name} (got {value!r}): use the {layer} output of planuavpaths.</source>
+            <translation>{layer} の地物 {fid} に整数の {name} がありません（入力値: {value!r}）。planuavpaths の {layer} 出力を使ってください。</translation>
+        </message>
+        <message>
+            <source>{layer} feature {fid} has no geometry.</source>
+            <translation>{layer} の地物 {fid} にジオメトリがありません。</translation>
+        </message>
+        <message>
+            <source>{layer} feature {fid} is a {type}; each feature must be one line.</source>
+            <translation>{layer} の地物 {fid} は {type} です。各地物は 1 本の線でなければなりません。</translation>
+        </message>
+        <message>
+            <source>TRAILS has trails for sub-area {sid}, UAV {uav} (e.g. trail {tid}) but UAV_PATHS has no sortie for them: use the TRAILS and UAV_PATHS of the same planuavpaths run.</source>
+            <translation>TRAILS に作業区画 {sid}、UAV {uav} の散布経路（例: 散布経路 {tid}）がありますが、UAV_PATHS にその飛行がありません。同じ planuavpaths の実行の TRAILS と UAV_PATHS を使ってください。</translation>
+        </message>
+        <message>
+            <source>UAV_PATHS has no features: run planuavpaths first.</source>
+            <translation>UAV_PATHS に地物がありません。先に planuavpaths を実行してください。</translation>
+        </message>
+        <message>
+            <source>TRAILS has no features: run planuavpaths first.</source>
+            <translation>TRAILS に地物がありません。先に planuavpaths を実行してください。</translation>
+        </message>
+        <message>
+            <source>The plan checker rejected the car plan, so nothing was written: {problems}</source>
+            <translation>計画チェックが車両の計画を却下したため、何も書き出していません: {problems}</translation>
+        </message>
+        <message>
+            <source>SUBAREAS feature {fid}: subarea_id is {value!r}, not a whole number: number the sub-areas 1, 2, ... (or delete the subarea_id field to use the feature ids).</source>
+            <translation>SUBAREAS の地物 {fid}: subarea_id が {value!r} で、整数ではありません。作業区画に 1, 2, ... と番号を付けてください（または subarea_id フィールドを削除して地物 ID を使ってください）。</translation>
+        </message>
+        <message>
+            <source>SUBAREAS features {a} and {b} both have subarea_id {sid}: every sub-area needs its own id.</source>
+            <translation>SUBAREAS の地物 {a} と {b} がどちらも subarea_id {sid} です。作業区画ごとに別の ID が必要です。</translation>
+        </message>
+        <message>
+            <source>STOPS feature {k} has no point: delete it or draw the stop.</source>
+            <translation>STOPS の地物 {k} に点がありません。削除するか、停車地点を描いてください。</translation>
+        </message>
+        <message>
+            <source>STOPS feature {k}: subarea_id is {value!r}; each stop needs the subarea_id of its sub-area (the STOPS output of partitionfarm has it).</source>
+            <translation>STOPS の地物 {k}: subarea_id が {value!r} です。各停車地点には作業区画の subarea_id が必要です（partitionfarm の STOPS 出力にあります）。</translation>
+        </message>
+        <message>
+            <source>STOPS feature {k}: kind is {value!r}; it must be takeoff, landing, or empty (both).</source>
+            <translation>STOPS の地物 {k}: kind が {value!r} です。takeoff、landing、または空（両方）でなければなりません。</translation>
+        </message>
+        <message>
+            <source>STOPS has points for sub-area(s) {ids}, which are not in SUBAREAS: ignored.</source>
+            <translation>STOPS に SUBAREAS にない作業区画 {ids} の点があります。無視しました。</translation>
+        </message>
+        <message>
+            <source>The STOPS take-off of sub-area {sid}</source>
+            <translation>作業区画 {sid} の STOPS の離陸地点</translation>
+        </message>
+        <message>
+            <source>The STOPS landing of sub-area {sid}</source>
+            <translation>作業区画 {sid} の STOPS の着陸地点</translation>
+        </message>
+        <message>
+            <source>ROADS has no place where the car may park (only motorways or trunk roads): add the farm tracks to ROADS.</source>
+            <translation>ROADS に車両が駐車できる場所がありません（高速道路か幹線道路だけです）。農道を ROADS に加えてください。</translation>
+        </message>
+        <message>
+            <source>SUBAREAS feature {fid} (sub-area {sid}) has nothing to spray: the obstacles cover it. Delete it from SUBAREAS or redraw it.</source>
+            <translation>SUBAREAS の地物 {fid}（作業区画 {sid}）には散布する場所がありません。散布禁止区域が覆っています。SUBAREAS から削除するか、描き直してください。</translation>
+        </message>
+        <message>
+            <source>a trail reaches</source>
+            <translation>散布経路が</translation>
+        </message>
+        <message>
+            <source>TRAILS features {a} and {b} have the same trail_id {tid}.</source>
+            <translation>TRAILS の地物 {a} と {b} が同じ trail_id {tid} です。</translation>
+        </message>
+        <message>
+            <source>UAV_PATHS features {a} and {b} are both sub-area {sid}, UAV {uav}: a UAV flies one sortie per sub-area.</source>
+            <translation>UAV_PATHS の地物 {a} と {b} がどちらも作業区画 {sid}、UAV {uav} です。UAV は作業区画ごとに 1 回飛行します。</translation>
+        </message>
+        <message>
+            <source>UAV_PATHS feature {fid} (sub-area {sid}, UAV {uav}) has no trails in TRAILS: use the TRAILS and UAV_PATHS of the same planuavpaths run.</source>
+            <translation>UAV_PATHS の地物 {fid}（作業区画 {sid}、UAV {uav}）の散布経路が TRAILS にありません。同じ planuavpaths の実行の TRAILS と UAV_PATHS を使ってください。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}, UAV {uav}: two TRAILS features have the same seq.</source>
+            <translation>作業区画 {sid}、UAV {uav}: 2 つの TRAILS 地物が同じ seq です。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}, UAV {uav}: UAV_PATHS feature {fid} ({path:,.0f} m) does not fly the trails TRAILS gives for it ({flown:,.0f} m with the legs between them): use the TRAILS and UAV_PATHS of the same planuavpaths run.</source>
+            <translation>作業区画 {sid}、UAV {uav}: UAV_PATHS の地物 {fid}（{path:,.0f} m）が、TRAILS が示す散布経路（間の移動を含めて {flown:,.0f} m）を飛んでいません。同じ planuavpaths の実行の TRAILS と UAV_PATHS を使ってください。</translation>
+        </message>
+        <message>
+            <source>ROADS has {n} pieces; the car parks on the largest ({km:.1f} km).</source>
+            <translation>ROADS は {n} つの部分に分かれています。車両は最大の部分（{km:.1f} km）に駐車します。</translation>
+        </message>
+        <message>
+            <source>STOPS has two landing points for sub-area {sid}: keep one.</source>
+            <translation>STOPS に作業区画 {sid} の着陸地点が 2 つあります。1 つにしてください。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid} (SUBAREAS feature {fid}): no trail fits in it (every part is narrower than one {w:g} m swath), so it is left out.</source>
+            <translation>作業区画 {sid}（SUBAREAS の地物 {fid}）: 散布経路が入りません（どの部分も散布幅 1 本 {w:g} m より狭い）ので外しました。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}: take-off and landing at {where}, {at}.</source>
+            <translation>作業区画 {sid}: 離着陸地点は{where}、{at}。</translation>
+        </message>
+        <message>
+            <source>UAV {uav} flies</source>
+            <translation>UAV {uav} が</translation>
+        </message>
+        <message>
+            <source>TRAILS feature {fid} (trail {tid}) has fewer than two distinct points.</source>
+            <translation>TRAILS の地物 {fid}（散布経路 {tid}）の異なる点が 2 つ未満です。</translation>
+        </message>
+        <message>
+            <source>STOPS has two takeoff points for sub-area {sid}: keep one.</source>
+            <translation>STOPS に作業区画 {sid} の離陸地点が 2 つあります。1 つにしてください。</translation>
+        </message>
+        <message>
+            <source>FIELDS feature {fid}: the obstacles cover it, so it has nothing to spray.</source>
+            <translation>FIELDS の地物 {fid}: 散布禁止区域が覆っているため、散布する場所がありません。</translation>
+        </message>
+        <message>
+            <source>{what} lies within CLEARANCE ({c:g} m) of a NO_FLY area, where no UAV may take off or land: move it onto a road outside the NO_FLY areas, or lower CLEARANCE.</source>
+            <translation>{what}は飛行禁止区域から CLEARANCE（{c:g} m）以内にあり、そこでは UAV は離着陸できません。飛行禁止区域の外の道路上に移すか、CLEARANCE を下げてください。</translation>
+        </message>
+        <message>
+            <source>The main piece of the road network has no place where the car may park (only motorways or trunk roads): add the farm tracks to ROADS.</source>
+            <translation>道路網の主な部分に車両が駐車できる場所がありません（高速道路か幹線道路だけです）。農道を ROADS に加えてください。</translation>
+        </message>
+        <message>
+            <source>APPLICATION_RATE {rate:g} L/ha lets one {tank:g} L tank spray {m:,.0f} m of a {w:g} m swath, less than one straight run of the trails ({longest:,.0f} m in {where}): at most {works:,.1f} L/ha works with this tank and swath (or give TANK_VOLUME the tank's real litres).</source>
+            <translation>APPLICATION_RATE {rate:g} L/ha では、{tank:g} L のタンク 1 つで散布幅 {w:g} m を {m:,.0f} m しか散布できず、散布経路の 1 本の直線（{where} の {longest:,.0f} m）より短くなります。このタンクと散布幅で使えるのは {works:,.1f} L/ha までです（または TANK_VOLUME にタンクの実際のリットル数を入れてください）。</translation>
+        </message>
+        <message>
+            <source>No DEPOT given: the car starts from the road node nearest {centre} ({x:.0f}, {y:.0f} in the local frame).</source>
+            <translation>DEPOT の指定なし: 車両は{centre}に最も近い道路ノード（局所座標で {x:.0f}, {y:.0f}）から出発します。</translation>
+        </message>
+        <message>
+            <source>DEPOT cannot be snapped: the road graph has no node.</source>
+            <translation>DEPOT をスナップできません: 道路グラフにノードがありません。</translation>
+        </message>
+        <message>
+            <source>DEPOT is {km:,.1f} km from the nearest drivable road of ROADS, so the car's way from it is unknown: put the depot point where the car starts on the farm's roads, add the roads that lead to it to ROADS, or leave DEPOT empty (the car then starts on the road nearest the farm).</source>
+            <translation>DEPOT は ROADS の最寄りの走行可能な道路から {km:,.1f} km 離れているため、そこからの車両の道がわかりません。デポの点を農場の道路上の車両の出発地点に置くか、そこへ通じる道路を ROADS に加えるか、DEPOT を空にしてください（その場合、車両は農場に最も近い道路から出発します）。</translation>
+        </message>
+        <message>
+            <source>DEPOT is {d:,.0f} m from the nearest drivable road; the car starts from that road instead. Move the depot point onto the road network if that is wrong.</source>
+            <translation>DEPOT は最寄りの走行可能な道路から {d:,.0f} m 離れています。車両はその道路から出発します。違う場合はデポの点を道路網の上に移してください。</translation>
+        </message>
+        <message>
+            <source>DEPOT lies inside FIELDS feature {fid}; the car starts from the nearest drivable road, {d:,.0f} m away. Move the depot point onto the road if that is wrong.</source>
+            <translation>DEPOT が FIELDS の地物 {fid} の中にあります。車両は {d:,.0f} m 離れた最寄りの走行可能な道路から出発します。違う場合はデポの点を道路上に移してください。</translation>
+        </message>
+        <message>
+            <source>the sub-areas' centre</source>
+            <translation>作業区画群の中心</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}, UAV {uav}: the sortie would take off at ({x:.1f}, {y:.1f}) but the car stops at ({cx:.1f}, {cy:.1f}): rebuild the sorties with apply_stops().</source>
+            <translation>作業区画 {sid}、UAV {uav}: この飛行は ({x:.1f}, {y:.1f}) で離陸しますが、車両は ({cx:.1f}, {cy:.1f}) に停まります。apply_stops() で飛行を作り直してください。</translation>
+        </message>
+        <message>
+            <source>sub-area {sid}, UAV {uav}: the sortie would land at ({x:.1f}, {y:.1f}) but the car stops at ({cx:.1f}, {cy:.1f}): rebuild the sorties with apply_stops().</source>
+            <translation>作業区画 {sid}、UAV {uav}: この飛行は ({x:.1f}, {y:.1f}) で着陸しますが、車両は ({cx:.1f}, {cy:.1f}) に停まります。apply_stops() で飛行を作り直してください。</translation>
+        </message>
+        <message>
+            <source>field {fid}: {message}</source>
+            <translation>圃場 {fid}: {message}</translation>
+        </message>
+        <message>
+            <source>{n} part of {area} is</source>
+            <translation>{n} 箇所（{area}）は</translation>
+        </message>
+        <message>
+            <source>SWATH_WIDTH must be a number greater than 0 m (got {value!r}).</source>
+            <translation>SWATH_WIDTH は 0 m より大きい数値でなければなりません（入力値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>the whole field ({area}) is</source>
+            <translation>圃場全体（{area}）は</translation>
+        </message>
+        <message>
+            <source>{n} parts of {area} are</source>
+            <translation>{n} 箇所（計 {area}）は</translation>
+        </message>
+        <message>
+            <source>obstacles cover the whole field; nothing to spray, field skipped.</source>
+            <translation>散布禁止区域が圃場全体を覆っています。散布するものがないため、この圃場は飛ばします。</translation>
+        </message>
+        <message>
+            <source>the sprayable area ({area}) is too small to spray; field skipped.</source>
+            <translation>散布可能な面積（{area}）が小さすぎて散布できません。この圃場は飛ばします。</translation>
+        </message>
+        <message>
+            <source>{what} narrower than one swath ({w:g} m) and left unsprayed (only a centre-line pass, drifting beyond the edges, could spray it).</source>
+            <translation>{what}散布幅 1 本（{w:g} m）より狭く、散布しません（縁の外へ薬剤が流れる中心線の 1 回通過でしか散布できません）。</translation>
+        </message>
+        <message>
+            <source>{what} narrower than one swath ({w:g} m) and gets a centre-line pass; the swath sprays up to {r:g} m past the edges there (drift, overspray).</source>
+            <translation>{what}散布幅 1 本（{w:g} m）より狭く、中心線を 1 回通過して散布します。そこでは縁の外 {r:g} m まで薬剤がかかります（ドリフト、区域外散布）。</translation>
+        </message>
+        <message>
+            <source>{what} narrower than one swath ({w:g} m) and gets a centre-line pass; the swath sprays up to {r:g} m past the edges there (drift, overspray). {missed} of it got no pass.</source>
+            <translation>{what}散布幅 1 本（{w:g} m）より狭く、中心線を 1 回通過して散布します。そこでは縁の外 {r:g} m まで薬剤がかかります（ドリフト、区域外散布）。うち {missed} は通過がありません。</translation>
+        </message>
+        <message>
+            <source>{what} narrower than one swath ({w:g} m) and left unsprayed.</source>
+            <translation>{what}散布幅 1 本（{w:g} m）より狭く、散布しません。</translation>
+        </message>
+        <message>
             <source>&amp;Coverage planner</source>
             <translation>散布計画ツール(&amp;C)</translation>
         </message>
@@ -498,14 +1646,6 @@
         <message>
             <source>agriculture</source>
             <translation>農業</translation>
-        </message>
-        <message>
-            <source>coverage</source>
-            <translation>カバレッジ</translation>
-        </message>
-        <message>
-            <source>farm</source>
-            <translation>圃場</translation>
         </message>
         <message>
             <source>crop protection</source>
@@ -648,8 +1788,8 @@
             <translation>作業区画と停車位置の周りのジオフェンス余白 (m)</translation>
         </message>
         <message>
-            <source>Ground-station files</source>
-            <translation>地上局ファイル</translation>
+            <source>GDAL has no LIBKML driver here: install GDAL with libkml to write KML.</source>
+            <translation>この環境の GDAL に LIBKML ドライバがありません。KML を書き出すには libkml 付きの GDAL をインストールしてください。</translation>
         </message>
         <message>
             <source>UAV paths of a plan (planmission's UAV_PATHS, LineStringM)</source>
@@ -704,12 +1844,40 @@
             <translation>{}（'{}'）に座標参照系がありません。planmission が書き出したときの座標参照系を設定してください。</translation>
         </message>
         <message>
+            <source>{} is empty.</source>
+            <translation>{} が空です。</translation>
+        </message>
+        <message>
             <source>UAV_PATHS ('{}') has no M values (seconds since mission start at every vertex): give the UAV_PATHS layer planmission wrote (a LineStringM; a copy saved as plain LineString loses the times).</source>
             <translation>UAV_PATHS（'{}'）に M 値（各頂点の作業開始からの秒）がありません。planmission が書き出した UAV_PATHS レイヤ（LineStringM）を指定してください（通常の LineString として保存したコピーでは時刻が失われます）。</translation>
         </message>
         <message>
+            <source>{} is empty: give the folder to write the mission files into.</source>
+            <translation>{} が空です。ミッションファイルを書き出すフォルダを指定してください。</translation>
+        </message>
+        <message>
+            <source>{} ({}) cannot be written: choose a folder you can write to (e.g. in your home folder).</source>
+            <translation>{}（{}）に書き込めません。書き込めるフォルダを選んでください（例: ホームフォルダ内）。</translation>
+        </message>
+        <message>
+            <source>{} ({}) already holds the mission files of a different plan ({}): choose an empty folder, or set OVERWRITE to replace them.</source>
+            <translation>{}（{}）には別の計画のミッションファイル（{}）があります。空のフォルダを選ぶか、OVERWRITE を設定して置き換えてください。</translation>
+        </message>
+        <message>
+            <source>Wrote {} files for {} sorties into {}.</source>
+            <translation>{1} 回の飛行のファイル {0} 個を {2} に書き出しました。</translation>
+        </message>
+        <message>
+            <source>GDAL could not create {}.</source>
+            <translation>GDAL が {} を作成できませんでした。</translation>
+        </message>
+        <message>
             <source>{} sorties exported ({} firmware, spray {:g} m, transit {:g} m, cruise {:g} m/s); mission items per sortie {}–{}; mission start {}.</source>
             <translation>{} 回の飛行を書き出しました（{} ファームウェア、散布 {:g} m、移動 {:g} m、巡航 {:g} m/s）。飛行あたりのミッション項目 {}–{}、作業開始 {}。</translation>
+        </message>
+        <message>
+            <source>{} sorties have more than {} mission items (most: {}, {}): a flight controller without an SD card may not hold them all; check that the upload completes (ArduPilot keeps missions on the SD card where it has one).</source>
+            <translation>{0} 回の飛行でミッション項目が {1} を超えます（最多: {2}、{3}）。SD カードのないフライトコントローラーではすべて保持できないことがあります。アップロードが完了することを確認してください（ArduPilot は SD カードがあればミッションをそこに保存します）。</translation>
         </message>
         <message>
             <source>{} has no single line geometry: give the UAV_PATHS planmission wrote (one line per sortie).</source>
@@ -722,6 +1890,10 @@
         <message>
             <source>CAR_ROUTE ('{}') has no M values (seconds since mission start): give the CAR_ROUTE planmission wrote, or leave CAR_ROUTE empty.</source>
             <translation>CAR_ROUTE（'{}'）に M 値（作業開始からの秒）がありません。planmission が書き出した CAR_ROUTE を指定するか、CAR_ROUTE を空欄にしてください。</translation>
+        </message>
+        <message>
+            <source>{} ({}) cannot be created ({}): choose a folder you can write to.</source>
+            <translation>{}（{}）を作成できません（{}）。書き込めるフォルダを選んでください。</translation>
         </message>
         <message>
             <source>Farms</source>
@@ -762,6 +1934,18 @@
         <message>
             <source>farm {} was not planned and is missing from every output: {}</source>
             <translation>農場 {} は計画できず、どの出力にも含まれていません：{}</translation>
+        </message>
+        <message>
+            <source>farm {}: {}</source>
+            <translation>農場 {}: {}</translation>
+        </message>
+        <message>
+            <source> (not planned: {})</source>
+            <translation>（計画できなかった農場: {}）</translation>
+        </message>
+        <message>
+            <source>Farm {}</source>
+            <translation>農場 {}</translation>
         </message>
         <message>
             <source>Reading the layers</source>
@@ -850,14 +2034,6 @@
         <message>
             <source>{:,.0f} m² narrower than one swath is left unsprayed: set '{}' to '{}' ({}) to spray it along a centre line, accepting drift beyond the edges.</source>
             <translation>散布幅より狭い {:,.0f} m² が散布されずに残ります。中心線に沿って散布するには「{}」を「{}」({}) にしてください（縁からのはみ出しを許容します）。</translation>
-        </message>
-        <message>
-            <source>yes</source>
-            <translation>はい</translation>
-        </message>
-        <message>
-            <source>no</source>
-            <translation>いいえ</translation>
         </message>
         <message>
             <source>(optional)</source>
@@ -1100,6 +2276,26 @@
             <translation>SUBAREAS（'{}'）に地物がありません。先に partitionfarm を実行するか、作業区画を描いてください。</translation>
         </message>
         <message>
+            <source>No-fly areas (buildings, woods, power lines)</source>
+            <translation>飛行禁止区域（建物、林、電線）</translation>
+        </message>
+        <message>
+            <source>Roads (lines with a highway attribute)</source>
+            <translation>道路（highway 属性のある線）</translation>
+        </message>
+        <message>
+            <source>Depot (car start and end)</source>
+            <translation>デポ（車両の出発・帰着地点）</translation>
+        </message>
+        <message>
+            <source>UAV paths (M = s since start)</source>
+            <translation>UAV の経路（M = 開始からの秒）</translation>
+        </message>
+        <message>
+            <source>Car route (M = s since start)</source>
+            <translation>車両の経路（M = 開始からの秒）</translation>
+        </message>
+        <message>
             <source>Coverage mission (stage by stage)</source>
             <translation>散布作業 (段階ごと)</translation>
         </message>
@@ -1138,6 +2334,22 @@
         <message>
             <source>TRAILS ('{}') has no features: run planuavpaths first.</source>
             <translation>TRAILS（'{}'）に地物がありません。先に planuavpaths を実行してください。</translation>
+        </message>
+        <message>
+            <source>Sub-area %1</source>
+            <translation>作業区画 %1</translation>
+        </message>
+        <message>
+            <source>Sub-area %1 (visit %2)</source>
+            <translation>作業区画 %1（訪問 %2 番目）</translation>
+        </message>
+        <message>
+            <source>takeoff</source>
+            <translation>離陸</translation>
+        </message>
+        <message>
+            <source>landing</source>
+            <translation>着陸</translation>
         </message>
         <message>
             <source>The style file {} is missing from the plugin: {} keeps QGIS's default look.</source>

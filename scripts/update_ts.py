@@ -3,7 +3,8 @@
 Collected from the source (Python's own parser, so implicit string concatenation is one string):
 every ``tr("...")`` / ``self.tr("...")`` call, the labels given to ``add_number``/``add_sink``, the
 labels of ``NUMBER_PARAMS``, the values of ``*_LABELS`` tables and tag tuples, the core's coded
-error templates (``SomeError.coded(code, "template", ...)`` and ``TEMPLATE`` class attributes), the
+message templates (``coded(code, "template", ...)``, ``SomeError.coded(...)`` and ``*TEMPLATE``
+constants), the
 algorithms' ``DISPLAY`` and ``GROUP`` names and the plan checker's item names.
 Translations already in the file are kept, strings no longer in the code are dropped, new ones are
 added unfinished. ``--check`` changes nothing and fails when the file is not up to date or a
@@ -54,7 +55,8 @@ def source_strings(root: Path = ROOT) -> list[str]:
                 names = [t.id for t in targets if isinstance(t, ast.Name)]
                 if not names or node.value is None:
                     continue
-                if names[0] in ("DISPLAY", "GROUP", "TEMPLATE") and isinstance(node.value, ast.Constant):
+                if (names[0] in ("DISPLAY", "GROUP") or names[0].endswith("TEMPLATE")) \
+                        and isinstance(node.value, ast.Constant):
                     found.append(node.value.value)  # an algorithm's name and group, an error's template
                 elif names[0] == "NUMBER_PARAMS":
                     found.extend(elt.elts[1].value for elt in node.value.elts)  # (name, label, integer, group)

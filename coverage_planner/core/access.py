@@ -13,7 +13,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .errors import InputError, MissingDependency
+from .errors import InputError, MissingDependency, coded, in_subarea, joined
 from .model import LENGTH_TOL, Fleet, Point, Sortie, Trail, UavPlan
 from .progress import Progress, check_canceled
 from .sorties import check_sorties, visit_at, visit_for
@@ -912,23 +912,28 @@ def _refine_one(s: Sortie, tmap: dict[int, Trail], fleet: Fleet, *, scip_params:
                   objective_scip=f["obj_scip"], lower_bound=f["lower"], nodes=f["nodes"],
                   n_stretches=f["n_stretches"], time_capped=capped)
     if new is None:
-        why = f"no better access points than the input's (SCIP: {status})"
+        why = coded("MIQP_NO_BETTER", "no better access points than the input's (SCIP: {status})", status=status)
         common["objective_start"] = min(obj_before, f["obj_start"])
         return s, SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_before, s.length,
                                s.length, False, why, **common), f["n_pruned"]
     obj_after = squared_objective(new)
-    why = ""
+    why: str = ""
     viol = fleet.sortie_problems(new)
     if viol:
-        why = "the new access points break a limit: " + "; ".join(viol)
+        why = coded("MIQP_BREAKS_LIMIT", "the new access points break a limit: {problems}",
+                    problems=joined("; ", viol))
     elif fleet.flown_m(new) >= fleet.flown_m(s) - LENGTH_TOL:
-        what = "shorter" if fleet.acceleration <= 0 else "quicker"
-        why = (f"the real flight would not get {what} ({_flight_text(fleet, new)} vs {_flight_text(fleet, s)}): "
-               f"the squared-distance objective is only a proxy")
+        new_t, old_t = _flight_text(fleet, new), _flight_text(fleet, s)
+        if fleet.acceleration <= 0:
+            why = coded("MIQP_NOT_SHORTER", "the real flight would not get shorter ({new} vs {old}): the "
+                        "squared-distance objective is only a proxy", new=new_t, old=old_t)
+        else:
+            why = coded("MIQP_NOT_QUICKER", "the real flight would not get quicker ({new} vs {old}): the "
+                        "squared-distance objective is only a proxy", new=new_t, old=old_t)
     else:
         bad = check_sorties([new], [tmap[v.trail_id] for v in s.visits], fleet)
         if bad:
-            why = "the new sortie fails its check: " + "; ".join(bad)
+            why = coded("MIQP_FAILS_CHECK", "the new sortie fails its check: {problems}", problems=joined("; ", bad))
     kept = not why
     flown = new if kept else s
     return flown, SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_after, s.length,
@@ -953,28 +958,32 @@ def _verdict(plan: UavPlan, out_sorties: list[Sortie], rep: Sequence[SortieRefin
     if problems:
         out_sorties = list(plan.sorties)
         accepted = False
-        message = "kept the GA plan: the refined plan failed its check (" + "; ".join(problems) + ")"
+        message = coded("MIQP_KEPT_CHECK", "kept the GA plan: the refined plan failed its check ({problems})",
+                        problems=joined("; ", problems))
     elif n_kept == 0 or total_after >= total_before - LENGTH_TOL:
         out_sorties = list(plan.sorties)
         accepted = False
-        reasons = "; ".join(f"UAV {r.uav}: {r.reason}" for r in rep if r.reason)
-        message = "kept the GA plan: no sortie got shorter" + (f" ({reasons})" if reasons else "")
+        reasons = [coded("MIQP_UAV_REASON", "UAV {uav}: {reason}", uav=r.uav, reason=r.reason) for r in rep if r.reason]
+        message = coded("MIQP_KEPT_REASONS", "kept the GA plan: no sortie got shorter ({reasons})",
+                        reasons=joined("; ", reasons)) if reasons else \
+            coded("MIQP_KEPT", "kept the GA plan: no sortie got shorter")
     else:
         accepted = True
         if fleet.acceleration <= 0:
             change = f"{total_before:,.0f} m -> {total_after:,.0f} m"
         else:
             change = f"{total_before / fleet.speed / 60:,.1f} min -> {total_after / fleet.speed / 60:,.1f} min"
-        message = f"new access points on {n_kept} of {len(rep)} sorties: total flight {change}"
+        message = coded("MIQP_NEW_ACCESS", "new access points on {kept} of {n} sorties: total flight {change}",
+                        kept=n_kept, n=len(rep), change=change)
         not_kept = [r for r in rep if not r.kept]
         if not_kept:
-            message += "; " + "; ".join(
-                f"UAV {r.uav} kept its GA access points: {r.reason}" for r in not_kept
-            )
+            message = joined("; ", [message, *(coded("MIQP_UAV_KEPT", "UAV {uav} kept its GA access points: {reason}",
+                                                     uav=r.uav, reason=r.reason) for r in not_kept)])
     if time_capped:
         capped_uavs = ", ".join(str(r.uav) for r in rep if r.time_capped)
-        message += (f"; SCIP stopped on its {time_limit_s:g} s safety cap for UAV {capped_uavs} (the machine "
-                    f"is slow or busy): these access points may differ from run to run")
+        message = joined("; ", [message, coded(
+            "MIQP_TIME_CAP", "SCIP stopped on its {cap:g} s safety cap for UAV {uavs} (the machine is slow or busy): "
+            "these access points may differ from run to run", cap=time_limit_s, uavs=capped_uavs)])
     return out_sorties, accepted, message, time_capped
 
 
@@ -1039,19 +1048,19 @@ def refine_access_points(
     t0 = time.perf_counter()
     tmap = _trail_map(trails)
     if not plan.sorties:
-        raise InputError(f"sub-area {plan.subarea_id}: the plan has no sorties to refine.")
+        raise InputError.coded("MIQP_NO_SORTIES", "sub-area {sid}: the plan has no sorties to refine.",
+                               sid=plan.subarea_id)
     for s in plan.sorties:
         for v in s.visits:
             if v.trail_id not in tmap:
-                raise InputError(
-                    f"sub-area {plan.subarea_id}: the plan flies trail {v.trail_id}, which is not given."
-                )
+                raise InputError.coded("MIQP_TRAIL_NOT_GIVEN", "sub-area {sid}: the plan flies trail {trail}, "
+                                       "which is not given.", sid=plan.subarea_id, trail=v.trail_id)
     if start not in ("dp", "input"):
-        raise InputError(f"start must be 'dp' or 'input' (got {start!r}).")
+        raise InputError.coded("MIQP_START", "start must be 'dp' or 'input' (got {value!r}).", value=start)
     if not (time_limit_s > 0 and node_limit >= 1 and mip_gap >= 0 and abs_gap >= 0 and start_spacing > 0
             and prune_rounds >= 0):
-        raise InputError("MIQP settings: need time_limit_s > 0, node_limit >= 1, mip_gap >= 0, abs_gap >= 0, "
-                         "start_spacing > 0 and prune_rounds >= 0.")
+        raise InputError.coded("MIQP_SETTINGS", "MIQP settings: need time_limit_s > 0, node_limit >= 1, "
+                               "mip_gap >= 0, abs_gap >= 0, start_spacing > 0 and prune_rounds >= 0.")
     n_chains = sum(len(_spans(len(s.visits), window)) for s in plan.sorties)
     scip_params = {
         "limits/nodes": int(node_limit),
@@ -1078,9 +1087,9 @@ def refine_access_points(
     miqp_s = time.perf_counter() - t0
     out_sorties, accepted, message, time_capped = _verdict(plan, out_sorties, rep, trails, fleet, time_limit_s)
     if time_capped and progress is not None:
-        progress.warn(f"sub-area {plan.subarea_id}: {message}")
+        progress.warn(in_subarea(plan.subarea_id, message))
     if progress is not None and not accepted:
-        progress.info(f"sub-area {plan.subarea_id}: {message}")
+        progress.info(in_subarea(plan.subarea_id, message))
     inter_b = float(sum(s.inter_trail_length for s in plan.sorties))
     inter_a = float(sum(s.inter_trail_length for s in out_sorties))
     tr_b = float(sum(s.transit_length for s in plan.sorties))
@@ -1172,7 +1181,8 @@ def exact_access_points(
     objective : ``"squared"`` (the MIQP's objective) or ``"euclidean"`` (the real transit).
     """
     if objective not in ("squared", "euclidean"):
-        raise InputError(f"objective must be 'squared' or 'euclidean' (got {objective!r}).")
+        raise InputError.coded("MIQP_OBJECTIVE", "objective must be 'squared' or 'euclidean' (got {value!r}).",
+                               value=objective)
     tmap = _trail_map(trails)
     per: list[float] = []
     bound = 0.0

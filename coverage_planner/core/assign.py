@@ -12,7 +12,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .errors import InfeasibleError, InputError, MissingDependency, PlanCheckError
+from .errors import InfeasibleError, InputError, MissingDependency, PlanCheckError, coded, joined
 from .model import LENGTH_TOL, Fleet, Point, Sortie, Trail, UavPlan
 from .progress import Progress, check_canceled
 from .sorties import build_sortie, check_sorties, encode_point, greedy_sorties
@@ -348,24 +348,25 @@ def _check_inputs(
 ) -> None:
     """Raise the farmer-readable error for a sub-area no plan can serve."""
     if not trails:
-        raise InputError(f"sub-area {subarea_id}: there are no trails to plan (is the sub-area empty?).")
+        raise InputError.coded("GA_NO_TRAILS", "sub-area {sid}: there are no trails to plan (is the sub-area "
+                               "empty?).", sid=subarea_id)
     ids = [t.trail_id for t in trails]
     if len(set(ids)) != len(ids):
-        raise InputError(f"sub-area {subarea_id}: two trails share an id; trail ids must be unique.")
+        raise InputError.coded("GA_TRAIL_IDS", "sub-area {sid}: two trails share an id; trail ids must be unique.",
+                               sid=subarea_id)
     n_uavs = fleet.num_uavs
     total = float(sum(t.length for t in trails))
     if total > n_uavs * fleet.spray_length + LENGTH_TOL:
-        raise InfeasibleError(
-            f"sub-area {subarea_id}: its trails need {total / 1000:,.2f} km of spraying but {n_uavs} UAVs "
-            f"spray {n_uavs * fleet.spray_length / 1000:,.2f} km in one battery cycle (one tank each); "
-            f"make the sub-area smaller or add UAVs."
-        )
+        raise InfeasibleError.coded(
+            "GA_OVER_FLEET", "sub-area {sid}: its trails need {need:,.2f} km of spraying but {k} UAVs spray "
+            "{cap:,.2f} km in one battery cycle (one tank each); make the sub-area smaller or add UAVs.",
+            sid=subarea_id, need=total / 1000, k=n_uavs, cap=n_uavs * fleet.spray_length / 1000)
     for t in trails:
         if t.length > fleet.spray_length + LENGTH_TOL:
-            raise InfeasibleError(
-                f"sub-area {subarea_id}: trail {t.trail_id} is {t.length / 1000:,.2f} km long but one tank "
-                f"sprays {fleet.spray_length / 1000:,.2f} km; split it into arcs first (split_long_trails)."
-            )
+            raise InfeasibleError.coded(
+                "GA_TRAIL_OVER_TANK", "sub-area {sid}: trail {trail} is {length:,.2f} km long but one tank sprays "
+                "{tank:,.2f} km; split it into arcs first (split_long_trails).", sid=subarea_id, trail=t.trail_id,
+                length=t.length / 1000, tank=fleet.spray_length / 1000)
         # The shortest sortie flying only this trail, entered at its best point (vertices and
         # segment midpoints sampled for loops; both directions for open trails).
         c = np.asarray(t.coords, dtype=float)
@@ -382,11 +383,11 @@ def _check_inputs(
         # Metres are a lower bound of flight metres (a UAV never flies faster than SPEED), as an
         # early refusal must be; the exact rule is checked on the plan.
         if t.length + best > fleet.flight_length + LENGTH_TOL:
-            raise InfeasibleError(
-                f"sub-area {subarea_id}: trail {t.trail_id} ({t.length:,.0f} m) is too far from the car: "
-                f"a sortie flying only it is about {t.length + best:,.0f} m but one battery flies "
-                f"{fleet.flight_length:,.0f} m; move the take-off/landing point closer."
-            )
+            raise InfeasibleError.coded(
+                "GA_TRAIL_TOO_FAR", "sub-area {sid}: trail {trail} ({length:,.0f} m) is too far from the car: a "
+                "sortie flying only it is about {sortie:,.0f} m but one battery flies {battery:,.0f} m; move the "
+                "take-off/landing point closer.", sid=subarea_id, trail=t.trail_id, length=t.length,
+                sortie=t.length + best, battery=fleet.flight_length)
 
 
 def _access_rounds(
@@ -524,12 +525,11 @@ def _final_sorties(pb: _Problem, best_keys: np.ndarray, best: _Eval, greedy, gre
     if greedy is not None and greedy_eval is not None and greedy_eval.fitness < _fit(best):
         sorties = greedy  # cannot happen when the seed decodes to the witness, kept as a guard
         best_keys, _ = _keys_of(greedy, trails)
-        notes.append("the GA found nothing better than the greedy baseline")
+        notes.append(coded("GA_GREEDY_BEST", "the GA found nothing better than the greedy baseline"))
     problems = check_sorties(sorties, trails, fleet)
     if problems:
-        raise PlanCheckError(
-            f"sub-area {subarea_id}: the assignment failed its check: " + "; ".join(problems)
-        )
+        raise PlanCheckError.coded("GA_CHECK_FAILED", "sub-area {sid}: the assignment failed its check: {problems}",
+                                   sid=subarea_id, problems=joined("; ", problems))
     return sorties, best_keys, notes
 
 
@@ -537,15 +537,17 @@ def _warn_after(router: _Router, sorties: Sequence[Sortie], n_uavs: int, subarea
                 progress: Progress | None) -> int:
     """Notes (and warnings) on time-capped solves and idle UAVs; returns the idle UAVs."""
     if router.n_time_capped:
-        msg = (f"sub-area {subarea_id}: {router.n_time_capped} of {router.n_solves} routing solves stopped on "
-               f"their time limit (the machine is slow or busy), so this plan may differ from run to run; "
-               f"raise the solve time limit to make it repeatable")
+        msg = coded("GA_TIME_CAPPED", "sub-area {sid}: {capped} of {solves} routing solves stopped on their time "
+                    "limit (the machine is slow or busy), so this plan may differ from run to run; raise the solve "
+                    "time limit to make it repeatable", sid=subarea_id, capped=router.n_time_capped,
+                    solves=router.n_solves)
         notes.append(msg)
         if progress is not None:
             progress.warn(msg)
     idle = n_uavs - len(sorties)
     if idle > 0:
-        msg = f"sub-area {subarea_id}: {idle} of {n_uavs} UAVs have nothing to fly and stay on the car"
+        msg = coded("GA_IDLE_UAVS", "sub-area {sid}: {idle} of {k} UAVs have nothing to fly and stay on the car",
+                    sid=subarea_id, idle=idle, k=n_uavs)
         notes.append(msg)
         if progress is not None:
             progress.warn(msg)
@@ -641,11 +643,10 @@ def plan_subarea(
     if elites is None:
         elites = max(1, population // 5)
     if population < 2 or elites < 1 or elites >= population:
-        raise InputError(
-            f"GA settings: need population >= 2 and 1 <= elites < population (got {population}, {elites})."
-        )
+        raise InputError.coded("GA_POPULATION", "GA settings: need population >= 2 and 1 <= elites < population "
+                               "(got {population}, {elites}).", population=population, elites=elites)
     if not (0.0 <= crossover_rate <= 1.0 and 0.0 <= mutation_rate <= 1.0):
-        raise InputError("GA settings: crossover_rate and mutation_rate must be in [0, 1].")
+        raise InputError.coded("GA_RATES", "GA settings: crossover_rate and mutation_rate must be in [0, 1].")
     rng = np.random.default_rng(seed)
     pb = _problem(trails, takeoff, landing, fleet)
     router = _Router(pb, solve_time_limit_ms, solve_improvements)
@@ -682,14 +683,13 @@ def plan_subarea(
         history.append(longest(best))
     if best is None or best.missing > 0:
         need = float(sum(t.length for t in trails))
-        left = f" (the best found leaves {best.missing} out)" if best is not None else ""
-        raise InfeasibleError(
-            f"sub-area {subarea_id}: no assignment of its {n} trails{left} ({need / 1000:,.2f} km of "
-            f"spraying) to "
-            f"{n_uavs} UAVs keeps every sortie within one tank ({fleet.spray_length:,.0f} m) and one battery "
-            f"({fleet.flight_length:,.0f} m, car legs included); make the sub-area smaller or move the car "
-            f"closer."
-        )
+        left = coded("GA_LEAVES_OUT", " (the best found leaves {missing} out)", missing=best.missing) \
+            if best is not None else ""
+        raise InfeasibleError.coded(
+            "GA_INFEASIBLE", "sub-area {sid}: no assignment of its {n} trails{left} ({need:,.2f} km of spraying) to "
+            "{k} UAVs keeps every sortie within one tank ({tank:,.0f} m) and one battery ({battery:,.0f} m, car "
+            "legs included); make the sub-area smaller or move the car closer.", sid=subarea_id, n=n, left=left,
+            need=need / 1000, k=n_uavs, tank=fleet.spray_length, battery=fleet.flight_length)
     sorties, best_keys, notes = _final_sorties(pb, best_keys, best, greedy, greedy_eval, trails, fleet, notes,
                                                subarea_id, takeoff, landing)
     idle = _warn_after(router, sorties, n_uavs, subarea_id, notes, progress)

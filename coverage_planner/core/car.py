@@ -15,7 +15,7 @@ import numpy as np
 import shapely
 from scipy.sparse.csgraph import dijkstra
 
-from .errors import InfeasibleError, InputError, RoadError
+from .errors import InfeasibleError, InputError, RoadError, Text, coded, joined
 from .model import (
     LENGTH_TOL,
     TIME_TOL,
@@ -127,8 +127,8 @@ def _circle_exit(p0: np.ndarray, p1: np.ndarray, centre: np.ndarray, radius: flo
 class _NotInComponentError(RoadError):
     """Internal: the sub-area's only roads are on another piece of the network."""
 
-    def __init__(self, subarea_id: int, message: str) -> None:
-        super().__init__(message)
+    def __init__(self, subarea_id: int, message: Text) -> None:
+        super().__init__(str(message), code=message.code, template=message.template, params=message.params)
         self.subarea_id = subarea_id
 
 
@@ -176,20 +176,19 @@ def choose_stops(
     t_start = time.perf_counter()
     sid = plan.subarea_id
     if not (math.isfinite(radio_margin) and 0.0 <= radio_margin < fleet.comm_radius):
-        raise InputError(
-            f"radio_margin must be at least 0 m and less than COMM_RADIUS ({fleet.comm_radius:g} m); "
-            f"got {radio_margin!r}."
-        )
+        raise InputError.coded("RADIO_MARGIN", "radio_margin must be at least 0 m and less than COMM_RADIUS "
+                               "({radius:g} m); got {value!r}.", radius=fleet.comm_radius, value=radio_margin)
     radius = fleet.comm_radius - radio_margin
     for s in plan.sorties:
         if s.spray_length > fleet.spray_length + LENGTH_TOL:
-            raise InfeasibleError(
-                f"sub-area {sid}, UAV {s.uav}: the sortie sprays {s.spray_length:,.0f} m but one tank "
-                f"sprays {fleet.spray_length:,.0f} m, wherever the car stops: re-plan the sub-area."
-            )
+            raise InfeasibleError.coded(
+                "CAR_SORTIE_OVER_TANK", "sub-area {sid}, UAV {uav}: the sortie sprays {spray:,.0f} m but one tank "
+                "sprays {tank:,.0f} m, wherever the car stops: re-plan the sub-area.", sid=sid, uav=s.uav,
+                spray=s.spray_length, tank=fleet.spray_length)
     flights = [_Flight.of(s, fleet) for s in plan.sorties if s.visits]
     if not flights:
-        raise InfeasibleError(f"sub-area {sid}: no sortie flies anything, so there is nothing to stop for.")
+        raise InfeasibleError.coded("CAR_NOTHING_TO_STOP_FOR", "sub-area {sid}: no sortie flies anything, so there "
+                                    "is nothing to stop for.", sid=sid)
     if witness is None:
         witness = _default_witness(plan)
     search = _StopSearch.build(graph, flights, fleet, car, radius=radius, witness=witness, component=component,
@@ -298,10 +297,10 @@ class _StopSearch:
             wn, wd = graph.snap([witness], parking_only=True, component=component)
             w_node = int(wn[0])
             if progress is not None and w_node >= 0 and wd[0] > 1.0:
-                progress.warn(
-                    f"sub-area {sid}: the partition's car stop is {wd[0]:,.0f} m from the nearest place the car "
-                    "may park on the depot's roads; that place was checked instead."
-                )
+                progress.warn(coded(
+                    "CAR_WITNESS_MOVED", "sub-area {sid}: the partition's car stop is {d:,.0f} m from the nearest "
+                    "place the car may park on the depot's roads; that place was checked instead.", sid=sid,
+                    d=float(wd[0])))
             if w_node >= 0 and shapely.distance(hull, shapely.Point(graph.point(w_node))) > radius:
                 w_node = -1
             if w_node >= 0 and w_node not in set(cand.tolist()):
@@ -458,18 +457,14 @@ def _no_stop_error(graph: RoadGraph, sid: int, hull, radius: float, component: i
         d_any, n_any = _nearest_parking(graph, hull, None)
         if d_any <= radius:
             c = int(graph.component[n_any])
-            return _NotInComponentError(
-                sid,
-                f"sub-area {sid}: its roads ({graph.component_length[c] / 1000:.1f} km, nearest "
-                f"{d_any:,.0f} m away) are not connected to the depot's road network",
-            )
-    where = "no road the car may park on" if not math.isfinite(d_here) else (
-        f"the nearest road the car may park on is {d_here:,.0f} m from where the UAVs fly"
-    )
-    return RoadError(
-        f"sub-area {sid}: {where}, beyond the {radius:,.0f} m radio range. Add the farm track that "
-        "serves it to ROADS, or raise COMM_RADIUS if your radios reach farther."
-    )
+            return _NotInComponentError(sid, coded(
+                "CAR_ROADS_APART", "sub-area {sid}: its roads ({km:.1f} km, nearest {d:,.0f} m away) are not "
+                "connected to the depot's road network", sid=sid, km=graph.component_length[c] / 1000, d=d_any))
+    where = coded("CAR_NO_PARKING_ROAD", "no road the car may park on") if not math.isfinite(d_here) else coded(
+        "CAR_NEAREST_PARKING", "the nearest road the car may park on is {d:,.0f} m from where the UAVs fly", d=d_here)
+    return RoadError.coded(
+        "CAR_NO_STOP", "sub-area {sid}: {where}, beyond the {radius:,.0f} m radio range. Add the farm track that "
+        "serves it to ROADS, or raise COMM_RADIUS if your radios reach farther.", sid=sid, where=where, radius=radius)
 
 
 def _no_feasible_error(
@@ -477,16 +472,16 @@ def _no_feasible_error(
     best: float, fleet: Fleet,
 ) -> RoadError:
     d_here, _ = _nearest_parking(graph, hull, component)
-    closest = f"; the closest pair leaves a UAV {best:,.0f} m from the car" if math.isfinite(best) else (
-        "; no pair lets every battery last (the car legs make a sortie longer than "
-        f"{fleet.flight_length:,.0f} m) or lets the car reach the landing stop before the first landing"
-    )
-    return RoadError(
-        f"sub-area {sid}: no road stops keep every UAV within the {radius:,.0f} m radio range: "
-        f"{m} parking spot{'s' if m != 1 else ''} within range of the sub-area (nearest {d_here:,.0f} m "
-        f"away), {checks} pair{'s' if checks != 1 else ''} checked{closest}. Re-plan the sub-area "
-        "smaller, add roads to ROADS, or raise COMM_RADIUS if your radios reach farther."
-    )
+    closest = coded("CAR_CLOSEST_PAIR", "; the closest pair leaves a UAV {d:,.0f} m from the car", d=best) \
+        if math.isfinite(best) else coded(
+            "CAR_NO_PAIR", "; no pair lets every battery last (the car legs make a sortie longer than {battery:,.0f} "
+            "m) or lets the car reach the landing stop before the first landing", battery=fleet.flight_length)
+    return RoadError.coded(
+        "CAR_NO_FEASIBLE_STOPS", "sub-area {sid}: no road stops keep every UAV within the {radius:,.0f} m radio "
+        "range: {m} parking spot{spots} within range of the sub-area (nearest {d:,.0f} m away), {checks} "
+        "pair{pairs} checked{closest}. Re-plan the sub-area smaller, add roads to ROADS, or raise COMM_RADIUS if "
+        "your radios reach farther.", sid=sid, radius=radius, m=m, spots="s" if m != 1 else "", d=d_here,
+        checks=checks, pairs="s" if checks != 1 else "", closest=closest)
 
 
 def choose_all_stops(
@@ -515,7 +510,7 @@ def choose_all_stops(
     dnode, _ = graph.snap([depot])
     comp = int(graph.component[int(dnode[0])])
     out: dict[int, SubAreaStops] = {}
-    unreachable: list[str] = []
+    unreachable: list[Text] = []
     n = max(len(plans), 1)
     for k, plan in enumerate(plans):
         check_canceled(progress)
@@ -527,16 +522,15 @@ def choose_all_stops(
                 progress=SubProgress(progress, k / n, (k + 1) / n) if progress is not None else None,
             )
         except _NotInComponentError as e:
-            unreachable.append(str(e))
+            unreachable.append(e.text)
         if progress is not None:
             progress.set_fraction((k + 1) / n)
     if unreachable:
-        raise RoadError(
-            "The car cannot reach every sub-area from the depot: " + "; ".join(unreachable)
-            + f" (the depot's network is {graph.component_length[comp] / 1000:.1f} km). Join the "
-            "pieces in ROADS (a missing link, or tracks drawn without a shared vertex: snap them or "
-            "node the layer at crossings), or move the depot."
-        )
+        raise RoadError.coded(
+            "CAR_UNREACHABLE", "The car cannot reach every sub-area from the depot: {which} (the depot's network is "
+            "{km:.1f} km). Join the pieces in ROADS (a missing link, or tracks drawn without a shared vertex: snap "
+            "them or node the layer at crossings), or move the depot.", which=joined("; ", unreachable),
+            km=graph.component_length[comp] / 1000)
     return out
 
 
@@ -584,7 +578,7 @@ def _solve_atsp(
         rm.ROUTING_FAIL_TIMEOUT: "time limit, no solution",
     }.get(routing.status(), f"status {routing.status()}")
     if sol is None:
-        raise RoadError(f"OR-Tools found no car tour ({status}).")
+        raise RoadError.coded("CAR_NO_TOUR", "OR-Tools found no car tour ({status}).", status=status)
     order = []
     idx = routing.Start(0)
     idx = sol.Value(routing.NextVar(idx))

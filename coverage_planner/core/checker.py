@@ -15,6 +15,7 @@ import shapely
 from shapely.geometry import LineString
 from shapely.geometry.base import BaseGeometry
 
+from .errors import Text, coded, in_subarea, joined
 from .model import LENGTH_TOL, TIME_TOL, Fleet, Trail, UavPlan
 
 #: Coverage of the coverable area below this fails the plan. Offset loops leave a dry wedge of
@@ -49,8 +50,16 @@ class PlanCheck:
         return all(i.ok for i in self.items)
 
     def failures(self) -> list[str]:
-        return [f"{i.name}: {i.value} (limit {i.limit}){'; ' + i.detail if i.detail else ''}"
+        return [coded("CHECK_FAILED_DETAIL", "{name}: {value} (limit {limit}); {detail}", name=check_name(i.name),
+                      value=i.value, limit=i.limit, detail=i.detail) if i.detail else
+                coded("CHECK_FAILED", "{name}: {value} (limit {limit})", name=check_name(i.name), value=i.value,
+                      limit=i.limit)
                 for i in self.items if not i.ok]
+
+
+def check_name(name: str) -> Text:
+    """A check's name (one of the :class:`CheckItem` names) as a translatable text."""
+    return Text(name, "CHECK_NAME", name)
 
 
 #: Metres between the samples of the checker's own speed profile (:func:`envelope_flight_s`).
@@ -118,19 +127,26 @@ def _no_fly_items(fleet: Fleet, paths: list, timeline) -> list[CheckItem]:
         for i in near:
             d = float(shapely.distance(line, areas[int(i)]))
             if d < keep or (keep == 0 and line.crosses(areas[int(i)])):
-                bad.append(f"sortie {k + 1} comes within {d:.2f} m of NO_FLY area {int(i) + 1}")
+                bad.append(coded("CHECK_NO_FLY_PATH", "sortie {k} comes within {d:.2f} m of NO_FLY area {area}",
+                                 k=k + 1, d=d, area=int(i) + 1))
     stops_bad = []
     for st in timeline.stops:
         d = float(min((shapely.distance(shapely.Point(st.point), areas[int(i)])
                        for i in tree.query(shapely.Point(st.point), predicate="dwithin", distance=keep + 1.0)),
                       default=math.inf))
         if d < keep:
-            stops_bad.append(f"sub-area {st.subarea_id} {st.kind} stop {d:.2f} m from a NO_FLY area")
+            if st.kind == "takeoff":
+                stops_bad.append(coded("CHECK_NO_FLY_TAKEOFF", "sub-area {sid} takeoff stop {d:.2f} m from a NO_FLY "
+                                       "area", sid=st.subarea_id, d=d))
+            else:
+                stops_bad.append(coded("CHECK_NO_FLY_LANDING", "sub-area {sid} landing stop {d:.2f} m from a NO_FLY "
+                                       "area", sid=st.subarea_id, d=d))
     return [
-        CheckItem("no UAV path enters a NO_FLY area or its clearance", not bad, f"{len(bad)} path(s)",
-                  f"0 within {keep:g} m", "; ".join(bad[:5])),
-        CheckItem("no take-off or landing within the NO_FLY clearance", not stops_bad, f"{len(stops_bad)} stop(s)",
-                  "0", "; ".join(stops_bad[:5])),
+        CheckItem("no UAV path enters a NO_FLY area or its clearance", not bad,
+                  coded("CHECK_N_PATHS", "{n} path(s)", n=len(bad)),
+                  coded("CHECK_ZERO_WITHIN", "0 within {keep:g} m", keep=keep), joined("; ", bad[:5])),
+        CheckItem("no take-off or landing within the NO_FLY clearance", not stops_bad,
+                  coded("CHECK_N_STOPS", "{n} stop(s)", n=len(stops_bad)), "0", joined("; ", stops_bad[:5])),
     ]
 
 
@@ -184,15 +200,18 @@ def check_plan(
     unflown = by_sub.pop(-1, [])
     problems: list[str] = []
     if unflown:
-        problems.append(f"{len(unflown)} trail(s) flown by no UAV (e.g. trail {unflown[0].trail_id})")
+        problems.append(coded("CHECK_UNFLOWN", "{n} trail(s) flown by no UAV (e.g. trail {trail})", n=len(unflown),
+                              trail=unflown[0].trail_id))
     for sid, plan in plans.items():
         for msg in check_sorties(plan.sorties, by_sub.get(sid, []), fleet):
-            problems.append(f"sub-area {sid}: {msg}")
+            problems.append(in_subarea(sid, msg))
     extra = set(trail_sub) - set(tmap)
     if extra:
-        problems.append(f"sorties fly trails that are not in the plan: {sorted(extra)[:5]}")
+        problems.append(coded("CHECK_EXTRA_TRAILS", "sorties fly trails that are not in the plan: {ids}",
+                              ids=sorted(extra)[:5]))
     items.append(CheckItem("every trail flown once, by one UAV, within both limits", not problems,
-                           f"{len(problems)} problem(s)", "0", "; ".join(problems[:5])))
+                           coded("CHECK_N_PROBLEMS", "{n} problem(s)", n=len(problems)), "0",
+                           joined("; ", problems[:5])))
 
     n_sorties = sum(len(p.sorties) for p in plans.values())
     worst_spray = max((s.spray_length for p in plans.values() for s in p.sorties), default=0.0)
@@ -201,17 +220,20 @@ def check_plan(
     battery_s = fleet.flight_length / fleet.speed
     worst_s = max((envelope_flight_s(xy, fleet.speed, fleet.acceleration) for xy in paths), default=0.0)
     items.append(CheckItem("longest spray of a sortie", worst_spray <= fleet.spray_length + LENGTH_TOL,
-                           f"{worst_spray:,.0f} m", f"≤ {fleet.spray_length:,.0f} m (one tank)",
-                           f"{n_sorties} sorties"))
+                           f"{worst_spray:,.0f} m", coded("CHECK_ONE_TANK", "≤ {m:,.0f} m (one tank)",
+                                                          m=fleet.spray_length),
+                           coded("CHECK_N_SORTIES", "{n} sorties", n=n_sorties)))
     if fleet.acceleration <= 0:
         items.append(CheckItem("longest flight of a sortie", worst_flight <= fleet.flight_length + LENGTH_TOL,
-                               f"{worst_flight:,.0f} m", f"≤ {fleet.flight_length:,.0f} m (one battery)"))
+                               f"{worst_flight:,.0f} m", coded("CHECK_ONE_BATTERY", "≤ {m:,.0f} m (one battery)",
+                                                               m=fleet.flight_length)))
     else:
         items.append(CheckItem("longest flight of a sortie, braking for corners",
                                worst_s <= battery_s + FLIGHT_TOL_S, f"{worst_s / 60:,.2f} min",
-                               f"≤ {battery_s / 60:,.2f} min (one battery)",
-                               f"the longest flies {worst_flight:,.0f} m at up to {fleet.speed:g} m/s, "
-                               f"{fleet.acceleration:g} m/s² to speed up and slow down"))
+                               coded("CHECK_ONE_BATTERY_MIN", "≤ {min:,.2f} min (one battery)", min=battery_s / 60),
+                               coded("CHECK_BRAKING", "the longest flies {m:,.0f} m at up to {speed:g} m/s, {acc:g} "
+                                     "m/s² to speed up and slow down", m=worst_flight, speed=fleet.speed,
+                                     acc=fleet.acceleration)))
 
     if fleet.no_fly is not None and fleet.no_fly.areas:
         items.extend(_no_fly_items(fleet, paths, timeline))
@@ -220,16 +242,21 @@ def check_plan(
     bad_radio = [r for r in timeline.radio if not r.ok]
     items.append(CheckItem("UAV-car distance at every moment", not bad_radio, f"{worst_radio:,.0f} m",
                            f"≤ {fleet.comm_radius:,.0f} m",
-                           "; ".join(f"sub-area {r.subarea_id}, UAV {r.uav}: {r.worst_m:,.0f} m at "
-                                     f"{r.at_s / 60:.1f} min" for r in bad_radio[:5])))
+                           joined("; ", [coded("CHECK_RADIO_AT", "sub-area {sid}, UAV {uav}: {m:,.0f} m at {min:.1f} "
+                                               "min", sid=r.subarea_id, uav=r.uav, m=r.worst_m, min=r.at_s / 60)
+                                         for r in bad_radio[:5]])))
     items.append(CheckItem("battery and tank (timeline)", not timeline.battery,
-                           f"{len(timeline.battery)} violation(s)", "0", "; ".join(timeline.battery[:5])))
+                           coded("CHECK_N_VIOLATIONS", "{n} violation(s)", n=len(timeline.battery)), "0",
+                           joined("; ", timeline.battery[:5])))
 
     route = np.asarray(timeline.car_route, dtype=float).reshape(-1, 3)
     off, _ = car_off_road(route[:, :2], graph)
-    items.append(CheckItem("car on the roads", off <= ROAD_TOL, f"{off:.3f} m off", f"≤ {ROAD_TOL} m"))
+    items.append(CheckItem("car on the roads", off <= ROAD_TOL, coded("CHECK_M_OFF", "{m:.3f} m off", m=off),
+                           f"≤ {ROAD_TOL} m"))
     times_ok = not _backwards(route, timeline)
-    items.append(CheckItem("times never run backwards", times_ok, "yes" if times_ok else "no", "monotone"))
+    items.append(CheckItem("times never run backwards", times_ok,
+                           coded("CHECK_YES", "yes") if times_ok else coded("CHECK_NO", "no"),
+                           coded("CHECK_MONOTONE", "monotone")))
 
     outside = 0.0
     spray_grown = sprayable.buffer(TRAIL_TOL)
@@ -238,8 +265,9 @@ def check_plan(
         line = LineString(t.coords)
         if not spray_grown.contains(line):
             outside = max(outside, line.difference(spray_grown).length)
-    items.append(CheckItem("trails inside the sprayable area", outside == 0.0, f"{outside:.2f} m outside",
-                           f"0 m (tolerance {TRAIL_TOL} m)"))
+    items.append(CheckItem("trails inside the sprayable area", outside == 0.0,
+                           coded("CHECK_M_OUTSIDE", "{m:.2f} m outside", m=outside),
+                           coded("CHECK_TOLERANCE", "0 m (tolerance {tol} m)", tol=TRAIL_TOL)))
     return PlanCheck(tuple(items), cs.coverage, cs.overspray, cs.raw_share)
 
 
@@ -247,10 +275,11 @@ def _backwards(route: np.ndarray, timeline) -> list[str]:
     """Who runs backwards in time: the car (``route`` rows x, y, t) and the timed sorties."""
     out = []
     if len(route) > 1 and np.any(np.diff(route[:, 2]) < -TIME_TOL):
-        out.append("the car's times run backwards")
+        out.append(coded("CHECK_CAR_BACKWARDS", "the car's times run backwards"))
     for ts in timeline.sorties:
         if np.any(np.diff(np.asarray(ts.times)) < -TIME_TOL):
-            out.append(f"sub-area {ts.subarea_id}, UAV {ts.uav}: times run backwards")
+            out.append(coded("CHECK_UAV_BACKWARDS", "sub-area {sid}, UAV {uav}: times run backwards",
+                             sid=ts.subarea_id, uav=ts.uav))
     return out
 
 
@@ -275,15 +304,16 @@ def check_car_plan(plans: Mapping[int, UavPlan], timeline, graph, fleet: Fleet) 
 
     out: list[str] = []
     for sid, plan in plans.items():
-        out.extend(f"sub-area {sid}: {m}" for m in check_sorties(plan.sorties, trails_of_plan(plan), fleet))
+        out.extend(in_subarea(sid, m) for m in check_sorties(plan.sorties, trails_of_plan(plan), fleet))
     out.extend(timeline.battery)
     for r in timeline.radio:  # against this fleet's radio range, whatever the timeline was made with
         if r.worst_m > fleet.comm_radius + LENGTH_TOL:
-            out.append(f"sub-area {r.subarea_id}: UAV {r.uav} is {r.worst_m:,.0f} m from the car at "
-                       f"{r.at_s / 60:.1f} min, beyond the {fleet.comm_radius:,.0f} m radio range")
+            out.append(coded("CHECK_RADIO_BEYOND", "sub-area {sid}: UAV {uav} is {m:,.0f} m from the car at {min:.1f} "
+                             "min, beyond the {radius:,.0f} m radio range", sid=r.subarea_id, uav=r.uav, m=r.worst_m,
+                             min=r.at_s / 60, radius=fleet.comm_radius))
     route = np.asarray(timeline.car_route, dtype=float).reshape(-1, 3)
     off, _ = car_off_road(route[:, :2], graph)
     if off > ROAD_TOL:
-        out.append(f"the car route leaves the roads by {off:.2f} m")
+        out.append(coded("CHECK_CAR_OFF_ROAD", "the car route leaves the roads by {m:.2f} m", m=off))
     out.extend(_backwards(route, timeline))
     return out

@@ -31,7 +31,7 @@ import math
 from dataclasses import dataclass, field
 from typing import Iterable, Sequence
 
-from .errors import InputError
+from .errors import InputError, Text, coded
 
 LonLat = tuple[float, float]
 
@@ -130,18 +130,21 @@ class ExportSettings:
 def check_settings(s: ExportSettings) -> None:
     """Bad parameters raise :class:`ExportError` naming the parameter and the remedy."""
     if not (math.isfinite(s.spray_altitude) and 0 < s.spray_altitude <= MAX_SPRAY_ALTITUDE):
-        raise ExportError(
-            f"SPRAY_ALTITUDE must be more than 0 m and at most {MAX_SPRAY_ALTITUDE:g} m above the take-off "
-            f"point (got {s.spray_altitude:g} m): spraying UAVs fly 2-5 m above the crop.")
+        raise ExportError.coded(
+            "EXPORT_SPRAY_ALTITUDE", "SPRAY_ALTITUDE must be more than 0 m and at most {top:g} m above the take-off "
+            "point (got {value:g} m): spraying UAVs fly 2-5 m above the crop.", top=MAX_SPRAY_ALTITUDE,
+            value=s.spray_altitude)
     if not (math.isfinite(s.transit) and 0 < s.transit <= 120):
-        raise ExportError(f"TRANSIT_ALTITUDE must be more than 0 m and at most 120 m (got {s.transit:g} m); "
-                          "leave it empty to fly transit at SPRAY_ALTITUDE.")
+        raise ExportError.coded("EXPORT_TRANSIT_ALTITUDE", "TRANSIT_ALTITUDE must be more than 0 m and at most 120 m "
+                                "(got {value:g} m); leave it empty to fly transit at SPRAY_ALTITUDE.", value=s.transit)
     if s.firmware not in FIRMWARES:
-        raise ExportError(f"FIRMWARE must be one of {', '.join(FIRMWARES)} (got {s.firmware!r}).")
+        raise ExportError.coded("EXPORT_FIRMWARE", "FIRMWARE must be one of {choices} (got {value!r}).",
+                                choices=", ".join(FIRMWARES), value=s.firmware)
     if not (math.isfinite(s.speed) and s.speed > 0):
-        raise ExportError(f"SPEED must be greater than 0 m/s (got {s.speed!r}).")
+        raise ExportError.coded("EXPORT_SPEED", "SPEED must be greater than 0 m/s (got {value!r}).", value=s.speed)
     if not (math.isfinite(s.fence_margin) and s.fence_margin >= 0):
-        raise ExportError(f"FENCE_MARGIN must be 0 m or more (got {s.fence_margin!r}).")
+        raise ExportError.coded("EXPORT_FENCE_MARGIN", "FENCE_MARGIN must be 0 m or more (got {value!r}).",
+                                value=s.fence_margin)
 
 
 # ------------------------------------------------------------------------------ geometry
@@ -199,9 +202,11 @@ def sortie_stem(subarea_id: int, uav: int) -> str:
     return f"subarea_{subarea_id}_uav_{uav}"
 
 
-def _label(s: SortieIn) -> str:
-    fid = f" (feature {s.fid})" if s.fid is not None else ""
-    return f"UAV_PATHS sortie sub-area {s.subarea_id}, UAV {s.uav}{fid}"
+def _label(s: SortieIn) -> Text:
+    if s.fid is None:
+        return coded("EXPORT_SORTIE", "UAV_PATHS sortie sub-area {sid}, UAV {uav}", sid=s.subarea_id, uav=s.uav)
+    return coded("EXPORT_SORTIE_FEATURE", "UAV_PATHS sortie sub-area {sid}, UAV {uav} (feature {fid})",
+                 sid=s.subarea_id, uav=s.uav, fid=s.fid)
 
 
 def match_plan(sorties: Sequence[SortieIn], trails: Sequence[TrailIn], stops: Sequence[StopIn] = ()
@@ -210,37 +215,46 @@ def match_plan(sorties: Sequence[SortieIn], trails: Sequence[TrailIn], stops: Se
 
     Raises :class:`ExportError` naming the layer, the feature and the remedy."""
     if not sorties:
-        raise ExportError("UAV_PATHS has no features: give the UAV_PATHS layer of a planmission run.")
+        raise ExportError.coded("EXPORT_NO_PATHS", "UAV_PATHS has no features: give the UAV_PATHS layer of a "
+                                "planmission run.")
     seen: dict[tuple[int, int], SortieIn] = {}
     for s in sorties:
         key = (s.subarea_id, s.uav)
         if key in seen:
-            raise ExportError(f"UAV_PATHS has two sorties for sub-area {s.subarea_id}, UAV {s.uav} (features "
-                              f"{seen[key].fid} and {s.fid}): give the layer of one planmission run.")
+            raise ExportError.coded("EXPORT_TWO_SORTIES", "UAV_PATHS has two sorties for sub-area {sid}, UAV {uav} "
+                                    "(features {a} and {b}): give the layer of one planmission run.",
+                                    sid=s.subarea_id, uav=s.uav, a=seen[key].fid, b=s.fid)
         seen[key] = s
         if len(s.lonlat) < 2:
-            raise ExportError(f"{_label(s)} has fewer than two vertices: it is not a flight.")
+            raise ExportError.coded("EXPORT_SHORT_SORTIE", "{label} has fewer than two vertices: it is not a flight.",
+                                    label=_label(s))
         if len(s.m) != len(s.lonlat) or any(not math.isfinite(t) for t in s.m):
-            raise ExportError(f"{_label(s)} has no M values (seconds since mission start at every vertex): "
-                              "give the UAV_PATHS layer planmission wrote (a LineStringM), not a copy saved without M.")
+            raise ExportError.coded("EXPORT_NO_M", "{label} has no M values (seconds since mission start at every "
+                                    "vertex): give the UAV_PATHS layer planmission wrote (a LineStringM), not a copy "
+                                    "saved without M.", label=_label(s))
         if any(b < a - 1e-6 for a, b in zip(s.m[:-1], s.m[1:])):
-            raise ExportError(f"{_label(s)}: its M values (s since mission start) decrease along the line; "
-                              "the layer was edited or reversed: export the planmission output as written.")
+            raise ExportError.coded("EXPORT_M_DECREASES", "{label}: its M values (s since mission start) decrease "
+                                    "along the line; the layer was edited or reversed: export the planmission output "
+                                    "as written.", label=_label(s))
         if s.start_s is not None and abs(s.start_s - s.m[0]) > 0.01:
-            raise ExportError(f"{_label(s)}: start_s ({s.start_s:.1f} s) is not the M of its first vertex "
-                              f"({s.m[0]:.1f} s): the attributes do not belong to this line.")
+            raise ExportError.coded("EXPORT_START_S", "{label}: start_s ({start:.1f} s) is not the M of its first "
+                                    "vertex ({m:.1f} s): the attributes do not belong to this line.", label=_label(s),
+                                    start=s.start_s, m=s.m[0])
         if s.end_s is not None and abs(s.end_s - s.m[-1]) > 0.01:
-            raise ExportError(f"{_label(s)}: end_s ({s.end_s:.1f} s) is not the M of its last vertex "
-                              f"({s.m[-1]:.1f} s): the attributes do not belong to this line.")
+            raise ExportError.coded("EXPORT_END_S", "{label}: end_s ({end:.1f} s) is not the M of its last vertex "
+                                    "({m:.1f} s): the attributes do not belong to this line.", label=_label(s),
+                                    end=s.end_s, m=s.m[-1])
     by_sortie: dict[tuple[int, int], list[TrailIn]] = {}
     for t in trails:
         key = (t.subarea_id, t.uav)
         if key not in seen:
-            raise ExportError(
-                f"TRAILS feature {t.fid} (trail {t.trail_id}) belongs to sub-area {t.subarea_id}, UAV {t.uav}, "
-                "but UAV_PATHS has no such sortie: give the TRAILS and UAV_PATHS of the same planmission run.")
+            raise ExportError.coded(
+                "EXPORT_TRAIL_NO_SORTIE", "TRAILS feature {fid} (trail {trail}) belongs to sub-area {sid}, UAV {uav}, "
+                "but UAV_PATHS has no such sortie: give the TRAILS and UAV_PATHS of the same planmission run.",
+                fid=t.fid, trail=t.trail_id, sid=t.subarea_id, uav=t.uav)
         if len(t.lonlat) < 2:
-            raise ExportError(f"TRAILS feature {t.fid} (trail {t.trail_id}) has fewer than two vertices.")
+            raise ExportError.coded("EXPORT_SHORT_TRAIL", "TRAILS feature {fid} (trail {trail}) has fewer than two "
+                                    "vertices.", fid=t.fid, trail=t.trail_id)
         by_sortie.setdefault(key, []).append(t)
     stops_by: dict[int, dict[str, StopIn]] = {}
     for st in stops:
@@ -250,17 +264,22 @@ def match_plan(sorties: Sequence[SortieIn], trails: Sequence[TrailIn], stops: Se
         s = seen[key]
         ts = sorted(by_sortie.get(key, []), key=lambda t: t.seq)
         if not ts:
-            raise ExportError(f"{_label(s)} has no trails in TRAILS: give the TRAILS and UAV_PATHS of the same "
-                              "planmission run.")
+            raise ExportError.coded("EXPORT_NO_TRAILS", "{label} has no trails in TRAILS: give the TRAILS and "
+                                    "UAV_PATHS of the same planmission run.", label=_label(s))
         spans = _locate(s, ts)
         st = stops_by.get(s.subarea_id, {})
         takeoff, landing = s.lonlat[0], s.lonlat[-1]
         for kind, p in (("takeoff", takeoff), ("landing", landing)):
             if kind in st and distance_m(st[kind].lonlat, p) > 1.0:
-                raise ExportError(
-                    f"STOPS: the {kind} stop of sub-area {s.subarea_id} is {distance_m(st[kind].lonlat, p):,.0f} m "
-                    f"from where {_label(s)} {'starts' if kind == 'takeoff' else 'ends'}: give the STOPS of the "
-                    "same planmission run (or leave STOPS empty).")
+                d = distance_m(st[kind].lonlat, p)
+                if kind == "takeoff":
+                    raise ExportError.coded("EXPORT_TAKEOFF_STOP", "STOPS: the takeoff stop of sub-area {sid} is "
+                                            "{d:,.0f} m from where {label} starts: give the STOPS of the same "
+                                            "planmission run (or leave STOPS empty).", sid=s.subarea_id, d=d,
+                                            label=_label(s))
+                raise ExportError.coded("EXPORT_LANDING_STOP", "STOPS: the landing stop of sub-area {sid} is {d:,.0f} "
+                                        "m from where {label} ends: give the STOPS of the same planmission run (or "
+                                        "leave STOPS empty).", sid=s.subarea_id, d=d, label=_label(s))
         out.append(SortiePlan(s, tuple(ts), tuple(spans), takeoff, landing, tuple(st.values())))
     return out
 
@@ -279,15 +298,16 @@ def _locate(s: SortieIn, trails: Sequence[TrailIn]) -> list[tuple[int, int]]:
                 found = i
                 break
         if found is None:
-            raise ExportError(
-                f"TRAILS feature {t.fid} (trail {t.trail_id}, seq {t.seq}) of sub-area {t.subarea_id}, UAV {t.uav} "
-                f"is not part of {_label(s)} where its seq puts it: give the TRAILS and UAV_PATHS of the same "
-                "planmission run, unedited.")
+            raise ExportError.coded(
+                "EXPORT_TRAIL_NOT_ON_PATH", "TRAILS feature {fid} (trail {trail}, seq {seq}) of sub-area {sid}, UAV "
+                "{uav} is not part of {label} where its seq puts it: give the TRAILS and UAV_PATHS of the same "
+                "planmission run, unedited.", fid=t.fid, trail=t.trail_id, seq=t.seq, sid=t.subarea_id, uav=t.uav,
+                label=_label(s))
         spans.append((found, found + n - 1))
         cursor = found + n
     if spans[-1][1] >= len(path) - 1 or spans[0][0] < 1:
-        raise ExportError(f"{_label(s)}: its trails reach its take-off or landing point; the path must go "
-                          "from the car to the trails and back.")
+        raise ExportError.coded("EXPORT_TRAILS_AT_ENDS", "{label}: its trails reach its take-off or landing point; "
+                                "the path must go from the car to the trails and back.", label=_label(s))
     return spans
 
 
@@ -627,8 +647,8 @@ def summary_of(folder: str, missions: Sequence[SortieMission]) -> ExportSummary:
     return out
 
 
-def report_html(summary: ExportSummary) -> str:
-    """The report's section listing the files per sortie."""
+def report_html(summary: ExportSummary, *, tr=lambda s: s) -> str:
+    """The report's section listing the files per sortie (headings through ``tr``, the floor's translator)."""
     import html
 
     rows = "".join(
@@ -636,7 +656,9 @@ def report_html(summary: ExportSummary) -> str:
         + ", ".join(f"<code>{html.escape(f)}</code>" for f in files) + "</td></tr>"
         for (sid, uav), files in sorted(summary.files.items()))
     whole = ", ".join(f"<code>{html.escape(f)}</code>" for f in summary.mission_files)
-    return ("<h2>Ground-station files</h2>"
-            f"<p>In <code>{html.escape(summary.folder)}</code>. Whole mission: {whole}.</p>"
-            "<table><thead><tr><th>sub-area</th><th>UAV</th><th>mission items</th><th>files</th></tr></thead>"
-            f"<tbody>{rows}</tbody></table>")
+    head = "".join(f"<th>{html.escape(h)}</th>" for h in (tr("sub-area"), tr("UAV"), tr("mission items"),
+                                                                    tr("files")))
+    return (f"<h2>{html.escape(tr('Ground-station files'))}</h2>"
+            "<p>" + tr("In {folder}. Whole mission: {files}.").format(
+                folder=f"<code>{html.escape(summary.folder)}</code>", files=whole) + "</p>"
+            f"<table><thead><tr>{head}</tr></thead><tbody>{rows}</tbody></table>")

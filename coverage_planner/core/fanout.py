@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
+from .errors import coded, subarea_label
 from .model import MissionSettings, Point, Trail
 from .parallel import WORKER_LOST, Execution, Outcome, WorkerLost
 from .progress import NullProgress, Progress, SubProgress, check_canceled
@@ -88,8 +89,12 @@ def run_in_order(fn: Callable[[Any], tuple[Any, TaskLog]], tasks: Sequence[Any],
 
     def done(j: int, o: Outcome) -> None:
         finished.append(order[j])
-        state = "failed" if o.error is not None else "done"
-        progress.info(f"{labels[order[j]]}: {state} ({len(finished)} of {n}).")
+        if o.error is not None:
+            progress.info(coded("TASK_FAILED", "{label}: failed ({k} of {n}).", label=labels[order[j]],
+                                k=len(finished), n=n))
+        else:
+            progress.info(coded("TASK_DONE", "{label}: done ({k} of {n}).", label=labels[order[j]], k=len(finished),
+                                n=n))
 
     sent = execution.run(fn, [tasks[k] for k in order], progress=progress, on_done=done)
     outcomes: list[Outcome] = [Outcome()] * n
@@ -98,7 +103,7 @@ def run_in_order(fn: Callable[[Any], tuple[Any, TaskLog]], tasks: Sequence[Any],
     results = []
     for k, o in enumerate(outcomes):
         if isinstance(o.error, WorkerLost):
-            raise WorkerLost(f"{labels[k]}: {WORKER_LOST}")
+            raise WorkerLost.coded("TASK_WORKER_LOST", "{label}: {why}", label=labels[k], why=WORKER_LOST)
         if o.error is not None:
             raise o.error
         result, log = o.result
@@ -126,7 +131,7 @@ def plan_subareas(subareas: Sequence[tuple[int, Sequence[Trail], Point]], settin
     def here(t: UavTask, p: Progress) -> SubAreaPlan:
         return plan_uavs(t.trails, t.takeoff, t.landing, t.settings, subarea_id=t.subarea_id, progress=p)
 
-    plans = run_in_order(plan_uavs_task, tasks, [f"sub-area {t.subarea_id}" for t in tasks], execution, progress,
+    plans = run_in_order(plan_uavs_task, tasks, [subarea_label(t.subarea_id) for t in tasks], execution, progress,
                          in_process=here, costs=[sum(tr.length for tr in t.trails) for t in tasks])
     return {t.subarea_id: p for t, p in zip(tasks, plans)}
 

@@ -19,7 +19,7 @@ from pyproj import CRS, Transformer
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 
-from .errors import GeometryError, InputError
+from .errors import GeometryError, InputError, coded, feature_label
 from .model import Point
 
 #: Polygon parts smaller than this (m²) are dropped while cleaning (repair debris).
@@ -114,18 +114,19 @@ def local_frame(crs: str | CRS | None, geoms: Iterable[BaseGeometry]) -> LocalFr
     InputError : no CRS, no geometry, or degrees that are not longitudes and latitudes.
     """
     if crs is None or (isinstance(crs, str) and not crs.strip()):
-        raise InputError("The layer has no CRS: set the layer's CRS (Layer Properties > Source) and run again.")
+        raise InputError.coded("NO_CRS", "The layer has no CRS: set the layer's CRS (Layer Properties > Source) and "
+                               "run again.")
     in_crs = crs if isinstance(crs, CRS) else CRS.from_user_input(crs)
     geoms = [g for g in geoms if g is not None and not g.is_empty]
     if not geoms:
-        raise InputError("No geometry to choose a local projection from.")
+        raise InputError.coded("NO_GEOMETRY_FOR_FRAME", "No geometry to choose a local projection from.")
     minx, miny, maxx, maxy = shapely.total_bounds(np.array(geoms, dtype=object))
     if in_crs.is_geographic and not (-180.0 <= minx <= maxx <= 360.0 and -90.0 <= miny <= maxy <= 90.0):
-        raise InputError(
-            f"The layer's CRS is {in_crs.name} (degrees) but its coordinates run from "
-            f"({minx:.6g}, {miny:.6g}) to ({maxx:.6g}, {maxy:.6g}), which are not longitudes and "
-            "latitudes: set the layer's true CRS (Layer Properties > Source) and run again."
-        )
+        raise InputError.coded(
+            "CRS_NOT_DEGREES", "The layer's CRS is {crs} (degrees) but its coordinates run from ({minx:.6g}, "
+            "{miny:.6g}) to ({maxx:.6g}, {maxy:.6g}), which are not longitudes and latitudes: set the layer's true "
+            "CRS (Layer Properties > Source) and run again.", crs=in_crs.name, minx=minx, miny=miny, maxx=maxx,
+            maxy=maxy)
     probe = np.array([((minx + maxx) / 2.0, (miny + maxy) / 2.0), (minx, miny), (minx, maxy), (maxx, miny),
                       (maxx, maxy)], dtype=float)
     if not in_crs.is_geographic:
@@ -133,10 +134,10 @@ def local_frame(crs: str | CRS | None, geoms: Iterable[BaseGeometry]) -> LocalFr
         x, y = to_ll.transform(probe[:, 0], probe[:, 1])
         probe = np.column_stack([x, y])
         if not np.all(np.isfinite(probe)):
-            raise InputError(
-                f"The layer's coordinates ({minx:.6g}, {miny:.6g}) to ({maxx:.6g}, {maxy:.6g}) lie outside "
-                f"what its CRS {in_crs.name} can project: set the layer's true CRS (Layer Properties > Source)."
-            )
+            raise InputError.coded(
+                "CRS_OUT_OF_RANGE", "The layer's coordinates ({minx:.6g}, {miny:.6g}) to ({maxx:.6g}, {maxy:.6g}) "
+                "lie outside what its CRS {crs} can project: set the layer's true CRS (Layer Properties > Source).",
+                minx=minx, miny=miny, maxx=maxx, maxy=maxy, crs=in_crs.name)
     if _is_metric(in_crs) and scale_error(in_crs, probe) <= MAX_SCALE_ERROR:
         return LocalFrame(in_crs, in_crs)
     cx, cy = probe[0]
@@ -231,6 +232,11 @@ class CleanResult:
     note: str = ""
 
 
+#: The English of the error for a feature whose repair leaves no area (code NO_AREA_LEFT).
+NO_AREA_LEFT_TEMPLATE = ("{label} has no area left after repair (self-intersecting or collapsed ring): redraw it "
+                         "(Vertex tool / Check Geometries) and run again.")
+
+
 def clean_polygon(geom: BaseGeometry | None, label: str) -> CleanResult:
     """A valid (multi)polygon from a feature geometry, or a :class:`GeometryError`.
 
@@ -239,13 +245,13 @@ def clean_polygon(geom: BaseGeometry | None, label: str) -> CleanResult:
     a geometry with no area left after repair is rejected.
     """
     if geom is None or geom.is_empty:
-        raise GeometryError(f"{label} has no geometry: delete the feature or draw its polygon.")
+        raise GeometryError.coded("POLYGON_EMPTY", "{label} has no geometry: delete the feature or draw its polygon.",
+                                  label=label)
     if geom.has_z:
         geom = shapely.force_2d(geom)
     if not polygon_parts(geom) and geom.geom_type not in ("Polygon", "MultiPolygon"):
-        raise GeometryError(
-            f"{label} is a {geom.geom_type}, not a polygon: use a polygon layer for fields and obstacles."
-        )
+        raise GeometryError.coded("NOT_A_POLYGON", "{label} is a {type}, not a polygon: use a polygon layer for "
+                                  "fields and obstacles.", label=label, type=geom.geom_type)
     repaired = False
     note = ""
     # Layer units may be degrees: drop repair debris relative to the feature's own size.
@@ -256,17 +262,12 @@ def clean_polygon(geom: BaseGeometry | None, label: str) -> CleanResult:
         repaired = True
         before = sum(p.area for p in polygon_parts(geom))
         out = as_multipolygon(fixed, min_area)
-        note = (
-            f"{label}: invalid geometry ({reason}) repaired; area "
-            f"{before:,.1f} -> {out.area:,.1f} in layer units"
-        )
+        note = coded("REPAIRED", "{label}: invalid geometry ({reason}) repaired; area {before:,.1f} -> {after:,.1f} "
+                     "in layer units", label=label, reason=reason, before=before, after=out.area)
     else:
         out = as_multipolygon(geom, min_area)
     if out.is_empty or out.area <= 0.0:
-        raise GeometryError(
-            f"{label} has no area left after repair (self-intersecting or collapsed ring): "
-            "redraw it (Vertex tool / Check Geometries) and run again."
-        )
+        raise GeometryError.coded("NO_AREA_LEFT", NO_AREA_LEFT_TEMPLATE, label=label)
     return CleanResult(out, repaired, note)
 
 
@@ -330,17 +331,18 @@ def prepare_farm(
     ``no_fly_grow`` m (CLEARANCE) are not sprayed either; unlike obstacles, no UAV flies over them.
     """
     if not fields:
-        raise InputError(f"The {fields_name} layer has no features: add at least one field polygon.")
+        raise InputError.coded("NO_FIELDS", "The {layer} layer has no features: add at least one field polygon.",
+                               layer=fields_name)
     cleaned: list[tuple[int | str, MultiPolygon]] = []
     notes: list[str] = []
     for fid, g in fields:
-        res = clean_polygon(g, f"{fields_name} feature {fid}")
+        res = clean_polygon(g, feature_label(fields_name, fid))
         if res.note:
             notes.append(res.note)
         cleaned.append((fid, res.geometry))
     obs: list[MultiPolygon] = []
     for fid, g in obstacles:
-        res = clean_polygon(g, f"{obstacles_name} feature {fid}")
+        res = clean_polygon(g, feature_label(obstacles_name, fid))
         if res.note:
             notes.append(res.note)
         obs.append(res.geometry)
@@ -353,23 +355,20 @@ def prepare_farm(
         # a part whose mean width (2·area/perimeter) is under 1 cm is no field.
         out = MultiPolygon([p for p in out.geoms if 2.0 * p.area / p.length >= 0.01])
         if out.is_empty:  # a sliver of collinear points is "valid" with an area of 1e-17 deg²
-            raise GeometryError(
-                f"{label} has no area left after repair (self-intersecting or collapsed ring): "
-                "redraw it (Vertex tool / Check Geometries) and run again."
-            )
+            raise GeometryError.coded("NO_AREA_LEFT", NO_AREA_LEFT_TEMPLATE, label=label)
         return out
 
     obs_local = (
-        as_multipolygon(shapely.union_all([local(o, f"{obstacles_name} feature {fid}")
+        as_multipolygon(shapely.union_all([local(o, feature_label(obstacles_name, fid))
                                            for (fid, _), o in zip(obstacles, obs)]))
         if obs else MultiPolygon()
     )
     nf_local: list[BaseGeometry] = []
     for fid, g in no_fly:
-        res = clean_polygon(g, f"{no_fly_name} feature {fid}")
+        res = clean_polygon(g, feature_label(no_fly_name, fid))
         if res.note:
             notes.append(res.note)
-        nf_local.append(local(res.geometry, f"{no_fly_name} feature {fid}"))
+        nf_local.append(local(res.geometry, feature_label(no_fly_name, fid)))
     blocks = list(obs_local.geoms) + [
         p for g in nf_local for p in as_multipolygon(
             g.buffer(no_fly_grow, join_style="mitre", mitre_limit=2.0) if no_fly_grow > 0 else g).geoms]

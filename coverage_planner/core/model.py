@@ -20,7 +20,7 @@ if TYPE_CHECKING:
 
     from .nofly import NoFlyAreas
 
-from .errors import FleetError
+from .errors import FleetError, coded
 from .kinematics import Motion, flight_time
 
 Point = tuple[float, float]
@@ -123,19 +123,20 @@ class Fleet:
         _positive("TANK_VOLUME", self.tank_volume)
         if not (isinstance(self.application_rate, (int, float)) and math.isfinite(self.application_rate)
                 and self.application_rate >= 0):
-            raise FleetError(f"APPLICATION_RATE must be 0 (off) or a number of litres per hectare above 0 "
-                             f"(got {self.application_rate!r}).")
+            raise FleetError.coded("FLEET_APPLICATION_RATE", "APPLICATION_RATE must be 0 (off) or a number of "
+                                   "litres per hectare above 0 (got {value!r}).", value=self.application_rate)
         if not (isinstance(self.reserve, (int, float)) and math.isfinite(self.reserve) and 0 <= self.reserve <= 90):
             raise FleetError.coded("FLEET_RESERVE",
                                    "RESERVE must be between 0 and 90 % of FLIGHT_TIME (got {value!r}).",
                                    value=self.reserve)
         if not (isinstance(self.acceleration, (int, float)) and math.isfinite(self.acceleration)
                 and self.acceleration >= 0):
-            raise FleetError(f"ACCELERATION must be 0 (the paper's constant speed) or a number of m/s² above 0 "
-                             f"(got {self.acceleration!r}).")
+            raise FleetError.coded("FLEET_ACCELERATION", "ACCELERATION must be 0 (the paper's constant speed) or a "
+                                   "number of m/s² above 0 (got {value!r}).", value=self.acceleration)
         _at_most("ACCELERATION", self.acceleration)
         if not (isinstance(self.clearance, (int, float)) and math.isfinite(self.clearance) and self.clearance >= 0):
-            raise FleetError(f"CLEARANCE must be 0 or more metres from the NO_FLY areas (got {self.clearance!r}).")
+            raise FleetError.coded("FLEET_CLEARANCE", "CLEARANCE must be 0 or more metres from the NO_FLY areas "
+                                   "(got {value!r}).", value=self.clearance)
 
     @property
     def tank_spray_length(self) -> float:
@@ -289,20 +290,18 @@ class Fleet:
         ``flight_m`` is in flight metres (:meth:`flown_m`): the flight's length with ACCELERATION 0,
         its seconds times SPEED otherwise.
         """
-        out = []
+        out: list[str] = []
         if spray_m > self.spray_length + LENGTH_TOL:
-            out.append(
-                f"sprays {spray_m:,.0f} m ({self.litres(spray_m):,.1f} L) but one tank sprays "
-                f"{self.spray_length:,.0f} m"
-            )
+            out.append(coded("SORTIE_OVER_TANK", "sprays {spray:,.0f} m ({litres:,.1f} L) but one tank sprays "
+                             "{tank:,.0f} m", spray=spray_m, litres=self.litres(spray_m), tank=self.spray_length))
         if flight_m > self.flight_length + LENGTH_TOL:
             if self.acceleration > 0:
-                out.append(
-                    f"flies {flight_m / self.speed / 60:,.2f} min but one battery flies "
-                    f"{self.flight_length / self.speed / 60:,.2f} min"
-                )
+                out.append(coded("SORTIE_OVER_BATTERY_MIN", "flies {flight:,.2f} min but one battery flies "
+                                 "{battery:,.2f} min", flight=flight_m / self.speed / 60,
+                                 battery=self.flight_length / self.speed / 60))
             else:
-                out.append(f"flies {flight_m:,.0f} m but one battery flies {self.flight_length:,.0f} m")
+                out.append(coded("SORTIE_OVER_BATTERY", "flies {flight:,.0f} m but one battery flies {battery:,.0f} m",
+                                 flight=flight_m, battery=self.flight_length))
         return out
 
     def sortie_problems(self, sortie: Sortie) -> list[str]:
@@ -323,7 +322,8 @@ class CarSpec:
     def __post_init__(self) -> None:
         _positive("CAR_SPEED", self.car_speed)
         if not (math.isfinite(self.service_time) and self.service_time >= 0):
-            raise FleetError(f"SERVICE_TIME must be 0 or more minutes (got {self.service_time!r}).")
+            raise FleetError.coded("CAR_SERVICE_TIME", "SERVICE_TIME must be 0 or more minutes (got {value!r}).",
+                                   value=self.service_time)
 
 
 @dataclass(frozen=True)

@@ -140,10 +140,9 @@ class NoFlyAreas:
     def _detour(self, a: XY, b: XY) -> Leg:
         for p in (a, b):
             if self.contains(p):
-                raise InfeasibleError(
-                    f"the point ({p[0]:.1f}, {p[1]:.1f}) of the local frame is within CLEARANCE "
-                    f"({self.clearance:g} m) of a NO_FLY area: no UAV may take off, spray or turn there."
-                )
+                raise InfeasibleError.coded(
+                    "NO_FLY_POINT", "the point ({x:.1f}, {y:.1f}) of the local frame is within CLEARANCE ({c:g} m) of "
+                    "a NO_FLY area: no UAV may take off, spray or turn there.", x=p[0], y=p[1], c=self.clearance)
         assert self._part_tree is not None
         near = set(int(i) for i in self._part_tree.query(LineString([a, b]), predicate="intersects"))
         while True:
@@ -156,10 +155,10 @@ class NoFlyAreas:
                 continue
             wider = self._parts_in_box(a, b, scale=2.0 + len(near) / 4.0)
             if wider <= near:
-                raise InfeasibleError(
-                    f"no way from ({a[0]:.1f}, {a[1]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}) in the local frame keeps "
-                    f"CLEARANCE ({self.clearance:g} m) from the NO_FLY areas: they close every way between."
-                )
+                raise InfeasibleError.coded(
+                    "NO_FLY_CLOSED", "no way from ({ax:.1f}, {ay:.1f}) to ({bx:.1f}, {by:.1f}) in the local frame "
+                    "keeps CLEARANCE ({c:g} m) from the NO_FLY areas: they close every way between.", ax=a[0],
+                    ay=a[1], bx=b[0], by=b[1], c=self.clearance)
             near |= wider
 
     def _parts_near(self, path: Sequence[XY]) -> set[int]:

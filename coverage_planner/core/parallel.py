@@ -33,15 +33,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
-from .errors import Canceled, PlanningError
+from .errors import Canceled, PlanningError, coded
 from .progress import NullProgress, Progress
 
 #: Seconds between two looks at the cancel flag while tasks run.
 POLL_S = 0.2
 ENGINES = ("local", "dask")
 #: How to get ENGINE=dask's optional packages (the pin of requirements.txt).
-DASK_INSTALL = ("install them into the Python that runs QGIS: python3 -m pip install 'dask[distributed]==2026.8.0' "
-                "(in this project: .venv/bin/python -m pip install 'dask[distributed]==2026.8.0').")
+DASK_INSTALL = coded("DASK_INSTALL", "install them into the Python that runs QGIS: python3 -m pip install '{pin}' "
+                     "(in this project: .venv/bin/python -m pip install '{pin}').", pin="dask[distributed]==2026.8.0")
 
 
 class WorkerLost(PlanningError):
@@ -49,8 +49,9 @@ class WorkerLost(PlanningError):
 
 
 #: What a task whose worker died twice says, after its name.
-WORKER_LOST = ("the worker process planning it died on both tries (out of memory, a crash in a solver, or a worker "
-               "Python that cannot load the planner's packages): plan it again with fewer WORKERS, or WORKERS=1.")
+WORKER_LOST = coded("WORKER_LOST", "the worker process planning it died on both tries (out of memory, a crash in a "
+                    "solver, or a worker Python that cannot load the planner's packages): plan it again with fewer "
+                    "WORKERS, or WORKERS=1.")
 
 
 class EngineMissing(PlanningError):
@@ -72,9 +73,11 @@ class Execution:
 
     def __post_init__(self) -> None:
         if isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 0:
-            raise PlanningError(f"WORKERS must be a whole number of at least 0 (0 = every core; got {self.workers!r}).")
+            raise PlanningError.coded("WORKERS", "WORKERS must be a whole number of at least 0 (0 = every core; got "
+                                      "{value!r}).", value=self.workers)
         if self.engine not in ENGINES:
-            raise PlanningError(f"ENGINE must be one of {', '.join(ENGINES)} (got {self.engine!r}).")
+            raise PlanningError.coded("ENGINE", "ENGINE must be one of {choices} (got {value!r}).",
+                                      choices=", ".join(ENGINES), value=self.engine)
 
     @property
     def in_process(self) -> bool:
@@ -121,7 +124,8 @@ def python_executable() -> str:
     found = shutil.which("python3")
     if found:
         return found
-    raise PlanningError(f"No Python interpreter for the worker processes next to {sys.executable}: set WORKERS to 1.")
+    raise PlanningError.coded("NO_WORKER_PYTHON", "No Python interpreter for the worker processes next to {exe}: set "
+                              "WORKERS to 1.", exe=sys.executable)
 
 
 def _call(fn: Callable[[Any], Any], arg: Any) -> Outcome:
@@ -156,7 +160,8 @@ def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1
     progress = progress or NullProgress()
     done = on_done or _ignore
     if engine not in ENGINES:
-        raise PlanningError(f"ENGINE must be one of {', '.join(ENGINES)} (got {engine!r}).")
+        raise PlanningError.coded("ENGINE", "ENGINE must be one of {choices} (got {value!r}).",
+                                  choices=", ".join(ENGINES), value=engine)
     n = default_workers(workers)
     if engine == "dask":
         return _run_dask(fn, args, n, scheduler, progress, done)
@@ -164,7 +169,7 @@ def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1
         out = []
         for k, a in enumerate(args):
             if progress.canceled():
-                raise Canceled("Canceled.")
+                raise Canceled.coded("CANCELED_SHORT", "Canceled.")
             out.append(_call(fn, a))
             done(k, out[-1])
             progress.set_fraction((k + 1) / len(args))
@@ -189,7 +194,8 @@ def _run_local(fn: Callable[[Any], Any], args: Sequence[Any], n: int, progress: 
     for k in broken:
         if _pool_pass(fn, args, [k], 1, ctx, results, progress, done) and _pool_pass(fn, args, [k], 1, ctx, results,
                                                                                        progress, done):
-            results[k] = Outcome(error=WorkerLost(f"task {k + 1}: its worker process died on every try."))
+            results[k] = Outcome(error=WorkerLost.coded("TASK_DIED", "task {k}: its worker process died on "
+                                                                  "every try.", k=k + 1))
             done(k, results[k])
     return [results[k] for k in range(len(args))]
 
@@ -209,7 +215,7 @@ def _pool_pass(fn: Callable[[Any], Any], args: Sequence[Any], todo: list[int], n
             done, pending = wait(pending, timeout=POLL_S, return_when=FIRST_COMPLETED)
             if progress.canceled():
                 _terminate(pool)
-                raise Canceled("Canceled.")
+                raise Canceled.coded("CANCELED_SHORT", "Canceled.")
             for f in done:
                 try:
                     results[futures[f]] = f.result()
@@ -276,9 +282,8 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
     try:
         from distributed import Client, LocalCluster, as_completed
     except ImportError as e:
-        raise EngineMissing(
-            f"ENGINE=dask needs the Python packages dask and distributed: {DASK_INSTALL} Or use ENGINE=local."
-        ) from e
+        raise EngineMissing.coded("ENGINE_DASK_MISSING", "ENGINE=dask needs the Python packages dask and distributed: "
+                                  "{install} Or use ENGINE=local.", install=DASK_INSTALL) from e
     cluster = None
     if scheduler:
         client = Client(scheduler, timeout="10s")
@@ -299,7 +304,7 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
                 client.cancel(futures)
                 if cluster is not None:
                     _kill_local_workers(client)
-                raise Canceled("Canceled.")
+                raise Canceled.coded("CANCELED_SHORT", "Canceled.")
             batch = it.next_batch(block=False)
             if not batch:
                 time.sleep(POLL_S)
@@ -309,7 +314,8 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
                 try:
                     results[k] = f.result()
                 except Exception as e:  # the worker died (after the retry) or the task could not run
-                    results[k] = Outcome(error=WorkerLost(f"task {k + 1} failed on the Dask cluster: {e}"))
+                    results[k] = Outcome(error=WorkerLost.coded("TASK_DASK_FAILED", "task {k} failed on the Dask "
+                                                                      "cluster: {error}", k=k + 1, error=e))
                 done(k, results[k])
             progress.set_fraction(len(results) / len(args))
         return [results[k] for k in range(len(args))]

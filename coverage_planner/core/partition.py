@@ -19,7 +19,7 @@ from shapely import affinity
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 
-from .errors import InfeasibleError, InputError
+from .errors import InfeasibleError, InputError, Text, coded, in_subarea, joined
 from .geometry import MIN_PART_AREA, hull_points, min_enclosing_circle, polygon_parts
 from .model import LENGTH_TOL, NARROW_MODES, RATIO_TOL, Fleet, Point, Sortie, SubArea, Trail
 from .progress import Progress, SubProgress, check_canceled
@@ -158,10 +158,9 @@ def _field_pieces(
                 parts = [q for q in polygon_parts(rest) if q.area > MIN_PART_AREA]
                 others = sorted({str(pieces[j][0]) for j in js})
                 lost = before - sum(q.area for q in parts)
-                notes.append(
-                    f"field {fid} overlaps field(s) {', '.join(others)} by {lost:,.0f} m²:"
-                    " the overlap is planned once, with the earlier field"
-                )
+                notes.append(coded("FIELDS_OVERLAP", "field {fid} overlaps field(s) {others} by {lost:,.0f} m²: the "
+                                   "overlap is planned once, with the earlier field", fid=fid,
+                                   others=", ".join(others), lost=lost))
                 out.extend((fid, q) for q in parts)
                 continue
         out.append((fid, p))
@@ -173,16 +172,14 @@ def _stops_array(stop_candidates: Any) -> np.ndarray | None:
         return None
     arr = np.asarray(stop_candidates, dtype=float)
     if arr.ndim != 2 or arr.shape[1] != 2:
-        raise InputError(
-            f"stop_candidates must be an (m, 2) array of x, y in metres (got shape {arr.shape})."
-        )
+        raise InputError.coded("STOP_CANDIDATES_SHAPE", "stop_candidates must be an (m, 2) array of x, y in metres "
+                               "(got shape {shape}).", shape=arr.shape)
     if len(arr) == 0:
-        raise InputError(
-            "The road layer gives no place where the car can park: add drivable roads near the fields, "
-            "or plan without roads (the car may then park anywhere)."
-        )
+        raise InputError.coded("NO_STOP_CANDIDATES", "The road layer gives no place where the car can park: add "
+                               "drivable roads near the fields, or plan without roads (the car may then park "
+                               "anywhere).")
     if not np.all(np.isfinite(arr)):
-        raise InputError("stop_candidates has coordinates that are not finite numbers.")
+        raise InputError.coded("STOP_CANDIDATES_NAN", "stop_candidates has coordinates that are not finite numbers.")
     return np.unique(arr, axis=0)
 
 
@@ -786,9 +783,8 @@ class _Checker:
         if self.stops is None:
             c, r = min_enclosing_circle(hv)
             if r > radius + LENGTH_TOL:
-                return [], r, (
-                    f"it is {2 * r:,.0f} m across: no parking point is within {radius:,.0f} m of all of it"
-                )
+                return [], r, coded("RADIO_ACROSS", "it is {d:,.0f} m across: no parking point is within "
+                                    "{radius:,.0f} m of all of it", d=2 * r, radius=radius)
             order = [c]
             dc = float(np.max(np.hypot(*(hv - centroid).T)))
             if dc <= radius + LENGTH_TOL and math.dist(c, centroid) > 1.0:
@@ -798,19 +794,16 @@ class _Checker:
         idx = self.tree.query_ball_point(hull_c, radius + LENGTH_TOL)
         if not idx:
             d, _ = self.tree.query(hull_c)
-            return [], math.inf, (
-                f"the nearest stop candidate is {d:,.0f} m from its centre, more than the radio radius "
-                f"{radius:,.0f} m"
-            )
+            return [], math.inf, coded("RADIO_NEAREST_STOP", "the nearest stop candidate is {d:,.0f} m from its "
+                                       "centre, more than the radio radius {radius:,.0f} m", d=d, radius=radius)
         cand = self.stops[np.asarray(idx)]
         dmax = np.max(np.hypot(cand[:, None, 0] - hv[None, :, 0], cand[:, None, 1] - hv[None, :, 1]), axis=1)
         ok = dmax <= radius + LENGTH_TOL
         if not ok.any():
             b = int(np.argmin(dmax))
-            return [], float(dmax[b]), (
-                f"from the best stop candidate its farthest point is {dmax[b]:,.0f} m away; the radio "
-                f"radius is {radius:,.0f} m"
-            )
+            return [], float(dmax[b]), coded("RADIO_BEST_STOP", "from the best stop candidate its farthest point is "
+                                             "{d:,.0f} m away; the radio radius is {radius:,.0f} m", d=dmax[b],
+                                             radius=radius)
         good = cand[ok]
         gd = dmax[ok]
         near = np.hypot(good[:, 0] - centroid[0], good[:, 1] - centroid[1])
@@ -833,7 +826,8 @@ class _Checker:
         geom = shapely.union_all([p for _, p in pieces])
         order, radius, why = self._radio(geom)
         if not order:
-            return _Check(False, pieces, geom, radius=radius, reason=f"radio: {why}", kind=FailureKind.RADIO)
+            return _Check(False, pieces, geom, radius=radius, reason=coded("REASON_RADIO", "radio: {why}", why=why),
+                          kind=FailureKind.RADIO)
         fleet = self.fleet
         trails: list[Trail] = []
         warnings: list[str] = []
@@ -879,23 +873,19 @@ class _Checker:
         total = sum(t.length for t in trails)
         cap = f.num_uavs * f.spray_length
         if total > cap + LENGTH_TOL:
-            return (
-                f"battery: its trails are {total:,.0f} m long but {f.num_uavs} tanks spray {cap:,.0f} m"
-            )
+            return coded("REASON_TANKS", "battery: its trails are {total:,.0f} m long but {k} tanks spray {cap:,.0f} m",
+                         total=total, k=f.num_uavs, cap=cap)
         worst = 0.0
         for t in trails:
             xy = np.asarray(t.coords)
             d = float(np.min(np.hypot(xy[:, 0] - stop[0], xy[:, 1] - stop[1])))
             worst = max(worst, t.length + 2.0 * d)
         if worst > f.flight_length + LENGTH_TOL:
-            return (
-                f"battery: one trail with the flight to it and back is {worst:,.0f} m but one battery "
-                f"flies {f.flight_length:,.0f} m"
-            )
-        return (
-            f"battery: its {len(trails)} trails ({total:,.0f} m) do not pack into {f.num_uavs} sorties "
-            f"of {f.spray_length:,.0f} m spray and {f.flight_length:,.0f} m flight"
-        )
+            return coded("REASON_TRAIL_FAR", "battery: one trail with the flight to it and back is {worst:,.0f} m but "
+                         "one battery flies {battery:,.0f} m", worst=worst, battery=f.flight_length)
+        return coded("REASON_NO_PACKING", "battery: its {n} trails ({total:,.0f} m) do not pack into {k} sorties of "
+                     "{spray:,.0f} m spray and {flight:,.0f} m flight", n=len(trails), total=total, k=f.num_uavs,
+                     spray=f.spray_length, flight=f.flight_length)
 
 
 # --------------------------------------------------------------------------- unfixable inputs
@@ -935,27 +925,26 @@ def _check_reachable(
         lines = []
         for fid, near, farthest in sorted(radio, key=lambda t: -t[2])[:10]:
             if near > radius:
-                lines.append(f"field {fid} is {near:,.0f} m from the nearest road (stop candidate)")
+                lines.append(coded("FIELD_FAR_FROM_ROAD", "field {fid} is {near:,.0f} m from the nearest road (stop "
+                                   "candidate)", fid=fid, near=near))
             else:
-                lines.append(
-                    f"field {fid} reaches {farthest:,.0f} m from the nearest road (stop candidate); "
-                    f"its nearest point is {near:,.0f} m away"
-                )
-        more = f" (and {len(radio) - 10} more fields)" if len(radio) > 10 else ""
-        raise InfeasibleError(
-            "; ".join(lines) + more + f". COMM_RADIUS is {fleet.comm_radius:,.0f} m and the planner keeps "
-            f"{margin:,.0f} m of it as a margin for GNSS error and where the car parks, so every sprayed "
-            f"point must be within {radius:,.0f} m of a stop: add a road or track near the field, raise "
-            "COMM_RADIUS, or leave the field out."
-        )
+                lines.append(coded("FIELD_REACHES_FAR", "field {fid} reaches {far:,.0f} m from the nearest road (stop "
+                                   "candidate); its nearest point is {near:,.0f} m away", fid=fid, far=farthest,
+                                   near=near))
+        more = coded("MORE_FIELDS", " (and {n} more fields)", n=len(radio) - 10) if len(radio) > 10 else ""
+        raise InfeasibleError.coded(
+            "FIELDS_OUT_OF_RADIO", "{lines}{more}. COMM_RADIUS is {radio:,.0f} m and the planner keeps {margin:,.0f} m "
+            "of it as a margin for GNSS error and where the car parks, so every sprayed point must be within "
+            "{radius:,.0f} m of a stop: add a road or track near the field, raise COMM_RADIUS, or leave the field "
+            "out.", lines=joined("; ", lines), more=more, radio=fleet.comm_radius, margin=margin, radius=radius)
     transit = [(fid, b) for fid, (_, b) in far.items() if 2.0 * b >= fleet.flight_length - LENGTH_TOL]
     if transit:
         fid, b = max(transit, key=lambda t: t[1])
-        raise InfeasibleError(
-            f"field {fid}: its farthest point is {b:,.0f} m from the nearest road, so the flight there and "
-            f"back ({2 * b:,.0f} m) alone uses up one battery ({fleet.flight_length:,.0f} m, FLIGHT_TIME "
-            f"{fleet.flight_time:g} min at {fleet.speed:g} m/s): add a road or track nearer the field."
-        )
+        raise InfeasibleError.coded(
+            "FIELD_BEYOND_BATTERY", "field {fid}: its farthest point is {b:,.0f} m from the nearest road, so the "
+            "flight there and back ({both:,.0f} m) alone uses up one battery ({battery:,.0f} m, FLIGHT_TIME "
+            "{minutes:g} min at {speed:g} m/s): add a road or track nearer the field.", fid=fid, b=b, both=2 * b,
+            battery=fleet.flight_length, minutes=fleet.flight_time, speed=fleet.speed)
 
 
 def _trail_lengths(
@@ -993,7 +982,8 @@ def _validate(
 ) -> tuple[float, float, float]:
     def whole(name: str, v: Any, lo: int) -> None:
         if not isinstance(v, int | np.integer) or isinstance(v, bool) or v < lo:
-            raise InputError(f"{name} must be a whole number of at least {lo} (got {v!r}).")
+            raise InputError.coded("WHOLE_AT_LEAST", "{name} must be a whole number of at least {lo}{why} (got "
+                                   "{value!r}).", name=name, lo=lo, why="", value=v)
 
     whole("population", population, 2)
     whole("iterations", iterations, 0)
@@ -1002,14 +992,18 @@ def _validate(
     whole("retries", retries, 0)
     whole("max_group", max_group, 1)
     if not (isinstance(snap_fraction, int | float) and 0.0 <= snap_fraction < 1.0):
-        raise InputError(f"snap_fraction must be at least 0 and less than 1 (got {snap_fraction!r}).")
+        raise InputError.coded("SNAP_FRACTION", "snap_fraction must be at least 0 and less than 1 (got {value!r}).",
+                               value=snap_fraction)
     if not (isinstance(bisect_fill, int | float) and 0.5 <= bisect_fill <= 1.0):
-        raise InputError(f"bisect_fill must be between 0.5 and 1 (got {bisect_fill!r}).")
+        raise InputError.coded("BETWEEN", "{name} must be between {lo:g} and {hi:g} (got {value!r}).",
+                               name="bisect_fill", lo=0.5, hi=1, value=bisect_fill)
     if not (isinstance(penalty, int | float) and math.isfinite(penalty) and penalty >= 0):
-        raise InputError(f"penalty must be a number of at least 0 (got {penalty!r}).")
+        raise InputError.coded("AT_LEAST_0", "{name} must be a number of at least 0 (got {value!r}).", name="penalty",
+                               value=penalty)
     w = tuple(float(x) for x in weights)
     if len(w) != 3 or not all(math.isfinite(x) and x >= 0 for x in w) or sum(w) <= 0:
-        raise InputError(f"weights must be three numbers >= 0, not all 0 (got {weights!r}).")
+        raise InputError.coded("WEIGHTS", "weights must be three numbers >= 0, not all 0 (got {value!r}).",
+                               value=weights)
     for name, v, lo, hi in (
         ("elite_fraction", elite_fraction, 0.0, 1.0),
         ("mutation_rate", mutation_rate, 0.0, 1.0),
@@ -1017,11 +1011,13 @@ def _validate(
         ("cvt_fraction", cvt_fraction, 0.0, 1.0),
     ):
         if not (isinstance(v, int | float) and lo <= v <= hi):
-            raise InputError(f"{name} must be between {lo:g} and {hi:g} (got {v!r}).")
+            raise InputError.coded("BETWEEN", "{name} must be between {lo:g} and {hi:g} (got {value!r}).", name=name,
+                                   lo=lo, hi=hi, value=v)
     if not (isinstance(mutation_scale, int | float) and mutation_scale > 0):
-        raise InputError(f"mutation_scale must be greater than 0 (got {mutation_scale!r}).")
+        raise InputError.coded("GREATER_THAN_0", "{name} must be greater than 0 (got {value!r}).",
+                               name="mutation_scale", value=mutation_scale)
     if narrow not in NARROW_MODES:
-        raise InputError(f"narrow must be 'skip' or 'centreline' (got {narrow!r}).")
+        raise InputError.coded("NARROW", "narrow must be 'skip' or 'centreline' (got {value!r}).", value=narrow)
     return w  # type: ignore[return-value]
 
 
@@ -1078,7 +1074,8 @@ def _plan_groups(pieces: Sequence[FieldPart], clusters: Sequence[Sequence[int]],
         n_start += nc
         overhead = max(1.0, l_c * fleet.swath_width / a_c) if a_c > 0 else 1.0
         for gi, (gp, ng) in enumerate(_bisect(cp, nc, max_group)):
-            label = f"cluster {ci + 1}" + (f" group {gi + 1}" if nc > max_group else "")
+            label = coded("CLUSTER_GROUP", "cluster {c} group {g}", c=ci + 1, g=gi + 1) if nc > max_group else \
+                coded("CLUSTER", "cluster {c}", c=ci + 1)
             work.append(_Group(label, gp, ng, cap_area / overhead))
     return work, n_start
 
@@ -1146,9 +1143,11 @@ class _Search:
             fails = [c for c in checks if not c.ok]
             # A search step, not a failure: worded as progress.
             self.prog.info(
-                f"{group.label}: trying {len(checks)} sub-areas: all fit." if not fails else
-                f"{group.label}: trying {len(checks)} sub-areas: {len(fails)} do not fit one battery cycle yet, "
-                "searching on (" + "; ".join(f"{_describe(c)}: {c.reason}" for c in fails) + ")."
+                coded("TRYING_ALL_FIT", "{label}: trying {n} sub-areas: all fit.", label=group.label, n=len(checks))
+                if not fails else
+                coded("TRYING_SOME_FAIL", "{label}: trying {n} sub-areas: {bad} do not fit one battery cycle yet, "
+                      "searching on ({why}).", label=group.label, n=len(checks), bad=len(fails),
+                      why=joined("; ", [_failing(c) for c in fails]))
             )
             if best_try is None or len(fails) < sum(not c.ok for c in best_try):
                 best_try = checks
@@ -1189,9 +1188,8 @@ class _Search:
                 if len(cells) >= 2:
                     break
             if len(cells) < 2:
-                raise InfeasibleError(
-                    f"{_describe(bad)} cannot be split further and is not feasible: {bad.reason}."
-                )
+                raise InfeasibleError.coded("CANNOT_SPLIT", "{subarea} cannot be split further and is not feasible: "
+                                            "{why}.", subarea=_describe(bad), why=bad.reason)
             self.count += len(cells) - 1
             for cell in cells:
                 check_canceled(self.progress)
@@ -1288,7 +1286,7 @@ def partition_farm(
     # _Search.first_partition, _Search.repair and _finalise.
     t_start = time.perf_counter()
     if not isinstance(fleet, Fleet):
-        raise InputError("fleet must be a Fleet.")
+        raise InputError.coded("NOT_A_FLEET", "fleet must be a Fleet.")
     w = _validate(
         population, iterations, weights, elite_fraction, mutation_rate, crossover_rate, mutation_scale,
         cvt_fraction, samples_per_subarea, repartitions, retries, narrow, penalty, max_group,
@@ -1296,15 +1294,14 @@ def partition_farm(
     )
     margin = default_radio_margin(fleet.comm_radius) if radio_margin is None else float(radio_margin)
     if not (math.isfinite(margin) and 0 <= margin < fleet.comm_radius):
-        raise InputError(
-            f"radio_margin must be at least 0 m and less than COMM_RADIUS ({fleet.comm_radius:g} m); "
-            f"got {margin!r}."
-        )
+        raise InputError.coded("RADIO_MARGIN", "radio_margin must be at least 0 m and less than COMM_RADIUS "
+                               "({radius:g} m); got {value!r}.", radius=fleet.comm_radius, value=margin)
     radius = fleet.comm_radius - margin
     stops = _stops_array(stop_candidates)
     pieces, notes = _field_pieces(area)
     if not pieces:
-        raise InputError("There is nothing to spray: the fields (minus obstacles) have no area.")
+        raise InputError.coded("NOTHING_TO_SPRAY_AREA", "There is nothing to spray: the fields (minus obstacles) have "
+                               "no area.")
     total_area = float(sum(p.area for _, p in pieces))
     prog = _Monotone(progress)
     tools = tools or default_tools()
@@ -1329,12 +1326,13 @@ def partition_farm(
     work, n_start = _plan_groups(pieces, clusters, length_of, fleet, max_group, bisect_fill)
     limit = max_subareas if max_subareas is not None else max(4 * n_start, n_start + 10)
     if not (isinstance(limit, int) and limit >= 1):
-        raise InputError(f"max_subareas must be a whole number of at least 1 (got {max_subareas!r}).")
+        raise InputError.coded("WHOLE_AT_LEAST", "{name} must be a whole number of at least {lo}{why} (got "
+                               "{value!r}).", name="max_subareas", lo=1, why="", value=max_subareas)
     if n_start > limit:
-        raise InfeasibleError(
-            f"The farm needs at least {n_start} sub-areas ({total_area:,.0f} m² at {cap_area:,.0f} m² per "
-            f"battery cycle of {fleet.num_uavs} UAVs) but max_subareas is {limit}: raise max_subareas."
-        )
+        raise InfeasibleError.coded(
+            "OVER_MAX_SUBAREAS", "The farm needs at least {n} sub-areas ({area:,.0f} m² at {cap:,.0f} m² per battery "
+            "cycle of {k} UAVs) but max_subareas is {limit}: raise max_subareas.", n=n_start, area=total_area,
+            cap=cap_area, k=fleet.num_uavs, limit=limit)
     t_groups = time.perf_counter() - t0 - t_reach - t_length
 
     search = _Search(
@@ -1387,19 +1385,24 @@ def partition_farm(
     )
 
 
-def _describe(c: _Check) -> str:
+def _describe(c: _Check) -> Text:
     fields = sorted({str(fid) for fid, _ in c.pieces})
     shown = ", ".join(fields[:6]) + (" ..." if len(fields) > 6 else "")
-    return f"the sub-area of {c.geometry.area:,.0f} m² in field(s) {shown}"
+    return coded("SUBAREA_DESCRIBED", "the sub-area of {area:,.0f} m² in field(s) {shown}", area=c.geometry.area,
+                 shown=shown)
+
+
+def _failing(c: _Check) -> Text:
+    """"<the sub-area>: <why it fails>"."""
+    return coded("FAILING", "{subarea}: {why}", subarea=_describe(c), why=c.reason)
 
 
 def _raise_cap(limit: int, n_start: int, n_initial: int, failing: Sequence[_Check]) -> None:
-    lines = "; ".join(f"{_describe(c)}: {c.reason}" for c in failing[:5])
-    raise InfeasibleError(
-        f"No feasible partition with up to {limit} sub-areas (the area alone needs {n_initial}; the search "
-        f"started from {n_start}). Still failing: {lines}. Raise max_subareas, add roads nearer the fields, "
-        "or check the fleet figures."
-    )
+    raise InfeasibleError.coded(
+        "NO_FEASIBLE_PARTITION", "No feasible partition with up to {limit} sub-areas (the area alone needs {paper}; "
+        "the search started from {start}). Still failing: {lines}. Raise max_subareas, add roads nearer the fields, "
+        "or check the fleet figures.", limit=limit, paper=n_initial, start=n_start,
+        lines=joined("; ", [_failing(c) for c in failing[:5]]))
 
 
 def _raise_if_unfixable(
@@ -1412,12 +1415,11 @@ def _raise_if_unfixable(
     for fid, poly in c.pieces:
         near, farthest = _nearest_stop_profile(poly, tree, max(1.0, min(5.0, radius / 100.0)))
         if farthest > radius + LENGTH_TOL:
-            raise InfeasibleError(
-                f"field {fid} reaches {farthest:,.0f} m from the nearest road (stop candidate); every "
-                f"sprayed point must be within {radius:,.0f} m of a stop (COMM_RADIUS "
-                f"{fleet.comm_radius:,.0f} m less a {margin:,.0f} m margin): add a road or track near the "
-                "field, raise COMM_RADIUS, or leave it out."
-            )
+            raise InfeasibleError.coded(
+                "FIELD_OUT_OF_RADIO", "field {fid} reaches {far:,.0f} m from the nearest road (stop candidate); every "
+                "sprayed point must be within {radius:,.0f} m of a stop (COMM_RADIUS {radio:,.0f} m less a "
+                "{margin:,.0f} m margin): add a road or track near the field, raise COMM_RADIUS, or leave it out.",
+                fid=fid, far=farthest, radius=radius, radio=fleet.comm_radius, margin=margin)
 
 
 def _finalise(
@@ -1451,7 +1453,7 @@ def _finalise(
         assert c.stop is not None
         stops.append(c.stop)
         sorties.append(ss)
-        warnings.extend(f"sub-area {sid}: {w}" for w in c.warnings)
+        warnings.extend(in_subarea(sid, w) for w in c.warnings)
     return tuple(subareas), tuple(stops), tuple(sorties), tuple(warnings)
 
 
@@ -1481,7 +1483,8 @@ def strip_baseline(
     """
     pieces, _ = _field_pieces(area)
     if not pieces:
-        raise InputError("There is nothing to spray: the fields (minus obstacles) have no area.")
+        raise InputError.coded("NOTHING_TO_SPRAY_AREA", "There is nothing to spray: the fields (minus obstacles) have "
+                               "no area.")
     geom = shapely.union_all([p for _, p in pieces])
     n_strips = fleet.num_uavs
     if angle is None:

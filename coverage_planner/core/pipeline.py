@@ -20,7 +20,7 @@ from shapely.geometry.base import BaseGeometry
 from . import outputs
 from .access import RefineReport
 from .checker import PlanCheck, check_plan
-from .errors import InputError, PlanCheckError, RoadError
+from .errors import InputError, PlanCheckError, RoadError, Text, coded, feature_label, joined
 from .fanout import plan_subareas
 from .geometry import Farm, prepare_farm
 from .model import NARROW_MODES, PATTERNS, CarTour, Fleet, MissionSettings, Point, SubAreaStops, Trail, UavPlan
@@ -35,6 +35,7 @@ from .steps import (
     check_stop_clear,
     check_tank_reach,
     depot_point,
+    field_covered,
     plan_car,
     point_xy,
     road_graph,
@@ -101,9 +102,11 @@ def run_trails(
         raise InputError.coded("SWATH_WIDTH_POSITIVE", "SWATH_WIDTH must be greater than 0 m (got {value!r}).",
                                value=swath_width)
     if pattern not in PATTERNS:
-        raise InputError(f"PATTERN must be one of {', '.join(PATTERNS)} (got {pattern!r}).")
+        raise InputError.coded("PATTERN", "PATTERN must be one of {choices} (got {value!r}).",
+                               choices=", ".join(PATTERNS), value=pattern)
     if narrow not in NARROW_MODES:
-        raise InputError(f"NARROW_PARTS must be one of {', '.join(NARROW_MODES)} (got {narrow!r}).")
+        raise InputError.coded("NARROW_PARTS", "NARROW_PARTS must be one of {choices} (got {value!r}).",
+                               choices=", ".join(NARROW_MODES), value=narrow)
     farm = prepare_farm(fields, obstacles, crs=crs)
     warnings = list(farm.notes)
     rows: list[Row] = []
@@ -231,17 +234,16 @@ def prepare_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn],
     if farm.area <= 0:
         raise InputError.coded("NOTHING_TO_SPRAY", "Nothing is left to spray: the obstacles cover every field.")
     check_tank_reach(farm, settings.fleet)
-    warnings.extend(f"FIELDS feature {fa.fid}: the obstacles cover it, so it has nothing to spray."
-                    for fa in farm.fields if fa.sprayable.is_empty)
+    warnings.extend(field_covered(fa.fid) for fa in farm.fields if fa.sprayable.is_empty)
     graph = road_graph(roads, farm.frame, settings)
     check_canceled(progress)
     # The depot: given, or the road node nearest the farm's centre on the main road network.
     dxy = point_xy(farm.frame.to_local(depot)) if depot is not None and not depot.is_empty else None
     if dxy is not None:
-        check_stop_clear(settings.fleet, dxy, "The DEPOT point")
+        check_stop_clear(settings.fleet, dxy, coded("THE_DEPOT_POINT", "The DEPOT point"))
     c = farm.sprayable.centroid
     depot_xy = depot_point(graph, dxy, (c.x, c.y), warn_m=settings.depot_snap_warn_m, warnings=warnings,
-                           progress=progress, centre_label="the farm's centre",
+                           progress=progress, centre_label=coded("FARM_CENTRE", "the farm's centre"),
                            inside=[(fa.fid, fa.outline) for fa in farm.fields])
     dnode, _ = graph.snap([depot_xy])
     comp = int(graph.component[int(dnode[0])])
@@ -288,16 +290,24 @@ def leave_out_walled(farm: Farm, fleet: Fleet, candidates: np.ndarray) -> tuple[
             else:
                 walled.append(fa.fid)
         fields.append(fa if len(keep) == len(fa.sprayable.geoms) else replace(fa, sprayable=MultiPolygon(keep)))
-    why = (f"the NO_FLY areas, grown by CLEARANCE ({fleet.clearance:g} m), close every way into it from the roads "
-           "where the car may park")
-    hint = ("check NO_FLY (a wood drawn round the field, a gap narrower than twice CLEARANCE), lower CLEARANCE, "
-            "or leave the field out")
     walled = list(dict.fromkeys(walled))
     if walled and all(f.sprayable.is_empty for f in fields):
-        names = ", ".join(f"FIELDS feature {fid}" for fid in walled[:10]) + (" and more" if len(walled) > 10 else "")
-        raise InputError(f"{names}: {why.replace('into it', 'into the field')}, so no UAV can reach it: {hint}.")
-    notes = [f"FIELDS feature {fid} is left out (all or part of it): {why}; {hint}." for fid in walled]
+        raise InputError.coded(
+            "WALLED_IN_ALL", "{names}: the NO_FLY areas, grown by CLEARANCE ({c:g} m), close every way into the field "
+            "from the roads where the car may park, so no UAV can reach it: check NO_FLY (a wood drawn round the "
+            "field, a gap narrower than twice CLEARANCE), lower CLEARANCE, or leave the field out.",
+            names=_fields_named(walled), c=fleet.clearance)
+    notes = [coded("WALLED_IN", "FIELDS feature {fid} is left out (all or part of it): the NO_FLY areas, grown by "
+                   "CLEARANCE ({c:g} m), close every way into it from the roads where the car may park; check NO_FLY "
+                   "(a wood drawn round the field, a gap narrower than twice CLEARANCE), lower CLEARANCE, or leave "
+                   "the field out.", fid=fid, c=fleet.clearance) for fid in walled]
     return replace(farm, fields=tuple(fields)), notes
+
+
+def _fields_named(fids: Sequence[Any]) -> Text:
+    """"FIELDS feature 3, FIELDS feature 7" (the first ten, then "and more")."""
+    names = joined(", ", [feature_label("FIELDS", fid) for fid in fids[:10]])
+    return coded("AND_MORE", "{names} and more", names=names) if len(fids) > 10 else names
 
 
 def _check_no_fly_cover(farm: Farm, *, obstacles_only: Farm | None, clearance: float) -> None:
@@ -307,21 +317,20 @@ def _check_no_fly_cover(farm: Farm, *, obstacles_only: Farm | None, clearance: f
     gone = [fa.fid for fa, fo in zip(farm.fields, obstacles_only.fields)
             if fa.sprayable.is_empty and not fo.sprayable.is_empty]
     if gone:
-        names = ", ".join(f"FIELDS feature {fid}" for fid in gone[:10]) + (" and more" if len(gone) > 10 else "")
-        raise InputError(
-            f"{names}: the NO_FLY areas, grown by CLEARANCE ({clearance:g} m), cover the whole field, so no UAV may "
-            "spray it: leave it out of FIELDS, check that NO_FLY holds only buildings, woods and corridors (not "
-            "the fields), or lower CLEARANCE."
-        )
+        raise InputError.coded(
+            "NO_FLY_COVERS_FIELD", "{names}: the NO_FLY areas, grown by CLEARANCE ({c:g} m), cover the whole field, so "
+            "no UAV may spray it: leave it out of FIELDS, check that NO_FLY holds only buildings, woods and corridors "
+            "(not the fields), or lower CLEARANCE.", names=_fields_named(gone), c=clearance)
 
 
-def no_trail_message(farm: Farm, fleet: Fleet) -> str:
+def no_trail_message(farm: Farm, fleet: Fleet) -> Text:
     """Why a farm has no trail at all, naming its fields and what to change."""
-    names = ", ".join(f"FIELDS feature {fa.fid} ({fa.sprayable.area:,.0f} m²)" for fa in farm.fields
-                      if not fa.sprayable.is_empty)
-    return (f"No trail fits in any field: {names} is narrower than one {fleet.swath_width:g} m swath everywhere "
-            "(or smaller than one swath square). Check SWATH_WIDTH (metres, e.g. 6.5 for a DJI T16), or that "
-            "FIELDS holds the fields and not their outlines as thin slivers.")
+    names = joined(", ", [coded("FEATURE_AREA", "{label} ({area:,.0f} m²)", label=feature_label("FIELDS", fa.fid),
+                                area=fa.sprayable.area) for fa in farm.fields if not fa.sprayable.is_empty])
+    return coded("NO_TRAIL_ANYWHERE", "No trail fits in any field: {names} is narrower than one {w:g} m swath "
+                 "everywhere (or smaller than one swath square). Check SWATH_WIDTH (metres, e.g. 6.5 for a DJI T16), "
+                 "or that FIELDS holds the fields and not their outlines as thin slivers.", names=names,
+                 w=fleet.swath_width)
 
 
 def _check_fields_reachable(farm: Farm, graph: RoadGraph, comp: int, fleet: Fleet) -> None:
@@ -337,15 +346,13 @@ def _check_fields_reachable(farm: Farm, graph: RoadGraph, comp: int, fleet: Flee
         _, d_here = graph.snap(pts, parking_only=True, component=comp)
         _, d_any = graph.snap(pts, parking_only=True)
         if float(d_here.max()) > radius and float(d_any.max()) <= radius:
-            stranded.append(f"field {fa.fid} (the nearest road the car can reach from the depot is "
-                            f"{float(d_here.min()):,.0f} m away)")
+            stranded.append(coded("FIELD_STRANDED", "field {fid} (the nearest road the car can reach from the depot "
+                                  "is {d:,.0f} m away)", fid=fa.fid, d=float(d_here.min())))
     if stranded:
-        raise RoadError(
-            "The car cannot reach every field from the depot: the roads next to "
-            + "; ".join(stranded)
-            + " are on a piece of the road network not connected to the depot's. Join the pieces in ROADS "
-            "(a missing track or a junction without a shared vertex), or plan those fields separately."
-        )
+        raise RoadError.coded(
+            "FIELDS_UNREACHABLE", "The car cannot reach every field from the depot: the roads next to {which} are on "
+            "a piece of the road network not connected to the depot's. Join the pieces in ROADS (a missing track or a "
+            "junction without a shared vertex), or plan those fields separately.", which=joined("; ", stranded))
 
 
 #: plan_mission's named steps and the share of its progress each takes: (key, start, end).
@@ -410,10 +417,10 @@ def plan_mission(
         progress=SubProgress(progress, *_SPAN["partition"]),
     )
     if not any(sa.trails for sa in part.subareas):
-        raise InputError(no_trail_message(farm, fleet))
+        raise InputError.of(no_trail_message(farm, fleet))
     timings["partition_s"] = time.perf_counter() - t
-    progress.info(f"Partition: {part.n_final} sub-areas (the paper's count {part.n_initial}) in "
-                  f"{timings['partition_s']:.1f} s.")
+    progress.info(coded("PARTITION_DONE", "Partition: {n} sub-areas (the paper's count {paper}) in {s:.1f} s.",
+                        n=part.n_final, paper=part.n_initial, s=timings["partition_s"]))
 
     # 2. per sub-area: UAV plan from the witness stop (RKGA + OR-Tools), then the access-point MIQP,
     #    on as many workers as `execution` gives (each sub-area seeded from SEED and its id)
@@ -441,9 +448,8 @@ def plan_mission(
     timings["check_s"] = time.perf_counter() - t
     timings["total_s"] = time.perf_counter() - t_all
     if not chk.ok:
-        raise PlanCheckError(
-            "The plan checker rejected the plan, so nothing was written: " + "; ".join(chk.failures())
-        )
+        raise PlanCheckError.coded("PLAN_CHECK", "The plan checker rejected the plan, so nothing was written: "
+                                   "{problems}", problems=joined("; ", chk.failures()))
     progress.set_fraction(1.0)
     return MissionResult(
         farm=farm, graph=graph, partition=part, plans=car.plans, ga_plans={s: u.ga for s, u in uav.items()},

@@ -14,6 +14,8 @@ import math
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
+from .errors import localize
+
 Translate = Callable[[str], str]
 
 #: Colours of the sub-areas in the timeline chart (the same order as the map styles' palette).
@@ -176,7 +178,8 @@ def report_tables(res, *, inputs: dict[str, str] | None = None, tr: Translate = 
 
     out.append(ReportTable("checker", tr("Plan checker"), (
         tr("check"), tr("result"), tr("value"), tr("limit"), tr("detail")), tuple(
-        (tr(i.name), tr("pass") if i.ok else tr("FAIL"), i.value, i.limit, i.detail) for i in res.check.items)))
+        (tr(i.name), tr("pass") if i.ok else tr("FAIL"), str(localize(i.value, tr)), str(localize(i.limit, tr)),
+         str(localize(i.detail, tr))) for i in res.check.items)))
     return out
 
 
@@ -307,12 +310,12 @@ def mission_report(res, *, title: str | None = None, inputs: dict[str, str] | No
     if exports is not None:
         from .export import report_html
 
-        parts.append(report_html(exports))
+        parts.append(report_html(exports, tr=tr))
     parts.append(_html_table(tables["car"]))
     parts.append(_html_table(tables["checker"]))
     if res.warnings:
         parts.append(f"<h2>{html.escape(tr('Warnings'))}</h2><ul>"
-                     + "".join(f"<li>{html.escape(w)}</li>" for w in res.warnings) + "</ul>")
+                     + "".join(f"<li>{html.escape(str(localize(w, tr)))}</li>" for w in res.warnings) + "</ul>")
     style = ("body{font-family:sans-serif;margin:2em;max-width:75em}table{border-collapse:collapse;margin:.5em 0 1.5em}"
              "td,th{border:1px solid #bbb;padding:.25em .6em;text-align:right}th{background:#eef3e8}"
              "td:first-child,th:first-child{text-align:left}.ok{color:#2e7d32}.bad{color:#c62828}"

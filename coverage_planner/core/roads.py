@@ -17,7 +17,7 @@ from scipy.spatial import cKDTree
 from shapely.geometry import LineString, MultiLineString
 from shapely.geometry.base import BaseGeometry
 
-from .errors import GeometryError, RoadError
+from .errors import GeometryError, RoadError, coded, feature_label
 from .model import RATIO_TOL, Point
 from .progress import Progress, check_canceled
 
@@ -172,11 +172,10 @@ class RoadGraph:
         dist, pred = self.dijkstra([source])
         d = float(dist[0, target])
         if not math.isfinite(d):
-            raise RoadError(
-                f"No road joins node {source} at ({self.xy[source, 0]:.0f}, {self.xy[source, 1]:.0f}) "
-                f"and node {target} at ({self.xy[target, 0]:.0f}, {self.xy[target, 1]:.0f}): "
-                "they are on separate pieces of the road network."
-            )
+            raise RoadError.coded(
+                "ROAD_NO_PATH", "No road joins node {a} at ({ax:.0f}, {ay:.0f}) and node {b} at ({bx:.0f}, {by:.0f}): "
+                "they are on separate pieces of the road network.", a=source, ax=self.xy[source, 0],
+                ay=self.xy[source, 1], b=target, bx=self.xy[target, 0], by=self.xy[target, 1])
         nodes = self.path_nodes(pred[0], source, target)
         return RoadPath(d, tuple(nodes), self.coords_of(nodes))
 
@@ -225,9 +224,8 @@ def _line_parts(geom: BaseGeometry, label: str) -> list[np.ndarray]:
     elif hasattr(geom, "geoms") and all(isinstance(g, LineString | MultiLineString) for g in geom.geoms):
         parts = [p for g in geom.geoms for p in (g.geoms if isinstance(g, MultiLineString) else [g])]
     else:
-        raise GeometryError(
-            f"{label} is a {geom.geom_type}, not a line: use a line layer of roads and farm tracks."
-        )
+        raise GeometryError.coded("NOT_A_LINE", "{label} is a {type}, not a line: use a line layer of roads and farm "
+                                  "tracks.", label=label, type=geom.geom_type)
     out = []
     for p in parts:
         if p.is_empty:
@@ -322,14 +320,15 @@ def build_road_graph(
     drivable = frozenset(_norm_class(c) for c in drivable) - {None}
     no_parking = frozenset(_norm_class(c) for c in no_parking) - {None}
     if not (max_spacing > 0 and math.isfinite(max_spacing)):
-        raise RoadError(f"The parking spacing along roads must be more than 0 m (got {max_spacing!r}).")
+        raise RoadError.coded("PARKING_SPACING", "The parking spacing along roads must be more than 0 m (got "
+                              "{value!r}).", value=max_spacing)
     items: list[tuple[list[np.ndarray], str | None]] = []
     n_in = 0
     for i, (geom, hw) in enumerate(roads):
         n_in += 1
         if geom is None or geom.is_empty:
             continue
-        items.append((_line_parts(geom, f"{label} feature {i}"), _norm_class(hw)))
+        items.append((_line_parts(geom, feature_label(label, i)), _norm_class(hw)))
     if untagged_drivable is None:
         untagged_drivable = all(hw is None for _, hw in items)
     lines: list[np.ndarray] = []
@@ -350,11 +349,11 @@ def build_road_graph(
             parkable.append(hw not in no_parking)
     if not lines:
         found = ", ".join(f"{k} {v}" for k, v in sorted(excluded.items(), key=lambda kv: (-kv[1], kv[0])))
-        raise RoadError(
-            f"{label} has {n_in} lines but none of a drivable class ({found or 'no class'}): "
-            f"the car drives only on {', '.join(sorted(drivable))}. Use a layer with the farm tracks "
-            "and roads the car can take, or add their class to the drivable classes."
-        )
+        raise RoadError.coded(
+            "ROADS_NOT_DRIVABLE", "{label} has {n} lines but none of a drivable class ({found}): the car drives only "
+            "on {drivable}. Use a layer with the farm tracks and roads the car can take, or add their class to the "
+            "drivable classes.", label=label, n=n_in, found=found or coded("NO_CLASS", "no class"),
+            drivable=", ".join(sorted(drivable)))
     check_canceled(progress)
     crossings = 0
     if node_at_crossings:
@@ -466,7 +465,7 @@ def check_reachable(
     depot_node: int,
     stop_nodes: dict[int, Sequence[int]],
     *,
-    label: str = "the depot",
+    label: str | None = None,
 ) -> None:
     """:class:`RoadError` naming every sub-area whose stops the car cannot reach from the depot.
 
@@ -481,10 +480,9 @@ def check_reachable(
     pieces = sorted({int(graph.component[n]) for sid in bad for n in stop_nodes[sid]} - {c0})
     km = ", ".join(f"{graph.component_length[c] / 1000:.1f} km" for c in pieces[:5])
     names = ", ".join(str(s) for s in bad)
-    raise RoadError(
-        f"The car cannot reach sub-area{'s' if len(bad) > 1 else ''} {names} from {label}: "
-        f"their roads are on a separate piece of the road network ({km}) from the depot's "
-        f"({graph.component_length[c0] / 1000:.1f} km). Join the pieces in ROADS (a missing "
-        "link, or a track drawn without a shared vertex: snap it, or node the layer at crossings), "
-        "or move the depot."
-    )
+    raise RoadError.coded(
+        "ROADS_SUBAREAS_APART", "The car cannot reach sub-area{s} {names} from {label}: their roads are on a separate "
+        "piece of the road network ({km}) from the depot's ({depot_km:.1f} km). Join the pieces in ROADS (a missing "
+        "link, or a track drawn without a shared vertex: snap it, or node the layer at crossings), or move the depot.",
+        s="s" if len(bad) > 1 else "", names=names, label=label or coded("THE_DEPOT", "the depot"), km=km,
+        depot_km=graph.component_length[c0] / 1000)

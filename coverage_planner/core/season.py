@@ -13,13 +13,13 @@ import html
 import math
 from dataclasses import dataclass, replace
 from enum import Enum
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import shapely
 from shapely.geometry.base import BaseGeometry
 
 from . import outputs
-from .errors import Canceled, InputError, PlanningError
+from .errors import Canceled, InputError, PlanningError, Text, coded, localize
 from .fanout import Recorder, TaskLog
 from .geometry import polygon_parts
 from .model import MissionSettings
@@ -121,8 +121,9 @@ def split_farms(fields: Sequence[FarmFeatureIn], obstacles: Sequence[FeatureIn],
         groups.setdefault(key, []).append((fid, geom))
     if blank:
         shown = ", ".join(str(f) for f in blank[:10]) + (" ..." if len(blank) > 10 else "")
-        raise InputError(f"FIELDS features {shown} have no {farm_field} value ({len(blank)} of {len(fields)}): give "
-                         f"every field its farm in {farm_field}, or leave FARM_FIELD empty to plan one farm.")
+        raise InputError.coded("FARM_BLANK", "FIELDS features {shown} have no {field} value ({n} of {total}): give "
+                               "every field its farm in {field}, or leave FARM_FIELD empty to plan one farm.",
+                               shown=shown, field=farm_field, n=len(blank), total=len(fields))
     depot_of: dict[str, BaseGeometry] = {}
     if depots_by_farm:
         for geom, value in depots:
@@ -130,7 +131,8 @@ def split_farms(fields: Sequence[FarmFeatureIn], obstacles: Sequence[FeatureIn],
             if key is None or geom is None:
                 continue
             if key in depot_of:
-                raise InputError(f"DEPOT has two points with {farm_field} = {key}: keep one depot per farm.")
+                raise InputError.coded("FARM_TWO_DEPOTS", "DEPOT has two points with {field} = {key}: keep one depot "
+                                       "per farm.", field=farm_field, key=key)
             depot_of[key] = geom
     points = [g for g, _ in depots if g is not None and not g.is_empty]
     tasks = []
@@ -191,8 +193,8 @@ def plan_farms(tasks: Sequence[FarmTask], execution: Execution, progress: Progre
             except Canceled:
                 raise
             except PlanningError as e:
-                plans.append(FarmPlan(t, None, str(e), rec.log()))
-            progress.info(f"farm {t.farm_id}: {plans[-1].status.value} ({k + 1} of {len(tasks)}).")
+                plans.append(FarmPlan(t, None, e.text, rec.log()))
+            progress.info(_farm_done(t.farm_id, plans[-1].status, k + 1, len(tasks)))
         return plans
     order = sorted(range(len(tasks)), key=lambda k: -tasks[k].area)
     count = [0]
@@ -200,7 +202,7 @@ def plan_farms(tasks: Sequence[FarmTask], execution: Execution, progress: Progre
     def done(j: int, o: Outcome) -> None:
         count[0] += 1
         state = FarmStatus.FAILED if o.error is not None else FarmStatus.PLANNED
-        progress.info(f"farm {tasks[order[j]].farm_id}: {state.value} ({count[0]} of {len(tasks)}).")
+        progress.info(_farm_done(tasks[order[j]].farm_id, state, count[0], len(tasks)))
 
     sent = execution.run(plan_farm_task, [tasks[k] for k in order], progress=progress, on_done=done)
     plans: list[FarmPlan | None] = [None] * len(tasks)
@@ -209,7 +211,7 @@ def plan_farms(tasks: Sequence[FarmTask], execution: Execution, progress: Progre
         if isinstance(o.error, WorkerLost):
             plans[order[j]] = FarmPlan(t, None, WORKER_LOST)
         elif o.error is not None:
-            plans[order[j]] = FarmPlan(t, None, str(o.error))
+            plans[order[j]] = FarmPlan(t, None, o.error.text)
         else:
             res, log = o.result
             plans[order[j]] = FarmPlan(t, res, log=log)
@@ -274,37 +276,46 @@ def season_summary(plans: Sequence[FarmPlan]) -> dict[str, Any]:
     }
 
 
-def season_report(plans: Sequence[FarmPlan], *, farm_field: str, documents: Sequence[str]) -> str:
+def _farm_done(farm_id: str, status: FarmStatus, k: int, n: int) -> Text:
+    if status is FarmStatus.PLANNED:
+        return coded("FARM_PLANNED", "farm {farm}: planned ({k} of {n}).", farm=farm_id, k=k, n=n)
+    return coded("FARM_FAILED", "farm {farm}: failed ({k} of {n}).", farm=farm_id, k=k, n=n)
+
+
+def season_report(plans: Sequence[FarmPlan], *, farm_field: str, documents: Sequence[str],
+                  tr: Callable[[str], str] = lambda s: s, lang: str = "en") -> str:
     """One HTML file: a summary table of every farm (failed ones with their reason first), then a
     section per planned farm: the body of its mission report ``documents[i]``
-    (:func:`report.mission_report`, whose style the whole file takes)."""
-    head = ["farm", "status", "fields", "sub-areas", "sorties", "mission h", "coverage", "car km", "planned in s",
-            "why not planned"]
+    (:func:`report.mission_report`, whose style the whole file takes). Text through ``tr``, the
+    floor's translator."""
+    head = [tr("farm"), tr("status"), tr("fields"), tr("sub-areas"), tr("sorties"), tr("mission h"), tr("coverage"),
+            tr("car km"), tr("planned in s"), tr("why not planned")]
     rows = []
     for p in sorted(plans, key=lambda q: q.status is FarmStatus.PLANNED):
         if p.result is None:
-            rows.append([html.escape(p.task.farm_id), "<b>FAILED</b>", len(p.task.fields), "", "", "", "", "", "",
-                         html.escape(p.error)])
+            rows.append([html.escape(p.task.farm_id), f"<b>{html.escape(tr('FAILED'))}</b>", len(p.task.fields), "",
+                         "", "", "", "", "", html.escape(str(localize(p.error, tr)))])
             continue
         s = mission_summary(p.result)
-        rows.append([html.escape(p.task.farm_id), "planned", len(p.task.fields), s["SUBAREA_COUNT"],
+        rows.append([html.escape(p.task.farm_id), html.escape(tr("planned")), len(p.task.fields), s["SUBAREA_COUNT"],
                      s["SORTIE_COUNT"], f"{s['MISSION_TIME_S'] / 3600:.2f}", f"{s['COVERAGE']:.4f}",
                      f"{s['CAR_DISTANCE_M'] / 1000:,.2f}", f"{s['PLANNING_TIME_S']:.1f}", ""])
-    th = "".join(f"<th>{h}</th>" for h in head)
+    th = "".join(f"<th>{html.escape(h)}</th>" for h in head)
     body = "".join("<tr>" + "".join(f"<td>{c}</td>" for c in r) + "</tr>" for r in rows)
     failed = [p.task.farm_id for p in plans if p.result is None]
-    parts = [f"<h1>Spraying plans: {len(plans)} farms ({html.escape(farm_field)})</h1>",
+    title = tr("Spraying plans: {} farms").format(len(plans))
+    parts = [f"<h1>{html.escape(title)} ({html.escape(farm_field)})</h1>",
              f'<p class="{"bad" if failed else "ok"}"><b>'
-             + (f"{len(failed)} farm(s) not planned: {html.escape(', '.join(failed))}" if failed
-                else "every farm planned") + "</b></p>",
+             + html.escape(tr("{} farm(s) not planned: {}").format(len(failed), ", ".join(failed)) if failed
+                           else tr("every farm planned")) + "</b></p>",
              f'<table class="summary"><thead><tr>{th}</tr></thead><tbody>{body}</tbody></table>']
     planned = [p for p in plans if p.result is not None]
     for p, doc in zip(planned, documents):
         parts.append(f'<section id="farm-{html.escape(p.task.farm_id)}" style="page-break-before:always">'
                      f"{_between(doc, '<body>', '</body>')}</section>")
     style = _between(documents[0], "<style>", "</style>") if documents else ""
-    return (f'<!DOCTYPE html><html><head><meta charset="utf-8"><title>Spraying plans: {len(plans)} farms</title>'
-            f"<style>{style}</style></head><body>{''.join(parts)}</body></html>")
+    return (f'<!DOCTYPE html><html lang="{html.escape(lang)}"><head><meta charset="utf-8"><title>'
+            f"{html.escape(title)}</title><style>{style}</style></head><body>{''.join(parts)}</body></html>")
 
 
 def _between(document: str, start: str, end: str) -> str:

@@ -11,6 +11,7 @@ from typing import Sequence
 
 import numpy as np
 
+from .errors import coded, sortie_label
 from .model import LENGTH_TOL, Fleet, Point, Sortie, Trail, Visit, polyline_length
 
 #: Default fraction of one tank an arc of a split trail may fill. 0.9 leaves 10 % of the
@@ -417,29 +418,30 @@ def _path_follows_trail(trail: Trail, v: Visit) -> str | None:
     """None when the visit's path is the trail geometry flown as the model says, else why not."""
     path = v.path
     if len(path) < 2:
-        return "its path has fewer than two points"
+        return coded("PATH_SHORT", "its path has fewer than two points")
     if not _same(path[0], v.entry) or not _same(path[-1], v.exit):
-        return "its path does not start at its entry and end at its exit"
+        return coded("PATH_ENDS", "its path does not start at its entry and end at its exit")
     if not trail.closed:
         fwd = dedupe_path(trail.coords)
         for cand in (fwd, tuple(reversed(fwd)), trail.coords, tuple(reversed(trail.coords))):
             if len(cand) == len(path) and all(_same(p, q) for p, q in zip(cand, path)):
                 return None
-        return "its path is not the open trail flown end to end"
+        return coded("PATH_NOT_OPEN_TRAIL", "its path is not the open trail flown end to end")
     if not _same(v.entry, v.exit):
-        return "a loop must be left where it was entered"
+        return coded("PATH_LOOP_EXIT", "a loop must be left where it was entered")
     plen = polyline_length(path)
     if abs(plen - trail.length) > 1e-6 * max(1.0, trail.length):
-        return f"its path is {plen:,.1f} m long but the loop is {trail.length:,.1f} m (not flown whole)"
+        return coded("PATH_LOOP_LENGTH", "its path is {path:,.1f} m long but the loop is {loop:,.1f} m (not flown "
+                     "whole)", path=plen, loop=trail.length)
     cum = _cumulative(trail.coords)
     for p in path:
         _, dist = _project(trail.coords, cum, p)
         if dist > POINT_TOL:
-            return f"its path leaves the trail (a point is {dist:.3g} m off it)"
+            return coded("PATH_OFF_TRAIL", "its path leaves the trail (a point is {dist:.3g} m off it)", dist=dist)
     pxy = np.asarray(path, dtype=float)
     for q in trail.coords[:-1]:
         if not np.any(np.hypot(pxy[:, 0] - q[0], pxy[:, 1] - q[1]) <= POINT_TOL):
-            return "its path skips a corner of the loop"
+            return coded("PATH_SKIPS_CORNER", "its path skips a corner of the loop")
     return None
 
 
@@ -455,40 +457,47 @@ def check_sorties(sorties: Sequence[Sortie], trails: Sequence[Trail], fleet: Fle
     out: list[str] = []
     by_id = {t.trail_id: t for t in trails}
     if len(by_id) != len(trails):
-        out.append("two trails share an id")
+        out.append(coded("TRAILS_SHARE_ID", "two trails share an id"))
     n_uavs = fleet.num_uavs
     if len(sorties) > n_uavs:
-        out.append(f"{len(sorties)} sorties but the fleet has {n_uavs} UAVs (one sortie each per cycle)")
+        out.append(coded("SORTIES_OVER_FLEET", "{n} sorties but the fleet has {k} UAVs (one sortie each per cycle)",
+                         n=len(sorties), k=n_uavs))
     seen_uav: dict[int, int] = {}
     flown_by: dict[object, list[int]] = {}
     for s in sorties:
-        label = f"sub-area {s.subarea_id}, UAV {s.uav}"
+        label = sortie_label(s.subarea_id, s.uav)
         if not (isinstance(s.uav, int) and 1 <= s.uav <= n_uavs):
-            out.append(f"{label}: UAV number must be 1..{n_uavs}")
+            out.append(coded("SORTIE_UAV_NUMBER", "{label}: UAV number must be 1..{k}", label=label, k=n_uavs))
         seen_uav[s.uav] = seen_uav.get(s.uav, 0) + 1
         for msg in fleet.sortie_problems(s):
-            out.append(f"{label}: the sortie {msg}")
+            out.append(coded("SORTIE_PROBLEM", "{label}: the sortie {problem}", label=label, problem=msg))
         for v in s.visits:
             flown_by.setdefault(v.trail_id, []).append(s.uav)
             t = by_id.get(v.trail_id)
             if t is None:
-                out.append(f"{label}: flies trail {v.trail_id}, which is not one of the sub-area's trails")
+                out.append(coded("SORTIE_UNKNOWN_TRAIL", "{label}: flies trail {trail}, which is not one of the "
+                                 "sub-area's trails", label=label, trail=v.trail_id))
                 continue
             why = _path_follows_trail(t, v)
             if why:
-                out.append(f"{label}: trail {v.trail_id}: {why}")
+                out.append(coded("SORTIE_TRAIL_PATH", "{label}: trail {trail}: {why}", label=label, trail=v.trail_id,
+                                 why=why))
             elif len(dedupe_path(v.path)) != len(v.path):
-                out.append(f"{label}: trail {v.trail_id}: its path repeats a point")
+                out.append(coded("SORTIE_PATH_REPEATS", "{label}: trail {trail}: its path repeats a point",
+                                 label=label, trail=v.trail_id))
     for uav, n in seen_uav.items():
         if n > 1:
-            out.append(f"UAV {uav} flies {n} sorties in one battery cycle")
+            out.append(coded("UAV_SORTIES_PER_CYCLE", "UAV {uav} flies {n} sorties in one battery cycle", uav=uav, n=n))
     for t in trails:
         uavs = flown_by.get(t.trail_id, [])
         if not uavs:
-            out.append(f"trail {t.trail_id} ({t.length:,.0f} m) is not flown")
+            out.append(coded("TRAIL_NOT_FLOWN", "trail {trail} ({length:,.0f} m) is not flown", trail=t.trail_id,
+                             length=t.length))
         elif len(uavs) > 1:
             if len(set(uavs)) > 1:
-                out.append(f"trail {t.trail_id} is flown by {len(set(uavs))} UAVs ({sorted(set(uavs))})")
+                out.append(coded("TRAIL_FLOWN_BY_MANY", "trail {trail} is flown by {n} UAVs ({uavs})",
+                                 trail=t.trail_id, n=len(set(uavs)), uavs=sorted(set(uavs))))
             else:
-                out.append(f"trail {t.trail_id} is flown {len(uavs)} times")
+                out.append(coded("TRAIL_FLOWN_TWICE", "trail {trail} is flown {n} times", trail=t.trail_id,
+                                 n=len(uavs)))
     return out

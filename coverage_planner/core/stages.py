@@ -36,7 +36,18 @@ from shapely.geometry.base import BaseGeometry
 
 from . import outputs
 from .checker import check_car_plan
-from .errors import GeometryError, InfeasibleError, InputError, PlanCheckError, RoadError
+from .errors import (
+    GeometryError,
+    InfeasibleError,
+    InputError,
+    PlanCheckError,
+    RoadError,
+    Text,
+    coded,
+    in_subarea,
+    joined,
+    subarea_label,
+)
 from .fanout import Recorder, TaskLog, run_in_order
 from .geometry import Farm, LocalFrame, hull_points, local_frame, min_enclosing_circle, polygon_parts, prepare_farm
 from .model import LENGTH_TOL, CarTour, Fleet, MissionSettings, Sortie, SubAreaStops, Trail, UavPlan, Visit
@@ -52,6 +63,7 @@ from .steps import (
     check_stop_clear,
     check_tank_reach,
     depot_point,
+    field_covered,
     local_no_fly,
     main_parking,
     plan_car,
@@ -72,12 +84,14 @@ AttrFeatureIn = tuple[Any, BaseGeometry | None, Mapping[str, Any]]  # (fid, geom
 
 def _whole(name: str, value: Any, lo: int, why: str = "") -> None:
     if not isinstance(value, (int, np.integer)) or isinstance(value, bool) or value < lo:
-        raise InputError(f"{name} must be a whole number of at least {lo}{why} (got {value!r}).")
+        raise InputError.coded("WHOLE_AT_LEAST", "{name} must be a whole number of at least {lo}{why} (got {value!r}).",
+                               name=name, lo=lo, why=why, value=value)
 
 
 def _positive(name: str, value: Any) -> None:
     if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-        raise InputError(f"{name} must be greater than 0 (got {value!r}).")
+        raise InputError.coded("GREATER_THAN_0", "{name} must be greater than 0 (got {value!r}).", name=name,
+                               value=value)
 
 
 def _farthest(points: np.ndarray, stops: Sequence[XY]) -> tuple[float, XY]:
@@ -154,12 +168,14 @@ def run_partition(
     _whole("PARTITION_ITERATIONS", settings.partition_iterations, 1)
     w = tuple(weights)
     if len(w) != 3:
-        raise InputError(f"The fitness has three weights W1, W2, W3 (got {len(w)}).")
+        raise InputError.coded("WEIGHTS_THREE", "The fitness has three weights W1, W2, W3 (got {n}).", n=len(w))
     for name, v in zip(("W1", "W2", "W3"), w):
         if not (isinstance(v, (int, float)) and math.isfinite(v) and v >= 0):
-            raise InputError(f"{name} must be a number of at least 0 (got {v!r}).")
+            raise InputError.coded("AT_LEAST_0", "{name} must be a number of at least 0 (got {value!r}).", name=name,
+                                   value=v)
     if sum(w) <= 0:
-        raise InputError("W1, W2 and W3 are all 0: at least one weight of the fitness must be above 0.")
+        raise InputError.coded("WEIGHTS_ALL_0", "W1, W2 and W3 are all 0: at least one weight of the fitness must be "
+                               "above 0.")
     timings: dict[str, float] = {}
     t = time.perf_counter()
     farm = prepare_farm(fields, obstacles, crs=crs, no_fly=no_fly, no_fly_grow=settings.fleet.clearance)
@@ -167,18 +183,19 @@ def run_partition(
     check_tank_reach(farm, settings.fleet)
     warnings = list(farm.notes)
     if farm.area <= 0:
-        raise InputError("Nothing is left to spray: the obstacles and NO_FLY areas cover every field.")
+        raise InputError.coded("NOTHING_TO_SPRAY_NO_FLY", "Nothing is left to spray: the obstacles and NO_FLY areas "
+                               "cover every field.")
     for fa in farm.fields:
         if fa.sprayable.is_empty:
-            warnings.append(f"FIELDS feature {fa.fid}: the obstacles cover it, so it has nothing to spray.")
+            warnings.append(field_covered(fa.fid))
     graph = None
     candidates = None
     if roads is not None:
         graph = road_graph(roads, farm.frame, settings)
         candidates = graph.xy[main_parking(graph)]
         if graph.stats.components > 1:
-            progress.info(f"ROADS has {graph.stats.components} pieces; the car parks on the largest "
-                          f"({graph.component_length[graph.largest_component] / 1000:.1f} km).")
+            progress.info(coded("ROADS_PIECES", "ROADS has {n} pieces; the car parks on the largest ({km:.1f} km).",
+                                n=graph.stats.components, km=graph.component_length[graph.largest_component] / 1000))
     timings["prepare_s"] = time.perf_counter() - t
     check_canceled(progress)
     t = time.perf_counter()
@@ -218,19 +235,21 @@ class UavStageResult:
 def _subarea_ids(subareas: Sequence[FeatureIn], subarea_ids: Sequence[Any] | None) -> list[int]:
     raw = [fid for fid, _ in subareas] if subarea_ids is None else list(subarea_ids)
     if len(raw) != len(subareas):
-        raise InputError(f"{len(raw)} sub-area ids for {len(subareas)} sub-areas.")
+        raise InputError.coded("SUBAREA_IDS_COUNT", "{n} sub-area ids for {m} sub-areas.", n=len(raw),
+                               m=len(subareas))
     ids: list[int] = []
     for (fid, _), v in zip(subareas, raw):
         iv = _whole_number(v)
         if iv is None:
-            raise InputError(f"SUBAREAS feature {fid}: subarea_id is {v!r}, not a whole number: number the "
-                             "sub-areas 1, 2, ... (or delete the subarea_id field to use the feature ids).")
+            raise InputError.coded("SUBAREA_ID_NOT_WHOLE", "SUBAREAS feature {fid}: subarea_id is {value!r}, not a "
+                                   "whole number: number the sub-areas 1, 2, ... (or delete the subarea_id field to "
+                                   "use the feature ids).", fid=fid, value=v)
         ids.append(iv)
     seen: dict[int, Any] = {}
     for (fid, _), sid in zip(subareas, ids):
         if sid in seen:
-            raise InputError(f"SUBAREAS features {seen[sid]} and {fid} both have subarea_id {sid}: every "
-                             "sub-area needs its own id.")
+            raise InputError.coded("SUBAREA_ID_TWICE", "SUBAREAS features {a} and {b} both have subarea_id {sid}: "
+                                   "every sub-area needs its own id.", a=seen[sid], b=fid, sid=sid)
         seen[sid] = fid
     return ids
 
@@ -242,15 +261,17 @@ def _stops_by_subarea(stops: Sequence[StopIn], frame: LocalFrame, ids: set[int],
     unknown: set[Any] = set()
     for k, (sid_raw, kind_raw, geom) in enumerate(stops, start=1):
         if geom is None or geom.is_empty:
-            raise GeometryError(f"STOPS feature {k} has no point: delete it or draw the stop.")
+            raise GeometryError.coded("STOP_NO_POINT", "STOPS feature {k} has no point: delete it or draw the stop.",
+                                      k=k)
         sid = _whole_number(sid_raw)
         if sid is None:
-            raise InputError(f"STOPS feature {k}: subarea_id is {sid_raw!r}; each stop needs the subarea_id of "
-                             "its sub-area (the STOPS output of partitionfarm has it).")
+            raise InputError.coded("STOP_SUBAREA_ID", "STOPS feature {k}: subarea_id is {value!r}; each stop needs the "
+                                   "subarea_id of its sub-area (the STOPS output of partitionfarm has it).", k=k,
+                                   value=sid_raw)
         kind = (str(kind_raw).strip().lower() if kind_raw is not None else "")
         if kind not in ("",) + STOP_KINDS:
-            raise InputError(f"STOPS feature {k}: kind is {kind_raw!r}; it must be takeoff, landing, or empty "
-                             "(both).")
+            raise InputError.coded("STOP_KIND", "STOPS feature {k}: kind is {value!r}; it must be takeoff, landing, or "
+                                   "empty (both).", k=k, value=kind_raw)
         if sid not in ids:
             unknown.add(sid)
             continue
@@ -258,11 +279,15 @@ def _stops_by_subarea(stops: Sequence[StopIn], frame: LocalFrame, ids: set[int],
         for kd in ((kind,) if kind else STOP_KINDS):
             prev = got.setdefault(sid, {}).get(kd)
             if prev is not None and math.dist(prev, xy) > LENGTH_TOL:
-                raise InputError(f"STOPS has two {kd} points for sub-area {sid}: keep one.")
+                if kd == "takeoff":
+                    raise InputError.coded("STOPS_TWO_TAKEOFF", "STOPS has two takeoff points for sub-area {sid}: "
+                                           "keep one.", sid=sid)
+                raise InputError.coded("STOPS_TWO_LANDING", "STOPS has two landing points for sub-area {sid}: keep "
+                                       "one.", sid=sid)
             got[sid][kd] = xy
     if unknown:
-        warnings.append("STOPS has points for sub-area(s) " + ", ".join(str(s) for s in sorted(unknown))
-                        + ", which are not in SUBAREAS: ignored.")
+        warnings.append(coded("STOPS_UNKNOWN", "STOPS has points for sub-area(s) {ids}, which are not in SUBAREAS: "
+                              "ignored.", ids=", ".join(str(s) for s in sorted(unknown))))
     out = {}
     for sid, d in got.items():
         t = d.get("takeoff", d.get("landing"))
@@ -300,8 +325,9 @@ def subarea_trails(area: BaseGeometry, fleet: Fleet, *, subarea_id: int, first_i
     for piece in polygon_parts(area):
         res = offset_trails(piece, fleet.swath_width, field_id=subarea_id, first_id=next_id)
         trails.extend(res.trails)
-        pre = f"field {subarea_id}"
-        warnings.extend(f"sub-area {subarea_id}{w[len(pre):]}" if w.startswith(pre) else w for w in res.warnings)
+        # the trail stage names the piece's field; here it is the sub-area
+        warnings.extend(in_subarea(subarea_id, w.params["message"]) if getattr(w, "code", None) == "IN_FIELD"
+                        else w for w in res.warnings)
         if res.trails:
             next_id = max(int(t.trail_id) for t in trails) + 1
     if not trails:
@@ -327,12 +353,12 @@ def _where(frame: LocalFrame, xy: XY) -> str:
     return f"({x:.6f}, {y:.6f})" if abs(x) <= 360 and abs(y) <= 90 else f"({x:.1f}, {y:.1f})"
 
 
-def _radio_error(sid: int, dist: float, at: XY, fleet: Fleet, frame: LocalFrame, what: str) -> InfeasibleError:
-    return InfeasibleError(
-        f"sub-area {sid}: {what} {dist:,.0f} m from the car's stop, beyond the {fleet.comm_radius:,.0f} m "
-        f"radio range (COMM_RADIUS), at {_where(frame, at)} in the layer's CRS. Give the sub-area a stop "
-        "nearer its middle (STOPS or ROADS), make it smaller, or raise COMM_RADIUS if your radios reach farther."
-    )
+def _radio_error(sid: int, dist: float, at: XY, fleet: Fleet, frame: LocalFrame, what: Text) -> InfeasibleError:
+    return InfeasibleError.coded(
+        "STAGE_RADIO", "sub-area {sid}: {what} {d:,.0f} m from the car's stop, beyond the {radius:,.0f} m radio range "
+        "(COMM_RADIUS), at {at} in the layer's CRS. Give the sub-area a stop nearer its middle (STOPS or ROADS), make "
+        "it smaller, or raise COMM_RADIUS if your radios reach farther.", sid=sid, what=what, d=dist,
+        radius=fleet.comm_radius, at=_where(frame, at))
 
 
 def _stop_candidates(sid: int, area: BaseGeometry, given: Mapping[int, tuple[XY, XY]], graph: RoadGraph | None,
@@ -351,10 +377,11 @@ def _stop_candidates(sid: int, area: BaseGeometry, given: Mapping[int, tuple[XY,
 def _stop_phrase(source: str, first: bool) -> str:
     """Where a sub-area takes off from, for the log (``first``: the first candidate was kept)."""
     if source == "road":
-        return "the parking place on ROADS nearest the whole sub-area"
+        return coded("STOP_FROM_ROAD", "the parking place on ROADS nearest the whole sub-area")
     if first:
-        return "the centre of its smallest enclosing circle (no STOPS and no ROADS: the car is assumed to park there)"
-    return "its centroid (no STOPS and no ROADS: the car is assumed to park there)"
+        return coded("STOP_FROM_CIRCLE", "the centre of its smallest enclosing circle (no STOPS and no ROADS: the car "
+                     "is assumed to park there)")
+    return coded("STOP_FROM_CENTROID", "its centroid (no STOPS and no ROADS: the car is assumed to park there)")
 
 
 def run_uav_paths(
@@ -398,12 +425,14 @@ def run_uav_paths(
     settings = settings or MissionSettings()
     fleet = settings.fleet
     progress = progress or NullProgress()
-    _whole("UAV_POPULATION", settings.uav_population, 2, " (the GA keeps its best fifth each generation)")
+    _whole("UAV_POPULATION", settings.uav_population, 2,
+           coded("GA_KEEPS_FIFTH", " (the GA keeps its best fifth each generation)"))
     _whole("UAV_ITERATIONS", settings.uav_iterations, 1)
     _whole("SOLVE_TIME_LIMIT_MS", settings.solve_time_limit_ms, 1)
     _positive("MIQP_TIME_LIMIT_S", settings.miqp_time_limit_s)
     if not subareas:
-        raise InputError("SUBAREAS has no features: run partitionfarm first, or draw the sub-areas.")
+        raise InputError.coded("NO_SUBAREAS", "SUBAREAS has no features: run partitionfarm first, or draw the "
+                               "sub-areas.")
     ids = _subarea_ids(subareas, subarea_ids)
     timings: dict[str, float] = {"trails_s": 0.0, "ga_s": 0.0, "miqp_s": 0.0}
     t_all = time.perf_counter()
@@ -416,22 +445,23 @@ def run_uav_paths(
     warnings = list(farm.notes)
     given = _stops_by_subarea(stops, frame, set(ids), warnings) if stops is not None else {}
     for sid, (tk, ld) in sorted(given.items()):
-        check_stop_clear(fleet, tk, f"The STOPS take-off of sub-area {sid}")
-        check_stop_clear(fleet, ld, f"The STOPS landing of sub-area {sid}")
+        check_stop_clear(fleet, tk, coded("STOPS_TAKEOFF_OF", "The STOPS take-off of sub-area {sid}", sid=sid))
+        check_stop_clear(fleet, ld, coded("STOPS_LANDING_OF", "The STOPS landing of sub-area {sid}", sid=sid))
     graph = parking = None
     if roads is not None:
         graph = road_graph(roads, frame, settings)
         # Any piece of the road network: whether the car can get there is routecar's question.
         parking = np.flatnonzero(graph.parking)
         if not len(parking):
-            raise RoadError("ROADS has no place where the car may park (only motorways or trunk roads): add "
-                            "the farm tracks to ROADS.")
+            raise RoadError.coded("ROADS_NO_PARKING", "ROADS has no place where the car may park (only motorways or "
+                                  "trunk roads): add the farm tracks to ROADS.")
     order = sorted(range(len(ids)), key=lambda i: ids[i])
     for i in order:
         fa = farm.fields[i]
         if fa.sprayable.is_empty:
-            raise InputError(f"SUBAREAS feature {fa.fid} (sub-area {ids[i]}) has nothing to spray: the obstacles "
-                             "cover it. Delete it from SUBAREAS or redraw it.")
+            raise InputError.coded("SUBAREA_COVERED", "SUBAREAS feature {fid} (sub-area {sid}) has nothing to spray: "
+                                   "the obstacles cover it. Delete it from SUBAREAS or redraw it.", fid=fa.fid,
+                                   sid=ids[i])
     # Trails and stop candidates in sub-area order (trail ids run on over the sub-areas), then the
     # sub-areas' plans on the workers `execution` gives: the same plans whatever it is.
     tasks: list[StageUavTask] = []
@@ -445,13 +475,14 @@ def run_uav_paths(
         timings["trails_s"] += time.perf_counter() - t
         warnings.extend(tw)
         if not trails:
-            warnings.append(f"sub-area {sid} (SUBAREAS feature {fa.fid}): no trail fits in it (every part is "
-                            f"narrower than one {fleet.swath_width:g} m swath), so it is left out.")
+            warnings.append(coded("SUBAREA_NO_TRAIL", "sub-area {sid} (SUBAREAS feature {fid}): no trail fits in it "
+                                  "(every part is narrower than one {w:g} m swath), so it is left out.", sid=sid,
+                                  fid=fa.fid, w=fleet.swath_width))
             continue
         next_id = max(int(tr.trail_id) for tr in trails) + 1
         candidates, source_of[sid] = _stop_candidates(sid, fa.sprayable, given, graph, parking)
         tasks.append(StageUavTask(sid, tuple(trails), tuple(candidates), settings, frame))
-    done = run_in_order(plan_stage_uav_task, tasks, [f"sub-area {t.subarea_id}" for t in tasks],
+    done = run_in_order(plan_stage_uav_task, tasks, [subarea_label(t.subarea_id) for t in tasks],
                         execution or Execution(workers=1), progress, in_process=_plan_stage_uav,
                         costs=[sum(tr.length for tr in t.trails) for t in tasks])
     plans: dict[int, UavPlan] = {}
@@ -465,9 +496,11 @@ def run_uav_paths(
         timings["miqp_s"] += got.miqp_s
         if source_of[sid] != "STOPS":
             where = _stop_phrase(source_of[sid], stop_of[sid][0] == task.candidates[0][0])
-            progress.info(f"sub-area {sid}: take-off and landing at {where}, {_where(frame, stop_of[sid][0])}.")
+            progress.info(coded("SUBAREA_STOP_AT", "sub-area {sid}: take-off and landing at {where}, {at}.", sid=sid,
+                                where=where, at=_where(frame, stop_of[sid][0])))
     if not plans:
-        raise InputError("No sub-area has a trail: every sub-area is narrower than one swath.")
+        raise InputError.coded("NO_SUBAREA_TRAIL", "No sub-area has a trail: every sub-area is narrower than one "
+                               "swath.")
     trail_rows, path_rows = uav_rows(plans, frame, fleet)
     timings["total_s"] = time.perf_counter() - t_all
     progress.set_fraction(1.0)
@@ -515,7 +548,8 @@ def _plan_stage_uav(task: StageUavTask, progress: Progress) -> StageUavPlan:
                 raise
             continue
         return StageUavPlan(plan, trails, radio, (takeoff, landing), timings["ga_s"], timings["miqp_s"])
-    raise InputError(f"sub-area {task.subarea_id}: no stop to plan it from.")  # candidates is never empty
+    raise InputError.coded("SUBAREA_NO_STOP", "sub-area {sid}: no stop to plan it from.",  # candidates is never empty
+                           sid=task.subarea_id)
 
 
 def plan_stage_uav_task(task: StageUavTask) -> tuple[StageUavPlan, TaskLog]:
@@ -552,20 +586,20 @@ def _plan_from_stop(sid: int, trails: Sequence[Trail], takeoff: XY, landing: XY,
     # Every trail vertex is flown, so this is the sortie figure before any planning.
     far, at = _farthest(np.vstack([np.asarray(tr.coords) for tr in trails]), car_at)
     if far > fleet.comm_radius + LENGTH_TOL:
-        raise _radio_error(sid, far, at, fleet, frame, "a trail reaches")
+        raise _radio_error(sid, far, at, fleet, frame, coded("A_TRAIL_REACHES", "a trail reaches"))
     sub = plan_uavs(trails, takeoff, landing, settings, subarea_id=sid, progress=progress)
     timings["ga_s"] += sub.ga_s
     timings["miqp_s"] += sub.miqp_s
     plan = sub.plan
     bad = check_sorties(plan.sorties, trails, fleet)  # the plan checker's rule, whatever the solvers did
     if bad:
-        raise PlanCheckError(f"sub-area {sid}: the UAV plan failed its check, so nothing was written: "
-                             + "; ".join(bad[:5]))
+        raise PlanCheckError.coded("UAV_PLAN_CHECK", "sub-area {sid}: the UAV plan failed its check, so nothing was "
+                                   "written: {problems}", sid=sid, problems=joined("; ", bad[:5]))
     worst = 0.0
     for s in plan.sorties:
         d, at = sortie_radio_m(s, car_at, fleet)
         if d > fleet.comm_radius + LENGTH_TOL:
-            raise _radio_error(sid, d, at, fleet, frame, f"UAV {s.uav} flies")
+            raise _radio_error(sid, d, at, fleet, frame, coded("UAV_FLIES", "UAV {uav} flies", uav=s.uav))
         worst = max(worst, d)
     return plan, trails, worst
 
@@ -583,18 +617,19 @@ def _int_attr(layer: str, fid: Any, attrs: Mapping[str, Any], name: str) -> int:
     v = attrs.get(name)
     iv = _whole_number(v)
     if iv is None:
-        raise InputError(f"{layer} feature {fid} has no whole-number {name} (got {v!r}): use the {layer} "
-                         "output of planuavpaths.")
+        raise InputError.coded("ATTR_NOT_WHOLE", "{layer} feature {fid} has no whole-number {name} (got {value!r}): "
+                               "use the {layer} output of planuavpaths.", layer=layer, fid=fid, name=name, value=v)
     return iv
 
 
 def _line_xy(layer: str, fid: Any, geom: BaseGeometry | None, frame: LocalFrame) -> list[XY]:
     if geom is None or geom.is_empty:
-        raise GeometryError(f"{layer} feature {fid} has no geometry.")
+        raise GeometryError.coded("LINE_EMPTY", "{layer} feature {fid} has no geometry.", layer=layer, fid=fid)
     if geom.geom_type == "MultiLineString" and len(geom.geoms) == 1:
         geom = geom.geoms[0]
     if geom.geom_type != "LineString":
-        raise GeometryError(f"{layer} feature {fid} is a {geom.geom_type}; each feature must be one line.")
+        raise GeometryError.coded("NOT_ONE_LINE", "{layer} feature {fid} is a {type}; each feature must be one line.",
+                                  layer=layer, fid=fid, type=geom.geom_type)
     loc = frame.to_local(geom)
     return [(float(x), float(y)) for x, y in loc.coords]
 
@@ -623,7 +658,8 @@ def rebuild_plans(
         uav = _int_attr("TRAILS", fid, attrs, "uav")
         seq = _int_attr("TRAILS", fid, attrs, "seq")
         if tid in seen_trail:
-            raise InputError(f"TRAILS features {seen_trail[tid]} and {fid} have the same trail_id {tid}.")
+            raise InputError.coded("TRAIL_ID_TWICE", "TRAILS features {a} and {b} have the same trail_id {tid}.",
+                                   a=seen_trail[tid], b=fid, tid=tid)
         seen_trail[tid] = fid
         by_sortie.setdefault((sid, uav), []).append((seq, tid, fid, dedupe_path(_line_xy("TRAILS", fid, geom, frame))))
     plans: dict[int, list[Sortie]] = {}
@@ -633,36 +669,41 @@ def rebuild_plans(
         uav = _int_attr("UAV_PATHS", fid, attrs, "uav")
         key = (sid, uav)
         if key in seen_path:
-            raise InputError(f"UAV_PATHS features {seen_path[key]} and {fid} are both sub-area {sid}, UAV {uav}: "
-                             "a UAV flies one sortie per sub-area.")
+            raise InputError.coded("UAV_PATH_TWICE", "UAV_PATHS features {a} and {b} are both sub-area {sid}, UAV "
+                                   "{uav}: a UAV flies one sortie per sub-area.", a=seen_path[key], b=fid, sid=sid,
+                                   uav=uav)
         seen_path[key] = fid
         path = dedupe_path(_line_xy("UAV_PATHS", fid, geom, frame))
         items = sorted(by_sortie.pop(key, []))
         if not items:
-            raise InputError(f"UAV_PATHS feature {fid} (sub-area {sid}, UAV {uav}) has no trails in TRAILS: use "
-                             "the TRAILS and UAV_PATHS of the same planuavpaths run.")
+            raise InputError.coded("UAV_PATH_NO_TRAILS", "UAV_PATHS feature {fid} (sub-area {sid}, UAV {uav}) has no "
+                                   "trails in TRAILS: use the TRAILS and UAV_PATHS of the same planuavpaths run.",
+                                   fid=fid, sid=sid, uav=uav)
         seqs = [it[0] for it in items]
         if len(set(seqs)) != len(seqs):
-            raise InputError(f"sub-area {sid}, UAV {uav}: two TRAILS features have the same seq.")
+            raise InputError.coded("SEQ_TWICE", "sub-area {sid}, UAV {uav}: two TRAILS features have the same seq.",
+                                   sid=sid, uav=uav)
         visits = []
         for _, tid, tfid, xy in items:
             if len(xy) < 2:
-                raise GeometryError(f"TRAILS feature {tfid} (trail {tid}) has fewer than two distinct points.")
+                raise GeometryError.coded("TRAIL_TOO_SHORT", "TRAILS feature {fid} (trail {tid}) has fewer than two "
+                                          "distinct points.", fid=tfid, tid=tid)
             visits.append(Visit(tid, xy[0], xy[-1], tuple(xy)))
         s = Sortie(sid, uav, path[0], path[-1], tuple(visits))
         flown = dedupe_path([p for p, _ in (fleet.flight_path(s) if fleet is not None else s.waypoints())])
         dev = math.inf if len(flown) != len(path) else max(math.dist(a, b) for a, b in zip(flown, path))
         if dev > tol:
-            raise InputError(
-                f"sub-area {sid}, UAV {uav}: UAV_PATHS feature {fid} ({LineString(path).length:,.0f} m) does not fly "
-                f"the trails TRAILS gives for it ({s.length:,.0f} m with the legs between them): use the TRAILS and "
-                "UAV_PATHS of the same planuavpaths run."
-            )
+            raise InputError.coded(
+                "UAV_PATH_MISMATCH", "sub-area {sid}, UAV {uav}: UAV_PATHS feature {fid} ({path:,.0f} m) does not fly "
+                "the trails TRAILS gives for it ({flown:,.0f} m with the legs between them): use the TRAILS and "
+                "UAV_PATHS of the same planuavpaths run.", sid=sid, uav=uav, fid=fid, path=LineString(path).length,
+                flown=s.length)
         plans.setdefault(sid, []).append(s)
     if by_sortie:
         (sid, uav), items = sorted(by_sortie.items())[0]
-        raise InputError(f"TRAILS has trails for sub-area {sid}, UAV {uav} (e.g. trail {items[0][1]}) but UAV_PATHS "
-                         "has no sortie for them: use the TRAILS and UAV_PATHS of the same planuavpaths run.")
+        raise InputError.coded("TRAILS_NO_PATH", "TRAILS has trails for sub-area {sid}, UAV {uav} (e.g. trail {tid}) "
+                               "but UAV_PATHS has no sortie for them: use the TRAILS and UAV_PATHS of the same "
+                               "planuavpaths run.", sid=sid, uav=uav, tid=items[0][1])
     return {sid: UavPlan(sid, tuple(sorted(ss, key=lambda s: s.uav))) for sid, ss in sorted(plans.items())}
 
 
@@ -722,9 +763,9 @@ def run_route_car(
     fleet = settings.fleet
     progress = progress or NullProgress()
     if not uav_paths:
-        raise InputError("UAV_PATHS has no features: run planuavpaths first.")
+        raise InputError.coded("NO_UAV_PATHS", "UAV_PATHS has no features: run planuavpaths first.")
     if not trails:
-        raise InputError("TRAILS has no features: run planuavpaths first.")
+        raise InputError.coded("NO_TRAILS", "TRAILS has no features: run planuavpaths first.")
     timings: dict[str, float] = {}
     t_all = time.perf_counter()
     frame = local_frame(crs, [g for _, g, _ in uav_paths])
@@ -740,7 +781,7 @@ def run_route_car(
     c = MultiPoint(pts).convex_hull.centroid
     dxy = point_xy(frame.to_local(depot)) if depot is not None and not depot.is_empty else None
     if dxy is not None:
-        check_stop_clear(fleet, dxy, "The DEPOT point")
+        check_stop_clear(fleet, dxy, coded("THE_DEPOT_POINT", "The DEPOT point"))
     depot_xy = depot_point(graph, dxy, (float(c.x), float(c.y)), warn_m=settings.depot_snap_warn_m,
                            warnings=warnings, progress=progress)
     timings["prepare_s"] = time.perf_counter() - t_all
@@ -749,8 +790,8 @@ def run_route_car(
     timings["stops_s"], timings["tour_s"] = car.stops_s, car.tour_s
     problems = check_car_plan(car.plans, car.timeline, graph, fleet)
     if problems:
-        raise PlanCheckError("The plan checker rejected the car plan, so nothing was written: "
-                             + "; ".join(problems[:5]))
+        raise PlanCheckError.coded("CAR_PLAN_CHECK", "The plan checker rejected the car plan, so nothing was written: "
+                                   "{problems}", problems=joined("; ", problems[:5]))
     rows = outputs.car_rows(car.timeline, frame, fleet)
     timings["total_s"] = time.perf_counter() - t_all
     progress.set_fraction(1.0)

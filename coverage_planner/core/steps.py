@@ -17,7 +17,7 @@ from shapely.geometry import Point as ShapelyPoint
 from shapely.geometry.base import BaseGeometry
 
 from .access import RefineReport
-from .errors import FleetError, InputError, RoadError
+from .errors import FleetError, InputError, RoadError, Text, coded, feature_label
 from .geometry import Farm, LocalFrame
 from .model import CarTour, Fleet, MissionSettings, Point, SubAreaStops, Trail, UavPlan
 from .progress import Progress, SubProgress
@@ -72,17 +72,24 @@ def local_no_fly(no_fly: Sequence[tuple[Any, BaseGeometry | None]], frame: Local
 
     out = []
     for fid, g in no_fly:
-        res = clean_polygon(g, f"{name} feature {fid}")
+        res = clean_polygon(g, feature_label(name, fid))
         loc = frame.to_local(res.geometry)
         out.append(as_multipolygon(loc if loc.is_valid else shapely.make_valid(loc)))
     return [g for g in out if not g.is_empty]
 
 
+def field_covered(fid: Any) -> Text:
+    """The warning for a FIELDS feature the obstacles cover whole."""
+    return coded("FIELD_COVERED_BY_OBSTACLES", "FIELDS feature {fid}: the obstacles cover it, so it has nothing to "
+                 "spray.", fid=fid)
+
+
 def check_stop_clear(fleet: Fleet, xy: Point, what: str) -> None:
     """A take-off or landing point the user gave must not lie within CLEARANCE of a NO_FLY area."""
     if fleet.has_no_fly and fleet.no_fly.contains(xy):
-        raise InputError(f"{what} lies within CLEARANCE ({fleet.clearance:g} m) of a NO_FLY area, where no UAV may "
-                         "take off or land: move it onto a road outside the NO_FLY areas, or lower CLEARANCE.")
+        raise InputError.coded("STOP_IN_NO_FLY", "{what} lies within CLEARANCE ({c:g} m) of a NO_FLY area, where no "
+                               "UAV may take off or land: move it onto a road outside the NO_FLY areas, or lower "
+                               "CLEARANCE.", what=what, c=fleet.clearance)
 
 
 def main_parking(graph: RoadGraph) -> np.ndarray:
@@ -94,8 +101,8 @@ def main_parking(graph: RoadGraph) -> np.ndarray:
     """
     idx = np.flatnonzero(graph.parking & (graph.component == graph.largest_component))
     if not len(idx):
-        raise RoadError("The main piece of the road network has no place where the car may park "
-                        "(only motorways or trunk roads): add the farm tracks to ROADS.")
+        raise RoadError.coded("MAIN_ROADS_NO_PARKING", "The main piece of the road network has no place where the car "
+                              "may park (only motorways or trunk roads): add the farm tracks to ROADS.")
     return idx
 
 
@@ -127,12 +134,12 @@ def check_tank_reach(farm: Farm, fleet: Fleet, layer: str = "FIELDS") -> None:
                     longest, where = edge, fa.fid
     if longest > 0 and fleet.tank_spray_length < longest:
         works = fleet.tank_volume * 10_000.0 / (fleet.swath_width * longest)
-        raise FleetError(
-            f"APPLICATION_RATE {fleet.application_rate:g} L/ha lets one {fleet.tank_volume:g} L tank spray "
-            f"{fleet.tank_spray_length:,.0f} m of a {fleet.swath_width:g} m swath, less than one straight run of the "
-            f"trails ({longest:,.0f} m in {layer} feature {where}): at most {works:,.1f} L/ha works with this tank "
-            "and swath (or give TANK_VOLUME the tank's real litres)."
-        )
+        raise FleetError.coded(
+            "TANK_REACH", "APPLICATION_RATE {rate:g} L/ha lets one {tank:g} L tank spray {m:,.0f} m of a {w:g} m "
+            "swath, less than one straight run of the trails ({longest:,.0f} m in {where}): at most {works:,.1f} L/ha "
+            "works with this tank and swath (or give TANK_VOLUME the tank's real litres).",
+            rate=fleet.application_rate, tank=fleet.tank_volume, m=fleet.tank_spray_length, w=fleet.swath_width,
+            longest=longest, where=feature_label(layer, where), works=works)
 
 
 #: A DEPOT farther than this (m) from every drivable road is a wrong point (or a wrong CRS), not a yard.
@@ -140,7 +147,7 @@ DEPOT_MAX_OFF_ROAD_M = 5000.0
 
 
 def depot_point(graph: RoadGraph, depot: Point | None, centre: Point, *, warn_m: float, warnings: list[str],
-                progress: Progress, centre_label: str = "the sub-areas' centre",
+                progress: Progress, centre_label: str | None = None,
                 inside: Sequence[tuple[Any, BaseGeometry]] = ()) -> Point:
     """The road node the car starts from.
 
@@ -156,29 +163,29 @@ def depot_point(graph: RoadGraph, depot: Point | None, centre: Point, *, warn_m:
     if depot is not None:
         nodes, dist = graph.snap([depot])
         if not math.isfinite(float(dist[0])):
-            raise RoadError("DEPOT cannot be snapped: the road graph has no node.")
+            raise RoadError.coded("DEPOT_NO_NODE", "DEPOT cannot be snapped: the road graph has no node.")
         if float(dist[0]) > DEPOT_MAX_OFF_ROAD_M:
-            raise InputError(
-                f"DEPOT is {float(dist[0]) / 1000:,.1f} km from the nearest drivable road of ROADS, so the car's way "
-                "from it is unknown: put the depot point where the car starts on the farm's roads, add the roads "
-                "that lead to it to ROADS, or leave DEPOT empty (the car then starts on the road nearest the farm)."
-            )
+            raise InputError.coded(
+                "DEPOT_FAR", "DEPOT is {km:,.1f} km from the nearest drivable road of ROADS, so the car's way from it "
+                "is unknown: put the depot point where the car starts on the farm's roads, add the roads that lead "
+                "to it to ROADS, or leave DEPOT empty (the car then starts on the road nearest the farm).",
+                km=float(dist[0]) / 1000)
         for fid, area in inside:
             if area.contains(ShapelyPoint(depot)):
-                warnings.append(f"DEPOT lies inside FIELDS feature {fid}; the car starts from the nearest drivable "
-                                f"road, {float(dist[0]):,.0f} m away. Move the depot point onto the road if that is "
-                                "wrong.")
+                warnings.append(coded("DEPOT_IN_FIELD", "DEPOT lies inside FIELDS feature {fid}; the car starts from "
+                                      "the nearest drivable road, {d:,.0f} m away. Move the depot point onto the road "
+                                      "if that is wrong.", fid=fid, d=float(dist[0])))
                 break
         if float(dist[0]) > warn_m:
-            warnings.append(
-                f"DEPOT is {float(dist[0]):,.0f} m from the nearest drivable road; the car starts from that "
-                "road instead. Move the depot point onto the road network if that is wrong."
-            )
+            warnings.append(coded("DEPOT_OFF_ROAD", "DEPOT is {d:,.0f} m from the nearest drivable road; the car "
+                                  "starts from that road instead. Move the depot point onto the road network if that "
+                                  "is wrong.", d=float(dist[0])))
         return graph.point(int(nodes[0]))
     nodes, _ = graph.snap([centre], component=graph.largest_component)
     xy = graph.point(int(nodes[0]))
-    progress.info(f"No DEPOT given: the car starts from the road node nearest {centre_label} "
-                  f"({xy[0]:.0f}, {xy[1]:.0f} in the local frame).")
+    progress.info(coded("NO_DEPOT", "No DEPOT given: the car starts from the road node nearest {centre} ({x:.0f}, "
+                        "{y:.0f} in the local frame).", centre=centre_label or coded(
+                            "SUBAREAS_CENTRE", "the sub-areas' centre"), x=xy[0], y=xy[1]))
     return xy
 
 

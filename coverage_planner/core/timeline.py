@@ -11,7 +11,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from .errors import PlanCheckError
+from .errors import PlanCheckError, coded, sortie_label
 from .kinematics import profile_points, vertex_times
 from .model import LENGTH_TOL, CarSpec, CarTour, Fleet, Point, Sortie, Stop, SubAreaStops, UavPlan
 
@@ -245,10 +245,9 @@ class MissionTimeline:
         out = list(self.battery)
         for r in self.radio:
             if not r.ok:
-                out.append(
-                    f"sub-area {r.subarea_id}: UAV {r.uav} is {r.worst_m:,.0f} m from the car at "
-                    f"{r.at_s / 60:.1f} min, beyond the {r.comm_radius:,.0f} m radio range"
-                )
+                out.append(coded("CHECK_RADIO_BEYOND", "sub-area {sid}: UAV {uav} is {m:,.0f} m from the car at "
+                                 "{min:.1f} min, beyond the {radius:,.0f} m radio range", sid=r.subarea_id,
+                                 uav=r.uav, m=r.worst_m, min=r.at_s / 60, radius=r.comm_radius))
         return out
 
 
@@ -328,19 +327,24 @@ def mission_timeline(
         tks: list[TimedSortie] = []
         trajs: list[tuple[int, Trajectory]] = []
         for s in plan.sorties:
-            ends = (("take off", s.takeoff, st.takeoff.point), ("land", s.landing, st.landing.point))
-            for which, p, q in ends:
-                if math.dist(p, q) > LENGTH_TOL:
-                    raise PlanCheckError(
-                        f"sub-area {sid}, UAV {s.uav}: the sortie would {which} at ({p[0]:.1f}, "
-                        f"{p[1]:.1f}) but the car stops at ({q[0]:.1f}, {q[1]:.1f}): rebuild the "
-                        "sorties with apply_stops()."
-                    )
+            p, q = s.takeoff, st.takeoff.point
+            if math.dist(p, q) > LENGTH_TOL:
+                raise PlanCheckError.coded("TIMELINE_TAKEOFF_AWAY", "sub-area {sid}, UAV {uav}: the sortie would take "
+                                           "off at ({x:.1f}, {y:.1f}) but the car stops at ({cx:.1f}, {cy:.1f}): "
+                                           "rebuild the sorties with apply_stops().", sid=sid, uav=s.uav, x=p[0],
+                                           y=p[1], cx=q[0], cy=q[1])
+            p, q = s.landing, st.landing.point
+            if math.dist(p, q) > LENGTH_TOL:
+                raise PlanCheckError.coded("TIMELINE_LANDING_AWAY", "sub-area {sid}, UAV {uav}: the sortie would land "
+                                           "at ({x:.1f}, {y:.1f}) but the car stops at ({cx:.1f}, {cy:.1f}): rebuild "
+                                           "the sorties with apply_stops().", sid=sid, uav=s.uav, x=p[0], y=p[1],
+                                           cx=q[0], cy=q[1])
             ts = _timed_sortie(s, fleet, t_arr)
             tks.append(ts)
             trajs.append((s.uav, uav_trajectory(ts.coords, fleet, ts.times[0])))
             for msg in fleet.sortie_problems(s):
-                battery.append(f"sub-area {sid}, UAV {s.uav}: the sortie {msg}")
+                battery.append(coded("SORTIE_PROBLEM", "{label}: the sortie {problem}", label=sortie_label(sid, s.uav),
+                                     problem=msg))
         timed.extend(tks)
         landings = [ts.landing_s for ts in tks] or [t_arr]
         first_land, last_land = min(landings), max(landings)

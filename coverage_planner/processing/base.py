@@ -19,7 +19,7 @@ from qgis.core import (
 from qgis.PyQt.QtGui import QIcon
 
 from ..__about__ import RESOURCES_DIR
-from .i18n import format_error, tr
+from .i18n import format_error, localize, tr
 
 #: Decimals a number shows in the dialog, by the unit in its label ("Swath width (m)"); integers show none.
 DECIMALS_BY_UNIT = {"m": 1, "m/s": 1, "m/s²": 2, "min": 1, "s": 1, "ms": 0, "L": 1, "L/ha": 1, "%": 0, "km": 2}
@@ -72,12 +72,12 @@ class FeedbackProgress:
 
     def info(self, message: str) -> None:
         if self.feedback is not None:
-            self.feedback.pushInfo(message)
+            self.feedback.pushInfo(localize(message))  # the core's message in QGIS's language
 
     def warn(self, message: str) -> None:
         self.warnings.append(message)
         if self.feedback is not None:
-            self.feedback.pushWarning(message)
+            self.feedback.pushWarning(localize(message))
 
     def canceled(self) -> bool:
         return self.feedback is not None and self.feedback.isCanceled()

@@ -33,7 +33,7 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm
-from .i18n import format_error
+from .i18n import format_error, tr
 
 WGS84 = "EPSG:4326"
 UAV_PATH_NEEDS = ("subarea_id", "uav", "start_s", "end_s", "length_m")
@@ -133,7 +133,7 @@ def _source(alg, parameters, name, context, want, label, needs, optional=False):
 
 def _int(v, what):
     if v is None or (hasattr(v, "isNull") and v.isNull()):
-        raise QgsProcessingException(f"{what} is empty.")
+        raise QgsProcessingException(tr("{} is empty.").format(what))
     return int(v)
 
 
@@ -241,16 +241,18 @@ def inputs_from_rows(rows, crs, context):
 def check_folder(folder: str, name: str = "OUTPUT_FOLDER") -> Path:
     """The output folder, created if missing; refuses one that cannot be written."""
     if not folder:
-        raise QgsProcessingException(f"{name} is empty: give the folder to write the mission files into.")
+        raise QgsProcessingException(tr("{} is empty: give the folder to write the mission files into.").format(name))
     p = Path(folder)
     try:
         p.mkdir(parents=True, exist_ok=True)
     except OSError as e:
-        raise QgsProcessingException(
-            f"{name} ({folder}) cannot be created ({e.strerror}): choose a folder you can write to.") from e
+        raise QgsProcessingException(tr(
+            "{} ({}) cannot be created ({}): choose a folder you can write to.").format(
+            name, folder, e.strerror)) from e
     if not p.is_dir() or not os.access(p, os.W_OK | os.X_OK):
-        raise QgsProcessingException(
-            f"{name} ({folder}) cannot be written: choose a folder you can write to (e.g. in your home folder).")
+        raise QgsProcessingException(tr(
+            "{} ({}) cannot be written: choose a folder you can write to (e.g. in your home folder).").format(
+            name, folder))
     return p
 
 
@@ -268,9 +270,9 @@ def check_existing(folder: Path, digest: str, overwrite: bool, name: str = "OUTP
         same = False
     if not same:
         shown = ", ".join(q.name for q in ours[:4]) + (" …" if len(ours) > 4 else "")
-        raise QgsProcessingException(
-            f"{name} ({folder}) already holds the mission files of a different plan ({shown}): choose an empty "
-            "folder, or set OVERWRITE to replace them.")
+        raise QgsProcessingException(tr(
+            "{} ({}) already holds the mission files of a different plan ({}): choose an empty folder, or set "
+            "OVERWRITE to replace them.").format(name, folder, shown))
     return ours
 
 
@@ -314,8 +316,8 @@ def write_export(folder: Path, missions, sorties, legs, stops, start: _dt.dateti
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     if feedback is not None:
-        feedback.pushInfo(f"Wrote {sum(len(v) for v in summary.files.values()) + len(summary.mission_files)} files "
-                          f"for {len(missions)} sorties into {folder}.")
+        feedback.pushInfo(tr("Wrote {} files for {} sorties into {}.").format(
+            sum(len(v) for v in summary.files.values()) + len(summary.mission_files), len(missions), folder))
     return summary
 
 
@@ -345,7 +347,7 @@ def write_gpx(path: Path, missions, legs, stops, start: _dt.datetime) -> None:
     ogr, srs = _ogr()
     ds = ogr.GetDriverByName("GPX").CreateDataSource(str(path), options=["GPX_USE_EXTENSIONS=NO"])
     if ds is None:
-        raise QgsProcessingException(f"GDAL could not create {path}.")
+        raise QgsProcessingException(tr("GDAL could not create {}.").format(path))
     wl = ds.CreateLayer("waypoints", srs, ogr.wkbPoint)
     for st in stops:
         f = ogr.Feature(wl.GetLayerDefn())
@@ -405,7 +407,7 @@ def write_kml(path: Path, missions, legs, stops, start: _dt.datetime) -> None:
     ogr, srs = _ogr()
     drv = ogr.GetDriverByName("LIBKML")
     if drv is None:
-        raise QgsProcessingException("GDAL has no LIBKML driver here: install GDAL with libkml to write KML.")
+        raise QgsProcessingException(tr("GDAL has no LIBKML driver here: install GDAL with libkml to write KML."))
     ds = drv.CreateDataSource(str(path))
     fields = (("name", ogr.OFTString), ("description", ogr.OFTString), ("altitudeMode", ogr.OFTString),
               ("begin", ogr.OFTDateTime), ("end", ogr.OFTDateTime))
@@ -545,9 +547,9 @@ def warn_items(missions, warn) -> None:
     big = [m for m in missions if len(m.items) > ITEMS_WARN]
     if big:
         worst = max(big, key=lambda m: len(m.items))
-        warn(f"{len(big)} sorties have more than {ITEMS_WARN} mission items (most: {worst.name}, "
-                      f"{len(worst.items)}): a flight controller without an SD card may not hold them all; check "
-                      "that the upload completes (ArduPilot keeps missions on the SD card where it has one).")
+        warn(tr("{} sorties have more than {} mission items (most: {}, {}): a flight controller without an SD card "
+                "may not hold them all; check that the upload completes (ArduPilot keeps missions on the SD card "
+                "where it has one).").format(len(big), ITEMS_WARN, worst.name, len(worst.items)))
 
 
 def settings_from(alg, parameters, context):

@@ -11,6 +11,7 @@ from qgis.core import (
 )
 
 from .base import CoveragePlannerAlgorithm, crs_string
+from .i18n import format_error, localize, ui_language
 
 
 def add_farm_parameter(alg: CoveragePlannerAlgorithm) -> None:
@@ -97,14 +98,14 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
                             crs=crs_string(crs), settings=settings, roads_by_farm=roads_by_farm,
                             depots_by_farm=depots_by_farm, no_fly=no_fly)
     except PlanningError as e:
-        raise QgsProcessingException(str(e)) from None
+        raise QgsProcessingException(format_error(e)) from None
     progress.info(alg.tr("{} farms in FIELDS ('{}' by {}): {}.").format(
         len(tasks), fields_name, farm_field, ", ".join(t.farm_id for t in tasks)))
     plans = plan_farms(tasks, execution, progress)
     failed = [p for p in plans if p.result is None]
     if len(failed) == len(plans):
         raise QgsProcessingException(alg.tr("No farm could be planned, so nothing was written: {}").format(
-            "; ".join(f"farm {p.task.farm_id}: {p.error}" for p in failed)))
+            "; ".join(alg.tr("farm {}: {}").format(p.task.farm_id, localize(p.error)) for p in failed)))
 
     rows = season_rows(plans)
     report_path = alg.parameterAsFileOutput(parameters, "REPORT", context)
@@ -121,9 +122,9 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
                                    inputs={"FIELDS": fields_name, "CRS": crs.authid() or crs.description(),
                                            farm_field: p.task.farm_id},
                                    exports=None, html_path=report_path, pdf_path=None, warn=progress.warn,
-                                   title=f"Farm {p.task.farm_id}")
+                                   title=alg.tr("Farm {}").format(p.task.farm_id))
                      for p in plans if p.result is not None]
-        html = season_report(plans, farm_field=farm_field, documents=documents)
+        html = season_report(plans, farm_field=farm_field, documents=documents, tr=alg.tr, lang=ui_language())
     # All farms computed and checked: only now write, so a failure leaves nothing half-written.
     out = {}
     for name, layer in MISSION_LAYERS.items():
@@ -136,14 +137,14 @@ def compute_farms(alg: CoveragePlannerAlgorithm, parameters, context, feedback, 
     for p in plans:
         ws = (p.result.warnings if p.result is not None else ()) + p.log.warnings
         for w in ws:
-            progress.warn(f"farm {p.task.farm_id}: {w}")
+            progress.warn(alg.tr("farm {}: {}").format(p.task.farm_id, localize(w)))
     for p in failed:
         progress.warn(alg.tr("farm {} was not planned and is missing from every output: {}").format(
-            p.task.farm_id, p.error))
+            p.task.farm_id, localize(p.error)))
     summary = season_summary(plans)
     feedback.pushInfo(alg.tr("{} of {} farms planned{}; {} sub-areas, {} sorties in all.").format(
         summary["FARMS_PLANNED"], summary["FARM_COUNT"],
-        f" (not planned: {summary['FARMS_FAILED']})" if failed else "", summary["SUBAREA_COUNT"],
+        alg.tr(" (not planned: {})").format(summary["FARMS_FAILED"]) if failed else "", summary["SUBAREA_COUNT"],
         summary["SORTIE_COUNT"]))
     out.update(summary)
     return out

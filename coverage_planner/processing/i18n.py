@@ -24,13 +24,17 @@ def ui_language() -> str:
     return code if code.isalpha() and len(code) == 2 and code != "c" else "en"
 
 
+def localize(text) -> str:
+    """A core message (a :class:`~coverage_planner.core.errors.Text`: warning, log line) in QGIS's
+    language; a plain string as given."""
+    from ..core.errors import localize as _localize
+
+    return str(_localize(text, tr))
+
+
 def format_error(error: Exception) -> str:
-    """A core error in QGIS's language: its template translated and filled with its params (the
-    English message when it has no template or the translation does not fit its params)."""
-    template = getattr(error, "template", None)
-    if not template:
-        return str(error)
-    try:
-        return tr(template).format(**getattr(error, "params", {}))
-    except (KeyError, IndexError, ValueError):
-        return str(error)
+    """A core error in QGIS's language: its template translated and filled with its params, each
+    param a translated message in turn (the English message when it has no template or the
+    translation does not fit its params)."""
+    text = getattr(error, "text", None)
+    return localize(text) if text is not None else str(error)

@@ -47,18 +47,19 @@ def execution_from(alg, parameters, context):
 
     from ..core.errors import PlanningError
     from ..core.parallel import DASK_INSTALL, Execution
+    from .i18n import format_error, localize
 
     engine = alg.parameterAsEnumString(parameters, "ENGINE", context) or "local"
     try:
         ex = Execution(workers=alg.parameterAsInt(parameters, "WORKERS", context), engine=engine,
                        scheduler=(alg.parameterAsString(parameters, "DASK_SCHEDULER", context) or "").strip())
     except PlanningError as e:
-        raise QgsProcessingException(str(e)) from None
+        raise QgsProcessingException(format_error(e)) from None
     if ex.engine == "dask" and (importlib.util.find_spec("dask") is None
                                 or importlib.util.find_spec("distributed") is None):
         raise QgsProcessingException(alg.tr(
             "ENGINE=dask needs the Python packages dask and distributed, which are not installed: {} "
-            "Or set ENGINE to local.").format(DASK_INSTALL))
+            "Or set ENGINE to local.").format(localize(DASK_INSTALL)))
     if ex.scheduler and ex.engine != "dask":
         raise QgsProcessingException(alg.tr(
             "DASK_SCHEDULER is given ({}) but ENGINE is {}: set ENGINE to dask to use the cluster, or clear "

@@ -12,7 +12,7 @@ import shapely
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 
-from ..errors import InputError
+from ..errors import InputError, Text, coded
 from ..geometry import polygon_parts
 from ..model import Point, Trail
 
@@ -112,7 +112,8 @@ class CoverageStats:
 def check_width(swath_width: float) -> float:
     ok = isinstance(swath_width, int | float) and not isinstance(swath_width, bool)
     if not (ok and math.isfinite(swath_width) and swath_width > 0):
-        raise InputError(f"SWATH_WIDTH must be a number greater than 0 m (got {swath_width!r}).")
+        raise InputError.coded("TRAILS_SWATH_WIDTH", "SWATH_WIDTH must be a number greater than 0 m (got {value!r}).",
+                               value=swath_width)
     return float(swath_width)
 
 
@@ -298,21 +299,25 @@ def field_start(area: BaseGeometry | None, field_id: int | str) -> FieldStart | 
     if base:
         return FieldStart(parts, frame, base, float(sum(p.area for p in parts)))
     if not parts:
-        msg = f"field {field_id}: obstacles cover the whole field; nothing to spray, field skipped."
+        msg = in_field(field_id, coded("FIELD_COVERED", "obstacles cover the whole field; nothing to spray, field "
+                                       "skipped."))
     else:
-        msg = (
-            f"field {field_id}: the sprayable area ({fmt_area(sum(p.area for p in parts))}) is too small "
-            "to spray; field skipped."
-        )
+        msg = in_field(field_id, coded("FIELD_TOO_SMALL", "the sprayable area ({area}) is too small to spray; field "
+                                       "skipped.", area=fmt_area(sum(p.area for p in parts))))
     return TrailResult((), (msg,), 0.0, skipped=True)
 
 
-def narrow_phrase(field_id: int | str, whole: bool, total: float, pieces: Sequence[Region], w: float) -> str:
+def in_field(field_id: int | str, message: Text) -> Text:
+    """"field 7: <message>": a trail warning of one field (a stage names the sub-area instead)."""
+    return coded("IN_FIELD", "field {fid}: {message}", fid=field_id, message=message)
+
+
+def narrow_what(whole: bool, total: float, pieces: Sequence[Region]) -> Text:
+    """What of a field is narrower than one swath: the whole field, or its narrow parts."""
     n = len(pieces)
-    area = sum(p.area for p in pieces)
-    what = (
-        f"the whole field ({fmt_area(total)}) is"
-        if whole
-        else f"{n} part{'s' if n > 1 else ''} of {fmt_area(area)} {'are' if n > 1 else 'is'}"
-    )
-    return f"field {field_id}: {what} narrower than one swath ({w:g} m)"
+    area = fmt_area(sum(p.area for p in pieces))
+    if whole:
+        return coded("NARROW_WHOLE", "the whole field ({area}) is", area=fmt_area(total))
+    if n > 1:
+        return coded("NARROW_N_PARTS", "{n} parts of {area} are", n=n, area=area)
+    return coded("NARROW_PART", "{n} part of {area} is", n=n, area=area)

@@ -10,7 +10,7 @@ import shapely
 from shapely.geometry import LineString, MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 
-from ..errors import InputError
+from ..errors import InputError, coded
 from ..model import NARROW_MODES
 from ..progress import Progress, check_canceled
 from .base import (
@@ -34,8 +34,9 @@ from .base import (
     dedupe_coords,
     field_start,
     fmt_area,
+    in_field,
     make_trail,
-    narrow_phrase,
+    narrow_what,
     paths_geometry,
     region_list,
     tree_components,
@@ -289,7 +290,8 @@ def offset_trails(
     # warnings, in order below.
     w = check_width(swath_width)
     if narrow not in NARROW_MODES:
-        raise InputError(f"NARROW_PARTS must be one of {', '.join(NARROW_MODES)} (got {narrow!r}).")
+        raise InputError.coded("NARROW_PARTS", "NARROW_PARTS must be one of {choices} (got {value!r}).",
+                               choices=", ".join(NARROW_MODES), value=narrow)
     st = field_start(area, field_id)
     if isinstance(st, TrailResult):
         return st
@@ -354,11 +356,10 @@ def offset_trails(
     narrow_area = 0.0
     if targets and narrow == "skip":
         narrow_area = st.total_area if whole else float(sum(p.area for p in targets))
-        warnings.append(
+        warnings.append(in_field(field_id, coded(
             # No parameter named here: the calling algorithm says how to spray it, if it can.
-            f"{narrow_phrase(field_id, whole, st.total_area, targets, w)} and left unsprayed "
-            "(only a centre-line pass, drifting beyond the edges, could spray it)."
-        )
+            "NARROW_SKIPPED", "{what} narrower than one swath ({w:g} m) and left unsprayed (only a centre-line pass, "
+            "drifting beyond the edges, could spray it).", what=narrow_what(whole, st.total_area, targets), w=w)))
     elif targets:
         field_geom = MultiPolygon(st.parts).buffer(0) if len(st.parts) > 1 else st.parts[0]
         polys = [p.polygon() for p in targets]
@@ -368,11 +369,13 @@ def offset_trails(
                 trails.append(make_trail(first_id + len(trails), q, False, field_id, "centre"))
                 got |= shapely.intersects(polys, LineString(q))
         narrow_area = float(sum(p.area for p, g in zip(targets, got) if not g))
-        warnings.append(
-            f"{narrow_phrase(field_id, whole, st.total_area, targets, w)} and gets a centre-line "
-            f"pass; the swath sprays up to {r:g} m past the edges there (drift, overspray)."
-            + (f" {fmt_area(narrow_area)} of it got no pass." if narrow_area > 0 else "")
-        )
+        what = narrow_what(whole, st.total_area, targets)
+        warnings.append(in_field(field_id, coded(
+            "NARROW_CENTRE", "{what} narrower than one swath ({w:g} m) and gets a centre-line pass; the swath sprays "
+            "up to {r:g} m past the edges there (drift, overspray).", what=what, w=w, r=r) if narrow_area <= 0 else
+            coded("NARROW_CENTRE_MISSED", "{what} narrower than one swath ({w:g} m) and gets a centre-line pass; the "
+                  "swath sprays up to {r:g} m past the edges there (drift, overspray). {missed} of it got no pass.",
+                  what=what, w=w, r=r, missed=fmt_area(narrow_area))))
     if progress is not None:
         progress.set_fraction(1.0)
     return TrailResult(tuple(trails), tuple(warnings), narrow_area, skipped=False)

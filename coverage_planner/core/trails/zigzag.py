@@ -251,7 +251,9 @@ def zigzag_trails(
     if inner is None or inner.is_empty:
         return shared.TrailResult(
             (),
-            (f"{shared.narrow_phrase(field_id, True, st.total_area, [], w)} and left unsprayed.",),
+            (shared.in_field(field_id, shared.coded(
+                "NARROW_LEFT", "{what} narrower than one swath ({w:g} m) and left unsprayed.",
+                what=shared.narrow_what(True, st.total_area, []), w=w)),),
             st.total_area,
             skipped=False,
         )
@@ -290,7 +292,9 @@ def zigzag_trails(
                 trails.append(shared.make_trail(first_id + len(trails), q, False, field_id, "centre"))
     big = [p for p in first.narrow_parts if p.area >= shared.NARROW_WARN_FACTOR * w * w]
     warnings = (
-        (f"{shared.narrow_phrase(field_id, False, st.total_area, big, w)} and left unsprayed.",) if big else ()
+        (shared.in_field(field_id, shared.coded(
+            "NARROW_LEFT", "{what} narrower than one swath ({w:g} m) and left unsprayed.",
+            what=shared.narrow_what(False, st.total_area, big), w=w)),) if big else ()
     )
     if progress is not None:
         progress.set_fraction(1.0)
