@@ -69,6 +69,8 @@ def build_model():
     )
     from qgis.PyQt.QtCore import QPointF
 
+    from coverage_planner.processing.provider import MODEL_LABELS as LABEL
+
     reg = QgsApplication.processingRegistry()
     algs = {n: reg.algorithmById(f"coverageplanner:{n}") for n in ("partitionfarm", "planuavpaths", "routecar")}
     missing = [n for n, a in algs.items() if a is None]
@@ -92,13 +94,11 @@ def build_model():
 
     poly, line, point = (QgsProcessing.SourceType.TypeVectorPolygon, QgsProcessing.SourceType.TypeVectorLine,
                          QgsProcessing.SourceType.TypeVectorPoint)
-    add_input(QgsProcessingParameterFeatureSource("FIELDS", "Fields", [poly]), 120, 60)
-    add_input(QgsProcessingParameterFeatureSource("OBSTACLES", "No-spray obstacles", [poly], optional=True), 320, 60)
-    add_input(QgsProcessingParameterFeatureSource("NO_FLY", "No-fly areas (buildings, woods, power lines)", [poly],
-                                                  optional=True), 420, 20)
-    add_input(QgsProcessingParameterFeatureSource("ROADS", "Roads (lines with a highway attribute)", [line]), 520, 60)
-    add_input(QgsProcessingParameterFeatureSource("DEPOT", "Depot (car start and end)", [point], optional=True),
-              720, 60)
+    add_input(QgsProcessingParameterFeatureSource("FIELDS", LABEL["FIELDS"], [poly]), 120, 60)
+    add_input(QgsProcessingParameterFeatureSource("OBSTACLES", LABEL["OBSTACLES"], [poly], optional=True), 320, 60)
+    add_input(QgsProcessingParameterFeatureSource("NO_FLY", LABEL["NO_FLY"], [poly], optional=True), 420, 20)
+    add_input(QgsProcessingParameterFeatureSource("ROADS", LABEL["ROADS"], [line]), 520, 60)
+    add_input(QgsProcessingParameterFeatureSource("DEPOT", LABEL["DEPOT"], [point], optional=True), 720, 60)
     # Numbers: the child's own definition (label, default, type), so model and algorithms agree.
     part_alg = algs["partitionfarm"]
     uav_alg = algs["planuavpaths"]
@@ -148,17 +148,17 @@ def build_model():
     child(part_alg, "partitionfarm", 320, 260,
           {"FIELDS": param("FIELDS"), "OBSTACLES": param("OBSTACLES"), "ROADS": param("ROADS"),
            "NO_FLY": param("NO_FLY")},
-          {"SUBAREAS": ("SUBAREAS", "Sub-areas")})
+          {"SUBAREAS": ("SUBAREAS", LABEL["SUBAREAS"])})
     child(uav_alg, "planuavpaths", 520, 420,
           {"SUBAREAS": output_of("partitionfarm", "SUBAREAS"), "OBSTACLES": param("OBSTACLES"),
            "STOPS": output_of("partitionfarm", "STOPS"), "ROADS": param("ROADS"), "NO_FLY": param("NO_FLY")},
-          {"TRAILS": ("TRAILS", "Trails")})
+          {"TRAILS": ("TRAILS", LABEL["TRAILS"])})
     child(car_alg, "routecar", 720, 580,
           {"TRAILS": output_of("planuavpaths", "TRAILS"), "UAV_PATHS": output_of("planuavpaths", "UAV_PATHS"),
            "ROADS": param("ROADS"), "DEPOT": param("DEPOT"), "NO_FLY": param("NO_FLY")},
-          {"UAV_PATHS": ("TIMED_UAV_PATHS", "UAV paths (M = s since start)"),
-           "CAR_ROUTE": ("CAR_ROUTE", "Car route (M = s since start)"),
-           "STOPS": ("STOPS", "Car stops")})
+          {"UAV_PATHS": ("TIMED_UAV_PATHS", LABEL["TIMED_UAV_PATHS"]),
+           "CAR_ROUTE": ("CAR_ROUTE", LABEL["CAR_ROUTE"]),
+           "STOPS": ("STOPS", LABEL["STOPS"])})
     model.updateDestinationParameters()
     ok, errors = model.validate()
     if not ok:

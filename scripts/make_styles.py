@@ -21,6 +21,14 @@ ROOT = Path(__file__).resolve().parents[1]
 #: Hue per id: the golden angle spreads neighbouring ids apart.
 HUE_SUBAREA = '(("subarea_id" * 137) % 360)'
 HUE_UAV = '((coalesce("uav", 1) * 83 + 190) % 360)'
+#: The styles' English words (coverage_planner.processing.styles.STYLE_LABELS, read once QGIS runs).
+WORDS: dict[str, str] = {}
+
+
+def _quoted(text: str) -> str:
+    from qgis.core import QgsExpression
+
+    return QgsExpression.quotedString(text)
 
 
 def _dd(expression: str):
@@ -76,7 +84,9 @@ def subareas(layer) -> None:
     sym.symbolLayer(0).setDataDefinedProperty(
         QgsSymbolLayer.PropertyFillColor, _dd(f"color_hsva({HUE_SUBAREA}, 45, 95, 45)"))
     layer.setRenderer(QgsSingleSymbolRenderer(sym))
-    label = "'Sub-area ' || \"subarea_id\" || if(\"visit_order\" IS NULL, '', ' (visit ' || \"visit_order\" || ')')"
+    # format() templates, so the plugin can put the words in the user's language (styles.translate_style)
+    label = (f"if(\"visit_order\" IS NULL, format({_quoted(WORDS['subarea'])}, \"subarea_id\"), "
+             f"format({_quoted(WORDS['subarea_visit'])}, \"subarea_id\", \"visit_order\"))")
     _labels(layer, label, size=10, placement=QgsPalLayerSettings.OverPoint)
 
 
@@ -115,7 +125,7 @@ def stops(layer) -> None:
     for kind, color, angle in (("takeoff", "#2e7d32", "0"), ("landing", "#c62828", "180")):
         sym = QgsMarkerSymbol.createSimple({"name": "triangle", "color": color, "outline_color": "#ffffff",
                                             "outline_width": "0.4", "size": "3.2", "angle": angle})
-        cats.append(QgsRendererCategory(kind, sym, kind))
+        cats.append(QgsRendererCategory(kind, sym, WORDS[kind]))
     layer.setRenderer(QgsCategorizedSymbolRenderer("kind", cats))
     # numbered in visit order: the rank of the stop's arrival (routecar and planmission), else its sub-area
     _labels(layer, "coalesce(array_find(array_sort(array_distinct(aggregate(@layer_id, 'array_agg', "
@@ -141,6 +151,8 @@ def main(argv: list[str]) -> int:
 
     app = QgsApplication([], False)
     app.initQgis()
+    global WORDS
+    from coverage_planner.processing.styles import STYLE_LABELS as WORDS
     args.out.mkdir(parents=True, exist_ok=True)
     for name, (geom, fields, build) in STYLES.items():
         layer = QgsVectorLayer(f"{geom}?crs=EPSG:4326&field={fields}", name, "memory")

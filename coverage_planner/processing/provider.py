@@ -10,6 +10,35 @@ from .i18n import tr
 
 #: The Processing models the provider ships (resources/models/<file>.model3, made by scripts/make_model.py).
 MODEL_FILE = RESOURCES_DIR / "models" / "coverage_mission.model3"
+#: The model's own labels, of its layer inputs and outputs (its numbers and stages take their algorithms'
+#: labels). scripts/make_model.py writes them into the model in English; the provider shows the model's
+#: labels in QGIS's language.
+MODEL_LABELS = {
+    "FIELDS": "Fields",
+    "OBSTACLES": "No-spray obstacles",
+    "NO_FLY": "No-fly areas (buildings, woods, power lines)",
+    "ROADS": "Roads (lines with a highway attribute)",
+    "DEPOT": "Depot (car start and end)",
+    "SUBAREAS": "Sub-areas",
+    "TRAILS": "Trails",
+    "TIMED_UAV_PATHS": "UAV paths (M = s since start)",
+    "CAR_ROUTE": "Car route (M = s since start)",
+    "STOPS": "Car stops",
+}
+
+
+def translate_model(model: QgsProcessingModelAlgorithm) -> None:
+    """The model's inputs, stages and outputs labelled in QGIS's language (the file keeps English)."""
+    for d in model.parameterDefinitions():
+        d.setDescription(tr(d.description()))
+    for child_id in list(model.childAlgorithms()):
+        c = model.childAlgorithm(child_id)  # the model's own child, not a copy
+        c.setDescription(tr(c.description()))
+        outs = c.modelOutputs()
+        for o in outs.values():
+            o.setDescription(tr(o.description()))
+        c.setModelOutputs(outs)
+    model.updateDestinationParameters()  # the outputs' parameters take the translated labels
 
 
 class CoverageMissionModel(QgsProcessingModelAlgorithm):
@@ -22,6 +51,7 @@ class CoverageMissionModel(QgsProcessingModelAlgorithm):
         super().__init__()
         if not self.fromFile(str(MODEL_FILE)):
             raise RuntimeError(f"{MODEL_FILE} could not be read")  # a broken zip; test_zip guards it
+        translate_model(self)
 
     def createInstance(self):  # noqa: N802
         return CoverageMissionModel()

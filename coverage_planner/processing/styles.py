@@ -25,6 +25,15 @@ STYLE_OF = {
     "STOPS": "stops",
 }
 STYLE_NAME = "coverage_planner"
+#: The words the styles put on the map (label expressions, as QGIS ``format()`` templates) and in the
+#: legend (category labels). The QML files hold them in English (scripts/make_styles.py builds the
+#: expressions from this table); a layer gets them in QGIS's language when its style is applied.
+STYLE_LABELS = {
+    "subarea": "Sub-area %1",
+    "subarea_visit": "Sub-area %1 (visit %2)",
+    "takeoff": "takeoff",
+    "landing": "landing",
+}
 
 
 def style_file(output: str) -> Path | None:
@@ -46,8 +55,33 @@ def apply_style(layer: QgsVectorLayer, output: str, warn=None) -> bool:
         return False
     _, ok = layer.loadNamedStyle(str(path))
     if ok:
+        translate_style(layer)
         layer.triggerRepaint()
     return bool(ok)
+
+
+def translate_style(layer: QgsVectorLayer) -> None:
+    """The style's words (:data:`STYLE_LABELS`) in QGIS's language: the labels' templates and the
+    legend's category labels. A language without a translation keeps the English."""
+    from qgis.core import QgsCategorizedSymbolRenderer, QgsExpression, QgsVectorLayerSimpleLabeling
+
+    from .i18n import tr
+
+    english = set(STYLE_LABELS.values())
+    renderer = layer.renderer()
+    if isinstance(renderer, QgsCategorizedSymbolRenderer):
+        for i, cat in enumerate(renderer.categories()):
+            if cat.label() in english:
+                renderer.updateCategoryLabel(i, tr(cat.label()))
+    labeling = layer.labeling()
+    if layer.labelsEnabled() and isinstance(labeling, QgsVectorLayerSimpleLabeling):
+        settings = labeling.settings()
+        text = settings.fieldName
+        for word in english:
+            text = text.replace(QgsExpression.quotedString(word), QgsExpression.quotedString(tr(word)))
+        if text != settings.fieldName:
+            settings.fieldName = text
+            layer.setLabeling(QgsVectorLayerSimpleLabeling(settings))
 
 
 def user_style_of(gpkg: str) -> str | None:
@@ -115,4 +149,5 @@ class StylePostProcessor(QgsProcessingLayerPostProcessorInterface):
         apply_style(layer, self.output, feedback.pushWarning if feedback is not None else None)
 
 
-__all__ = ["STYLE_OF", "StylePostProcessor", "apply_style", "user_style_of", "store_style", "style_file"]
+__all__ = ["STYLE_LABELS", "STYLE_OF", "StylePostProcessor", "apply_style", "store_style", "style_file",
+           "translate_style", "user_style_of"]

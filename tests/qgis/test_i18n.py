@@ -3,6 +3,7 @@ locale without a translation stays English."""
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 
@@ -77,7 +78,7 @@ def test_japanese_names_labels_help_and_an_error(provider, locale, qm_built, run
         name, labels = en[alg.name()]
         assert fresh.displayName() != name, alg.name()
         for d in fresh.parameterDefinitions():
-            assert d.description() != labels[d.name()] or alg.name() == "coveragemission", (alg.name(), d.name())
+            assert d.description() != labels[d.name()], (alg.name(), d.name())
     pm = provider.algorithm("planmission").create()
     assert pm.displayName() == "作業全体の計画"
     assert pm.parameterDefinition("SWATH_WIDTH").description() == "散布幅 (m)"
@@ -90,6 +91,26 @@ def test_japanese_names_labels_help_and_an_error(provider, locale, qm_built, run
     rd = memory_layer("LineString", "EPSG:4326", [g.wkt for g, _ in roads], {"highway": [h for _, h in roads]})
     with pytest.raises(QgsProcessingException, match="SPEED は 0 より大きい数値でなければなりません"):
         run_alg("planmission", {"FIELDS": fl, "ROADS": rd, "SPEED": 0.0, "UAV_PATHS": "memory:"})
+
+
+def test_japanese_core_warnings_and_errors(provider, locale, qm_built, run_alg):
+    """The core's own messages (coded, with nested params) reach the log and the error in Japanese."""
+    from qgis.core import QgsProcessingException
+
+    locale("ja_JP")
+    bowtie = "POLYGON((0 0, 60 60, 60 0, 0 60, 0 0))"
+    strip = "POLYGON((100 0, 300 0, 300 3, 100 3, 100 0))"
+    fl = memory_layer("Polygon", "EPSG:32654", [bowtie, strip])
+    res, fb = run_alg("generatetrails", {"FIELDS": fl, "TRAILS": "memory:"})
+    assert any(w.startswith("FIELDS の地物 1: 不正なジオメトリ") for w in fb.warnings), fb.warnings
+    narrow = r"圃場 2: 圃場全体（\d+ m²）は散布幅 1 本（6.5 m）より狭く"
+    assert any(re.match(narrow, w) for w in fb.warnings), fb.warnings
+    fields, obstacles, roads, depot = mini_farm(2)
+    fl = memory_layer("Polygon", "EPSG:4326", [g.wkt for _, g in fields])
+    rd = memory_layer("LineString", "EPSG:4326", [g.wkt for g, _ in roads], {"highway": ["footway"] * len(roads)})
+    with pytest.raises(QgsProcessingException, match=r"^ROADS には \d+ 本の線がありますが、車が走れる種類のものがありま"
+                       r"せん（footway \d+）。車両が走るのは .* だけです"):
+        run_alg("planmission", {"FIELDS": fl, "ROADS": rd, "UAV_PATHS": "memory:"})
 
 
 def test_japanese_report_headings(provider, locale, qm_built, run_alg, tmp_path):
@@ -107,9 +128,46 @@ def test_japanese_report_headings(provider, locale, qm_built, run_alg, tmp_path)
     assert any(t.startswith("ステップ 1/7") for t in fb.texts), fb.texts
 
 
+def _styled(output: str, fields: str, values: list):
+    """A memory layer of one feature with ``output``'s style applied (the plugin's apply_style)."""
+    from qgis.core import QgsExpression, QgsExpressionContext, QgsFeature, QgsVectorLayer
+
+    from coverage_planner.processing.styles import apply_style
+
+    geom = "Polygon" if output == "SUBAREAS" else "Point"
+    layer = QgsVectorLayer(f"{geom}?crs=EPSG:4326&{fields}", output, "memory")
+    f = QgsFeature(layer.fields())
+    f.setAttributes(values)
+    assert apply_style(layer, output)
+    ctx = QgsExpressionContext()
+    ctx.setFeature(f)
+    label = QgsExpression(layer.labeling().settings().fieldName).evaluate(ctx)
+    return layer, label
+
+
+def test_styles_and_the_model_speak_japanese(provider, locale):
+    """The map labels and legend of the styles, and the model's own labels and stages, under ja_JP."""
+    locale("ja_JP")
+    _, label = _styled("SUBAREAS", "field=subarea_id:integer&field=visit_order:integer", [3, 2])
+    assert label == "作業区画 3（訪問 2 番目）"
+    _, label = _styled("SUBAREAS", "field=subarea_id:integer&field=visit_order:integer", [3, None])
+    assert label == "作業区画 3"
+    stops, _ = _styled("STOPS", "field=subarea_id:integer&field=kind:string&field=arrive_s:double", [1, "takeoff", 5.0])
+    assert [(c.value(), c.label()) for c in stops.renderer().categories()] == [("takeoff", "離陸"), ("landing", "着陸")]
+    model = provider.algorithm("coveragemission").create()
+    children = [model.childAlgorithm(c).description() for c in sorted(model.childAlgorithms())]
+    assert children == ["作業区画への分割", "作業区画ごとの UAV 飛行経路の計画", "車両経路の計画 (停車位置、巡回、タイムライン)"]
+    outputs = {d.name(): d.description() for d in model.destinationParameterDefinitions()}
+    assert all(not v.isascii() for v in outputs.values()), outputs
+
+
 def test_a_locale_without_a_translation_stays_english(provider, locale):
     plugin = locale("fr_FR")
     assert plugin.translator is None
     pm = provider.algorithm("planmission").create()
     assert pm.displayName() == "Plan the whole mission"
     assert "The whole plan in one call" in pm.shortHelpString()
+    _, label = _styled("SUBAREAS", "field=subarea_id:integer&field=visit_order:integer", [3, 2])
+    assert label == "Sub-area 3 (visit 2)"
+    model = provider.algorithm("coveragemission").create()
+    assert model.childAlgorithm("partitionfarm").description() == "Partition the farm into sub-areas"
