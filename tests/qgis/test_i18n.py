@@ -156,7 +156,8 @@ def test_styles_and_the_model_speak_japanese(provider, locale):
     assert [(c.value(), c.label()) for c in stops.renderer().categories()] == [("takeoff", "離陸"), ("landing", "着陸")]
     model = provider.algorithm("coveragemission").create()
     children = [model.childAlgorithm(c).description() for c in sorted(model.childAlgorithms())]
-    assert children == ["作業区画への分割", "作業区画ごとの UAV 飛行経路の計画", "車両経路の計画 (停車位置、巡回、タイムライン)"]
+    assert children == ["作業区画への分割", "作業区画ごとの UAV 飛行経路の計画",
+                        "車両経路の計画 (停車位置、巡回、タイムライン)"]
     outputs = {d.name(): d.description() for d in model.destinationParameterDefinitions()}
     assert all(not v.isascii() for v in outputs.values()), outputs
 
