@@ -2108,6 +2108,10 @@
             <translation>Python パッケージを {} にインストールしました。</translation>
         </message>
         <message>
+            <source>No-spray areas</source>
+            <translation>散布しない区域</translation>
+        </message>
+        <message>
             <source>UAV paths</source>
             <translation>UAV 飛行経路</translation>
         </message>
@@ -2350,6 +2354,18 @@
         <message>
             <source>landing</source>
             <translation>着陸</translation>
+        </message>
+        <message>
+            <source>No-spray obstacle</source>
+            <translation>散布禁止区域</translation>
+        </message>
+        <message>
+            <source>No-fly area and its clearance</source>
+            <translation>飛行禁止区域とその離隔距離</translation>
+        </message>
+        <message>
+            <source>Walled in by no-fly areas</source>
+            <translation>飛行禁止区域に囲まれて届かない部分</translation>
         </message>
         <message>
             <source>The style file {} is missing from the plugin: {} keeps QGIS's default look.</source>

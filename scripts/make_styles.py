@@ -132,6 +132,32 @@ def stops(layer) -> None:
                    "\"arrive_s\"))), \"arrive_s\") + 1, \"subarea_id\")", size=9)
 
 
+def no_spray(layer) -> None:
+    """Hatched by cause: obstacles grey diagonals, no-fly areas red cross-hatching, walled-in parts orange."""
+    from qgis.core import (
+        QgsCategorizedSymbolRenderer,
+        QgsFillSymbol,
+        QgsLinePatternFillSymbolLayer,
+        QgsLineSymbol,
+        QgsRendererCategory,
+    )
+
+    def hatch(color: str, angles: tuple[float, ...], spacing: float):
+        sym = QgsFillSymbol.createSimple({"color": "255,255,255,90", "outline_color": color, "outline_width": "0.4"})
+        for angle in angles:
+            lines = QgsLinePatternFillSymbolLayer()
+            lines.setLineAngle(angle)
+            lines.setDistance(spacing)
+            lines.setSubSymbol(QgsLineSymbol.createSimple({"color": color, "width": "0.3"}))
+            sym.appendSymbolLayer(lines)
+        return sym
+
+    cats = [QgsRendererCategory("obstacle", hatch("#555555", (45.0,), 1.6), WORDS["obstacle"]),
+            QgsRendererCategory("no_fly", hatch("#c62828", (45.0, 135.0), 1.6), WORDS["no_fly"]),
+            QgsRendererCategory("walled_in", hatch("#ef6c00", (135.0,), 1.2), WORDS["walled_in"])]
+    layer.setRenderer(QgsCategorizedSymbolRenderer("kind", cats))
+
+
 #: output parameter name -> (style file, geometry type for an empty layer, fields, builder)
 STYLES = {
     "subareas": ("Polygon", "subarea_id:integer&field=visit_order:integer", subareas),
@@ -139,6 +165,7 @@ STYLES = {
     "uav_paths": ("LineString", "subarea_id:integer&field=uav:integer", uav_paths),
     "car_route": ("LineString", "leg:integer", car_route),
     "stops": ("Point", "subarea_id:integer&field=kind:string&field=arrive_s:double", stops),
+    "no_spray": ("Polygon", "field_fid:integer&field=kind:string&field=area_m2:double", no_spray),
 }
 
 

@@ -20,7 +20,7 @@ from shapely.geometry.base import BaseGeometry
 from .model import TIME_TOL, Fleet, UavPlan, polyline_length
 
 if TYPE_CHECKING:
-    from .geometry import LocalFrame
+    from .geometry import Farm, LocalFrame
     from .partition import PartitionResult
     from .timeline import MissionTimeline
 
@@ -91,10 +91,16 @@ UAV_PATHS = Layer(GeometryKind.LINESTRING, (
     ("subarea_id", int), ("uav", int), ("length_m", float), ("spray_m", float), ("transit_m", float),
     ("litres", float)))
 
+#: planmission NO_SPRAY: what of each field the plan does not spray, and why (:data:`NO_SPRAY_KINDS`).
+NO_SPRAY = Layer(GeometryKind.MULTIPOLYGON, (("field_fid", int), ("kind", str), ("area_m2", float)))
+#: Why a part of a field is not sprayed: an OBSTACLES polygon; a NO_FLY area grown by CLEARANCE; cut
+#: off from every place the car may park by the NO_FLY areas (the plan leaves it out with a warning).
+NO_SPRAY_KINDS = ("obstacle", "no_fly", "walled_in")
+
 #: The layers of planmission, by output name.
 MISSION_LAYERS: dict[str, Layer] = {
     "SUBAREAS": SUBAREAS, "TRAILS": FLOWN_TRAILS, "UAV_PATHS": TIMED_UAV_PATHS, "CAR_ROUTE": CAR_ROUTE,
-    "STOPS": STOPS,
+    "STOPS": STOPS, "NO_SPRAY": NO_SPRAY,
 }
 
 STOP_KINDS = ("takeoff", "landing")
@@ -124,6 +130,39 @@ def partition_rows(part: PartitionResult, frame: LocalFrame) -> tuple[list[Row],
         for kind in STOP_KINDS:
             stop_rows.append(Row(Point(x, y), {"subarea_id": sa.subarea_id, "kind": kind}))
     return sub_rows, stop_rows
+
+
+#: Parts of a no-spray area smaller than this (m²) are slivers of the geometry operations.
+NO_SPRAY_MIN_AREA = 0.01
+
+
+def no_spray_rows(farm: Farm, clearance: float, frame: LocalFrame) -> list[Row]:
+    """NO_SPRAY: for every field (in FIELDS order) the parts of its outline the plan does not spray,
+    one row per cause: under OBSTACLES, within CLEARANCE of a NO_FLY area, or walled in by them."""
+    import shapely
+    from shapely.geometry import MultiPolygon
+
+    from .geometry import polygon_parts
+
+    no_fly = shapely.union_all([g.buffer(clearance, join_style="mitre", mitre_limit=2.0) if clearance > 0 else g
+                                for g in farm.no_fly]) if farm.no_fly else None
+    rows: list[Row] = []
+    for fa in farm.fields:
+        left = fa.outline.difference(fa.sprayable)
+        if left.is_empty:
+            continue
+        parts = {"obstacle": left.intersection(farm.obstacles) if not farm.obstacles.is_empty else None}
+        rest = left.difference(parts["obstacle"]) if parts["obstacle"] is not None else left
+        parts["no_fly"] = rest.intersection(no_fly) if no_fly is not None else None
+        parts["walled_in"] = rest.difference(parts["no_fly"]) if parts["no_fly"] is not None else rest
+        for kind in NO_SPRAY_KINDS:
+            polys = [p for p in polygon_parts(parts[kind]) if p.area >= NO_SPRAY_MIN_AREA] \
+                if parts[kind] is not None else []
+            if polys:
+                geom = MultiPolygon(polys)
+                rows.append(Row(frame.to_input(geom), {"field_fid": fa.fid, "kind": kind,
+                                                       "area_m2": round(geom.area, 2)}))
+    return rows
 
 
 def subarea_rows(part: PartitionResult, visit_order: Sequence[int], frame: LocalFrame) -> list[Row]:

@@ -469,6 +469,7 @@ def mission_rows(res: MissionResult) -> dict[str, list[Row]]:
     rows = {"SUBAREAS": outputs.subarea_rows(res.partition, res.tour.order, frame),
             "TRAILS": outputs.flown_trail_rows(res.plans, res.tour.order, frame)}
     rows.update(outputs.car_rows(res.timeline, frame, res.settings.fleet))
+    rows["NO_SPRAY"] = outputs.no_spray_rows(res.farm, res.settings.fleet.clearance, frame)
     return {name: rows[name] for name in outputs.MISSION_LAYERS}
 
 

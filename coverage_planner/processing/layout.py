@@ -52,8 +52,8 @@ PAGE_W, PAGE_H = 297.0, 210.0
 MARGIN = 10.0
 
 #: The layers drawn, bottom first, with the label each gets in the legend.
-DRAWN = (("SUBAREAS", "Sub-areas"), ("TRAILS", "Trails"), ("UAV_PATHS", "UAV paths"), ("CAR_ROUTE", "Car route"),
-         ("STOPS", "Car stops"))
+DRAWN = (("SUBAREAS", "Sub-areas"), ("NO_SPRAY", "No-spray areas"), ("TRAILS", "Trails"), ("UAV_PATHS", "UAV paths"),
+         ("CAR_ROUTE", "Car route"), ("STOPS", "Car stops"))
 
 
 @dataclass(frozen=True)

@@ -140,6 +140,7 @@ class PlanMission(CoveragePlannerAlgorithm):
             ("UAV_PATHS", "UAV paths", QgsProcessing.SourceType.TypeVectorLine),
             ("CAR_ROUTE", "Car route", QgsProcessing.SourceType.TypeVectorLine),
             ("STOPS", "Car stops", QgsProcessing.SourceType.TypeVectorPoint),
+            ("NO_SPRAY", "No-spray areas", QgsProcessing.SourceType.TypeVectorPolygon),
         ):
             self.add_sink(name, label, typ, main=name == "UAV_PATHS")
         add_farms_output(self)

@@ -23,6 +23,7 @@ STYLE_OF = {
     "TIMED_UAV_PATHS": "uav_paths",
     "CAR_ROUTE": "car_route",
     "STOPS": "stops",
+    "NO_SPRAY": "no_spray",
 }
 STYLE_NAME = "coverage_planner"
 #: The words the styles put on the map (label expressions, as QGIS ``format()`` templates) and in the
@@ -33,6 +34,9 @@ STYLE_LABELS = {
     "subarea_visit": "Sub-area %1 (visit %2)",
     "takeoff": "takeoff",
     "landing": "landing",
+    "obstacle": "No-spray obstacle",
+    "no_fly": "No-fly area and its clearance",
+    "walled_in": "Walled in by no-fly areas",
 }
 
 

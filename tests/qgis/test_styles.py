@@ -30,7 +30,7 @@ def _plan(tmp_path, context=None, **dest):
     import processing
 
     fl, ob, rd, dp = layers_of(*mini_farm(3))
-    outs = {k: dest.get(k, str(tmp_path / f"{k.lower()}.gpkg")) for k in OUTS}
+    outs = {k: dest.get(k, str(tmp_path / f"{k.lower()}.gpkg")) for k in OUTS + ("NO_SPRAY",)}
     fb = QgsProcessingFeedback()
     warnings: list[str] = []
     fb.pushWarning = warnings.append  # type: ignore[method-assign]
@@ -67,6 +67,16 @@ def test_every_output_file_carries_its_style(provider, tmp_path):
     assert isinstance(stops.renderer(), QgsCategorizedSymbolRenderer)
     assert {c.value() for c in stops.renderer().categories()} == {"takeoff", "landing"}
     assert "arrive_s" in stops.labeling().settings().fieldName  # numbered in visit order
+    no_spray = _renderer_of_file(res["NO_SPRAY"])  # the pump house of field 1, hatched
+    assert isinstance(no_spray.renderer(), QgsCategorizedSymbolRenderer)
+    assert no_spray.renderer().classAttribute() == "kind"
+    hatches = {c.value(): [type(sl).__name__ for sl in c.symbol().symbolLayers()]
+               for c in no_spray.renderer().categories()}
+    assert hatches == {"obstacle": ["QgsSimpleFillSymbolLayer", "QgsLinePatternFillSymbolLayer"],
+                       "no_fly": ["QgsSimpleFillSymbolLayer"] + ["QgsLinePatternFillSymbolLayer"] * 2,  # cross-hatched
+                       "walled_in": ["QgsSimpleFillSymbolLayer", "QgsLinePatternFillSymbolLayer"]}
+    (f,) = list(no_spray.getFeatures())
+    assert (f["field_fid"], f["kind"]) == (1, "obstacle") and f["area_m2"] == pytest.approx(120.0, rel=0.01)
 
 
 def test_loaded_layers_get_the_style_through_a_post_processor(provider, tmp_path):
