@@ -43,6 +43,36 @@ def test_every_algorithm_has_a_help_page(provider):
         assert (HELP / f"{alg.name()}.md").exists(), alg.name()
 
 
+_PARAM_ID = re.compile(r"(?<![\w`/.])([A-Z][A-Z0-9_]+)(?![\w`])")
+
+
+def test_every_parameter_is_described_in_both_languages(provider):
+    """Each page, English and Japanese, names every parameter (input or output) of its algorithm by
+    its id or its label in that language, and the Japanese page is on par with the English one: the
+    same sections and list items, and every parameter the English names."""
+    import xml.etree.ElementTree as ET
+
+    from coverage_planner.processing.help import short_label
+
+    ja = {m.findtext("source"): m.findtext("translation") or ""
+          for m in ET.parse(ROOT / "i18n" / "coverage_planner_ja.ts").getroot().iter("message")}
+    for alg in algorithms(provider):
+        defs = alg.parameterDefinitions()
+        pages = {lang: (HELP / sub / f"{alg.name()}.md").read_text(encoding="utf-8")
+                 for lang, sub in (("en", ""), ("ja", "ja"))}
+        for lang, md in pages.items():
+            ids = set(_PARAM_ID.findall(md))
+            for d in defs:
+                label = d.description() if lang == "en" else ja[d.description()]
+                assert d.name() in ids or short_label(label) in md, (alg.name(), lang, d.name(), label)
+        names = {d.name() for d in defs}
+        en_ids, ja_ids = (set(_PARAM_ID.findall(pages[k])) & names for k in ("en", "ja"))
+        assert en_ids <= ja_ids, (alg.name(), en_ids - ja_ids)
+        for pattern in (r"^## ", r"^- "):
+            assert len(re.findall(pattern, pages["en"], re.M)) == len(re.findall(pattern, pages["ja"], re.M)), \
+                (alg.name(), pattern)
+
+
 def test_help_panel_has_no_title_of_its_own_and_no_line_break(provider):
     """The dialog puts the algorithm's name above the help and turns each newline into <br>."""
     for alg in algorithms(provider):
