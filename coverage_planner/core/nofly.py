@@ -84,7 +84,7 @@ class NoFlyAreas:
         self._tree = shapely.STRtree(self._inner) if self.parts else None
         self._part_tree = shapely.STRtree(self.parts) if self.parts else None
         self._bounds = shapely.bounds(np.array(self.parts, dtype=object)).reshape(-1, 4)
-        self._cache: dict[tuple[XY, XY], Leg | str] = {}  # a leg, or why there is none
+        self._cache: dict[tuple[XY, XY], Leg | InfeasibleError] = {}  # a leg, or why there is none
         self._corners: dict[int, _Corners] = {}
         self._blocks: dict[tuple[int, int, bool], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self._graphs: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
@@ -152,25 +152,24 @@ class NoFlyAreas:
             if isinstance(back, Leg):
                 self._cache[key] = Leg(back.path[::-1], back.length)
             elif back is not None:
-                self._cache[key] = back
+                self._cache[key] = back  # no way there: no way back
             else:
                 try:
                     self._cache[key] = self._detour(a, b)
                 except InfeasibleError as exc:  # remembered: the search is the costly part
-                    self._cache[key] = str(exc)
+                    self._cache[key] = exc
         got = self._cache[key]
-        if isinstance(got, str):
-            raise InfeasibleError(got)
+        if isinstance(got, InfeasibleError):
+            raise got
         return got
 
     # -- the search ------------------------------------------------------------------
     def _detour(self, a: XY, b: XY) -> Leg:
         for p in (a, b):
             if self.contains(p):
-                raise InfeasibleError(
-                    f"the point ({p[0]:.1f}, {p[1]:.1f}) of the local frame is within CLEARANCE "
-                    f"({self.clearance:g} m) of a NO_FLY area: no UAV may take off, spray or turn there."
-                )
+                raise InfeasibleError.coded(
+                    "NO_FLY_POINT", "the point ({x:.1f}, {y:.1f}) of the local frame is within CLEARANCE ({c:g} m) of "
+                    "a NO_FLY area: no UAV may take off, spray or turn there.", x=p[0], y=p[1], c=self.clearance)
         assert self._part_tree is not None
         near = set(int(i) for i in self._part_tree.query(LineString([a, b]), predicate="intersects"))
         memo: dict = {}
@@ -190,15 +189,16 @@ class NoFlyAreas:
             wider = self._parts_in_box(a, b, scale=scale)
             if wider <= near:
                 if math.isfinite(cap) and scale * max(math.dist(a, b), 1.0) >= 2.0 * cap - 1e-9:
-                    raise InfeasibleError(
-                        f"no way from ({a[0]:.1f}, {a[1]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}) in the local frame keeps "
-                        f"CLEARANCE ({self.clearance:g} m) from the NO_FLY areas within one battery's flight "
-                        f"({self.reach:.0f} m) and radio range ({self.span / 2.0:.0f} m)."
-                    )
-                raise InfeasibleError(
-                    f"no way from ({a[0]:.1f}, {a[1]:.1f}) to ({b[0]:.1f}, {b[1]:.1f}) in the local frame keeps "
-                    f"CLEARANCE ({self.clearance:g} m) from the NO_FLY areas: they close every way between."
-                )
+                    raise InfeasibleError.coded(
+                        "NO_FLY_OUT_OF_REACH", "no way from ({ax:.1f}, {ay:.1f}) to ({bx:.1f}, {by:.1f}) in the "
+                        "local frame keeps CLEARANCE ({c:g} m) from the NO_FLY areas within one battery's flight "
+                        "({reach:.0f} m) and radio range ({radio:.0f} m).", ax=a[0], ay=a[1], bx=b[0], by=b[1],
+                        c=self.clearance,
+                        reach=self.reach, radio=self.span / 2.0)
+                raise InfeasibleError.coded(
+                    "NO_FLY_CLOSED", "no way from ({ax:.1f}, {ay:.1f}) to ({bx:.1f}, {by:.1f}) in the local frame "
+                    "keeps CLEARANCE ({c:g} m) from the NO_FLY areas: they close every way between.", ax=a[0],
+                    ay=a[1], bx=b[0], by=b[1], c=self.clearance)
             near |= wider
 
     def _parts_near(self, path: Sequence[XY]) -> set[int]:

@@ -38,15 +38,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterator, Sequence
 
-from .errors import PlanningError
+from .errors import PlanningError, coded
 from .progress import NullProgress, Progress, canceled_error
 
 #: Seconds between two looks at the cancel flag while tasks run.
 POLL_S = 0.2
 ENGINES = ("local", "dask")
 #: How to get ENGINE=dask's optional packages (the pin of requirements.txt).
-DASK_INSTALL = ("install them into the Python that runs QGIS: python3 -m pip install 'dask[distributed]==2026.8.0' "
-                "(in this project: .venv/bin/python -m pip install 'dask[distributed]==2026.8.0').")
+DASK_INSTALL = coded("DASK_INSTALL", "install them into the Python that runs QGIS: python3 -m pip install '{pin}' "
+                     "(in this project: .venv/bin/python -m pip install '{pin}').", pin="dask[distributed]==2026.8.0")
 
 
 class WorkerLost(PlanningError):
@@ -54,8 +54,9 @@ class WorkerLost(PlanningError):
 
 
 #: What a task whose worker died twice says, after its name.
-WORKER_LOST = ("the worker process planning it died on both tries (out of memory, a crash in a solver, or a worker "
-               "Python that cannot load the planner's packages): plan it again with fewer WORKERS, or WORKERS=1.")
+WORKER_LOST = coded("WORKER_LOST", "the worker process planning it died on both tries (out of memory, a crash in a "
+                    "solver, or a worker Python that cannot load the planner's packages): plan it again with fewer "
+                    "WORKERS, or WORKERS=1.")
 
 
 class EngineMissing(PlanningError):
@@ -77,9 +78,11 @@ class Execution:
 
     def __post_init__(self) -> None:
         if isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 0:
-            raise PlanningError(f"WORKERS must be a whole number of at least 0 (0 = every core; got {self.workers!r}).")
+            raise PlanningError.coded("WORKERS", "WORKERS must be a whole number of at least 0 (0 = every core; got "
+                                      "{value!r}).", value=self.workers)
         if self.engine not in ENGINES:
-            raise PlanningError(f"ENGINE must be one of {', '.join(ENGINES)} (got {self.engine!r}).")
+            raise PlanningError.coded("ENGINE", "ENGINE must be one of {choices} (got {value!r}).",
+                                      choices=", ".join(ENGINES), value=self.engine)
 
     @property
     def in_process(self) -> bool:
@@ -130,7 +133,8 @@ def python_executable() -> str:
     found = shutil.which("python3")
     if found:
         return found
-    raise PlanningError(f"No Python interpreter for the worker processes next to {sys.executable}: set WORKERS to 1.")
+    raise PlanningError.coded("NO_WORKER_PYTHON", "No Python interpreter for the worker processes next to {exe}: set "
+                              "WORKERS to 1.", exe=sys.executable)
 
 
 def _call(fn: Callable[[Any], Any], arg: Any) -> Outcome:
@@ -165,7 +169,8 @@ def run_tasks(fn: Callable[[Any], Any], args: Sequence[Any], *, workers: int = 1
     progress = progress or NullProgress()
     done = on_done or _ignore
     if engine not in ENGINES:
-        raise PlanningError(f"ENGINE must be one of {', '.join(ENGINES)} (got {engine!r}).")
+        raise PlanningError.coded("ENGINE", "ENGINE must be one of {choices} (got {value!r}).",
+                                  choices=", ".join(ENGINES), value=engine)
     n = default_workers(workers)
     if engine == "dask":
         return _run_dask(fn, args, n, scheduler, progress, done)
@@ -203,7 +208,8 @@ def _run_local(fn: Callable[[Any], Any], args: Sequence[Any], n: int, progress: 
     # lost runs again in a worker of its own, and a task whose own worker dies is retried once more.
     for k in broken:
         if _alone(fn, args, k, results, progress, done) and _alone(fn, args, k, results, progress, done):
-            results[k] = Outcome(error=WorkerLost(f"task {k + 1}: its worker process died on every try."))
+            results[k] = Outcome(error=WorkerLost.coded("TASK_DIED", "task {k}: its worker process died on "
+                                                        "every try.", k=k + 1))
             done(k, results[k])
     return [results[k] for k in range(len(args))]
 
@@ -439,9 +445,8 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
     try:
         from distributed import Client, LocalCluster, as_completed
     except ImportError as e:
-        raise EngineMissing(
-            f"ENGINE=dask needs the Python packages dask and distributed: {DASK_INSTALL} Or use ENGINE=local."
-        ) from e
+        raise EngineMissing.coded("ENGINE_DASK_MISSING", "ENGINE=dask needs the Python packages dask and distributed: "
+                                  "{install} Or use ENGINE=local.", install=DASK_INSTALL) from e
     cluster = None
     if scheduler:
         client = Client(scheduler, timeout="10s")
@@ -472,7 +477,8 @@ def _run_dask(fn: Callable[[Any], Any], args: Sequence[Any], n: int, scheduler: 
                 try:
                     results[k] = f.result()
                 except Exception as e:  # the worker died (after the retry) or the task could not run
-                    results[k] = Outcome(error=WorkerLost(f"task {k + 1} failed on the Dask cluster: {e}"))
+                    results[k] = Outcome(error=WorkerLost.coded("TASK_DASK_FAILED", "task {k} failed on the Dask "
+                                                                      "cluster: {error}", k=k + 1, error=e))
                 done(k, results[k])
             progress.set_fraction(len(results) / len(args))
         return [results[k] for k in range(len(args))]

@@ -23,8 +23,21 @@ STYLE_OF = {
     "TIMED_UAV_PATHS": "uav_paths",
     "CAR_ROUTE": "car_route",
     "STOPS": "stops",
+    "NO_SPRAY": "no_spray",
 }
 STYLE_NAME = "coverage_planner"
+#: The words the styles put on the map (label expressions, as QGIS ``format()`` templates) and in the
+#: legend (category labels). The QML files hold them in English (scripts/make_styles.py builds the
+#: expressions from this table); a layer gets them in QGIS's language when its style is applied.
+STYLE_LABELS = {
+    "subarea": "Sub-area %1",
+    "subarea_visit": "Sub-area %1 (visit %2)",
+    "takeoff": "takeoff",
+    "landing": "landing",
+    "obstacle": "No-spray obstacle",
+    "no_fly": "No-fly area and its clearance",
+    "walled_in": "Walled in by no-fly areas",
+}
 
 
 def style_file(output: str) -> Path | None:
@@ -46,8 +59,33 @@ def apply_style(layer: QgsVectorLayer, output: str, warn=None) -> bool:
         return False
     _, ok = layer.loadNamedStyle(str(path))
     if ok:
+        translate_style(layer)
         layer.triggerRepaint()
     return bool(ok)
+
+
+def translate_style(layer: QgsVectorLayer) -> None:
+    """The style's words (:data:`STYLE_LABELS`) in QGIS's language: the labels' templates and the
+    legend's category labels. A language without a translation keeps the English."""
+    from qgis.core import QgsCategorizedSymbolRenderer, QgsExpression, QgsVectorLayerSimpleLabeling
+
+    from .i18n import tr
+
+    english = set(STYLE_LABELS.values())
+    renderer = layer.renderer()
+    if isinstance(renderer, QgsCategorizedSymbolRenderer):
+        for i, cat in enumerate(renderer.categories()):
+            if cat.label() in english:
+                renderer.updateCategoryLabel(i, tr(cat.label()))
+    labeling = layer.labeling()
+    if layer.labelsEnabled() and isinstance(labeling, QgsVectorLayerSimpleLabeling):
+        settings = labeling.settings()
+        text = settings.fieldName
+        for word in english:
+            text = text.replace(QgsExpression.quotedString(word), QgsExpression.quotedString(tr(word)))
+        if text != settings.fieldName:
+            settings.fieldName = text
+            layer.setLabeling(QgsVectorLayerSimpleLabeling(settings))
 
 
 def user_style_of(gpkg: str) -> str | None:
@@ -115,4 +153,5 @@ class StylePostProcessor(QgsProcessingLayerPostProcessorInterface):
         apply_style(layer, self.output, feedback.pushWarning if feedback is not None else None)
 
 
-__all__ = ["STYLE_OF", "StylePostProcessor", "apply_style", "user_style_of", "store_style", "style_file"]
+__all__ = ["STYLE_LABELS", "STYLE_OF", "StylePostProcessor", "apply_style", "store_style", "style_file",
+           "translate_style", "user_style_of"]
