@@ -168,6 +168,10 @@
             <translation>作業区画 {sid}、UAV {uav}: この飛行は {spray:,.0f} m 散布しますが、1 タンクで散布できるのは {tank:,.0f} m です。車両がどこに停まっても同じです。作業区画を計画し直してください。</translation>
         </message>
         <message>
+            <source>The car cannot drive from where it starts to where the tour ends: the two are on pieces of the road network that are not connected. Join the pieces in ROADS.</source>
+            <translation>車両が出発する場所から巡回の終わる場所まで走れません: 両者はつながっていない道路網の別々の部分にあります。ROADS の途切れをつないでください。</translation>
+        </message>
+        <message>
             <source>sub-area {sid}: its roads ({km:.1f} km, nearest {d:,.0f} m away) are not connected to the depot's road network</source>
             <translation>作業区画 {sid}: その道路（{km:.1f} km、最寄り {d:,.0f} m）はデポの道路網とつながっていません</translation>
         </message>
@@ -604,6 +608,10 @@
             <translation>ENGINE=dask には Python パッケージ dask と distributed が必要です: {install} または ENGINE=local を使ってください。</translation>
         </message>
         <message>
+            <source>task {k}: {why}</source>
+            <translation>タスク {k}: {why}</translation>
+        </message>
+        <message>
             <source>task {k}: its worker process died on every try.</source>
             <translation>タスク {k}: ワーカープロセスが毎回終了しました。</translation>
         </message>
@@ -868,6 +876,14 @@
             <translation>CAR_POSITION は ROADS の走行できる最寄りの道路から {km:,.1f} km 離れています。点を車両がいる場所（圃場の道路上）に置くか（またはレイヤの座標参照系を確かめるか）、CAR_POSITION を空にしてください（車両は最後に済んだ飛行の着陸地点から出発します）。</translation>
         </message>
         <message>
+            <source>Partition of the ground left: {n} sub-areas ({first}–{last}) in {s:.1f} s.</source>
+            <translation>残りの地面の分割: 作業区画 {n} 個（{first}～{last}）、{s:.1f} 秒。</translation>
+        </message>
+        <message>
+            <source>The plan checker rejected the plan of the ground left, so nothing was written: {problems}</source>
+            <translation>計画チェックが残りの地面の計画を却下したため、何も書き出していません: {problems}</translation>
+        </message>
+        <message>
             <source>Resumed mission: done and left</source>
             <translation>再開した作業: 済んだ作業と残り</translation>
         </message>
@@ -910,6 +926,30 @@
         <message>
             <source>CAR_POSITION is on a piece of the road network that is not connected to the depot's ({d:,.0f} m from the nearest road the car can drive from the depot): join the pieces in ROADS, or move CAR_POSITION onto the road where the car stands.</source>
             <translation>CAR_POSITION はデポの道路網とつながっていない道路の上にあります（デポから車両が走れる最寄りの道路まで {d:,.0f} m）。ROADS で道路網をつなぐか、CAR_POSITION を車両がいる道路の上に移してください。</translation>
+        </message>
+        <message>
+            <source>CAR_POSITION is {d:,.0f} m from the nearest drivable road; the car starts from that road. Move the point onto the road where the car stands if that is wrong.</source>
+            <translation>CAR_POSITION は最寄りの走行可能な道路から {d:,.0f} m 離れています。車両はその道路から出発します。違う場合は、点を車両のいる道路上に移してください。</translation>
+        </message>
+        <message>
+            <source>Neither COMPLETED nor SPRAYED says anything was done: the whole farm is planned, from where the car stands.</source>
+            <translation>COMPLETED にも SPRAYED にも済んだ作業がありません: 車両のいる場所から農場全体を計画します。</translation>
+        </message>
+        <message>
+            <source>{n} piece(s) of unsprayed ground ({m2:,.0f} m² in all), narrower than one {w:g} m swath or smaller than one swath square, along the ground sprayed already and the field edges: left unsprayed (a swath there would spray the sprayed ground again or outside the field); spray them by hand if they matter.</source>
+            <translation>散布済みの地面と圃場の縁に沿った未散布の地面 {n} 片（合計 {m2:,.0f} m²）は、散布幅 {w:g} m より狭いか散布幅の正方形より小さいため、散布しません（そこに散布経路を置くと、散布済みの地面か圃場の外にかかります）。必要なら手で散布してください。</translation>
+        </message>
+        <message>
+            <source>Fields the plan did not cover (added since the plan) are planned whole: {fields}.</source>
+            <translation>計画に含まれていなかった圃場（計画後に追加）は全体を計画します: {fields}。</translation>
+        </message>
+        <message>
+            <source>Sub-area(s) {ids} of the plan lie mostly outside FIELDS (removed since the plan?): their ground outside FIELDS is not planned.</source>
+            <translation>計画の作業区画 {ids} の大部分が FIELDS の外にあります（計画後に削除？）: FIELDS の外の地面は計画しません。</translation>
+        </message>
+        <message>
+            <source>{m2:,.0f} m² is sprayed twice: the new swaths reach over ground COMPLETED or SPRAYED already (where the ground left meets it).</source>
+            <translation>{m2:,.0f} m² を二度散布します: 新しい散布幅が、COMPLETED または SPRAYED で散布済みの地面にかかります（残りの地面と接する所）。</translation>
         </message>
         <message>
             <source>the depot (nothing completed)</source>
@@ -966,6 +1006,10 @@
         <message>
             <source>mission time of the remainder</source>
             <translation>残りの作業時間</translation>
+        </message>
+        <message>
+            <source>Nothing completed: the car starts from the depot.</source>
+            <translation>済んだ作業がありません: 車両はデポから出発します。</translation>
         </message>
         <message>
             <source>CAR_POSITION ({} m from the road)</source>

@@ -628,8 +628,9 @@ def plan_car_tour(
     if end is not None:
         enode = int(graph.snap([end])[0][0])
         if int(graph.component[enode]) != int(graph.component[dnode]):
-            raise RoadError("The car cannot drive from where it starts to where the tour ends: the two are on "
-                            "pieces of the road network that are not connected. Join the pieces in ROADS.")
+            raise RoadError.coded("CAR_END_UNREACHABLE", "The car cannot drive from where it starts to where the tour "
+                                  "ends: the two are on pieces of the road network that are not connected. Join the "
+                                  "pieces in ROADS.")
     sources = [dnode] + [s.landing.node for s in stops]
     dist, pred = graph.dijkstra(sources)
     targets = [enode] + [s.takeoff.node for s in stops]

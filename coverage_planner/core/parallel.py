@@ -339,7 +339,7 @@ class WorkerPool:
         broken = self._pass(fn, args, list(range(len(args))), results, progress, None, fraction=False)
         for k in broken:
             if _alone(fn, args, k, results, progress, None) and _alone(fn, args, k, results, progress, None):
-                raise WorkerLost(f"task {k + 1}: {WORKER_LOST}")
+                raise WorkerLost.coded("TASK_LOST", "task {k}: {why}", k=k + 1, why=WORKER_LOST)
         out = []
         for k in range(len(args)):
             if results[k].error is not None:

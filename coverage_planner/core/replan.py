@@ -41,7 +41,7 @@ import shapely
 from shapely.geometry import LineString, MultiPolygon, Polygon
 from shapely.geometry.base import BaseGeometry
 
-from .errors import InputError, PlanCheckError, RoadError
+from .errors import InputError, PlanCheckError, RoadError, coded, feature_label, joined
 from .geometry import Farm, as_multipolygon, coverable, polygon_parts
 from .model import MissionSettings, Point, SubArea
 from .parallel import Execution
@@ -457,7 +457,7 @@ def car_start(prep, plan: _Plan, completed: Completed, car_position: BaseGeometr
     comp = int(graph.component[int(dnode[0])])
     if car_position is None or car_position.is_empty:
         if not completed.sorties:
-            progress.info("Nothing completed: the car starts from the depot.")
+            progress.info(coded("REPLAN_NOTHING_DONE", "Nothing completed: the car starts from the depot."))
             return CarStart(prep.depot, "depot")
         last = max(completed.sorties, key=lambda k: (plan.sorties[k].end_s, k))
         xy = point_xy(farm.frame.to_local(plan.sorties[last].landing))
@@ -484,8 +484,9 @@ def car_start(prep, plan: _Plan, completed: Completed, car_position: BaseGeometr
             "point where the car stands, on the farm's roads (or check its layer's CRS), or leave CAR_POSITION "
             "empty (the car then starts at the landing stop of the last completed sortie).", km=d / 1000.0)
     if d > CAR_WARN_OFF_ROAD_M:
-        warnings.append(f"CAR_POSITION is {d:,.0f} m from the nearest drivable road; the car starts from that road. "
-                        "Move the point onto the road where the car stands if that is wrong.")
+        warnings.append(coded("REPLAN_CAR_OFF_ROAD", "CAR_POSITION is {d:,.0f} m from the nearest drivable road; the "
+                              "car starts from that road. Move the point onto the road where the car stands if that is "
+                              "wrong.", d=d))
     return CarStart(graph.point(int(nodes[0])), "CAR_POSITION", None, d)
 
 
@@ -593,25 +594,28 @@ def replan_mission(
     warnings = list(prep.warnings)
     sprayed_local = local_no_fly(sprayed, prep.farm.frame, "SPRAYED") if sprayed else []
     if not done.sorties and not sprayed_local:
-        progress.info("Neither COMPLETED nor SPRAYED says anything was done: the whole farm is planned, from "
-                      "where the car stands.")
+        progress.info(coded("REPLAN_ALL_LEFT", "Neither COMPLETED nor SPRAYED says anything was done: the whole farm "
+                            "is planned, from where the car stands."))
     ground = ground_left(prep.farm, prior, done, sprayed_local, fleet.swath_width, progress)
     if ground.left_m2 <= 0:
         raise nothing_left_error(ground, prep.farm.area)
     if ground.slivers:
-        warnings.append(
-            f"{ground.slivers} piece{'s' if ground.slivers != 1 else ''} of unsprayed ground "
-            f"({ground.sliver_m2:,.0f} m² in all), narrower than one {fleet.swath_width:g} m swath or smaller than "
-            "one swath square, along the ground sprayed already and the field edges: left unsprayed (a swath there "
-            "would spray the sprayed ground again or outside the field); spray them by hand if they matter.")
+        warnings.append(coded(
+            "REPLAN_SLIVERS", "{n} piece(s) of unsprayed ground ({m2:,.0f} m² in all), narrower than one {w:g} m swath "
+            "or smaller than one swath square, along the ground sprayed already and the field edges: left unsprayed "
+            "(a swath there would spray the sprayed ground again or outside the field); spray them by hand if they "
+            "matter.", n=ground.slivers, m2=ground.sliver_m2, w=fleet.swath_width))
     if ground.added:
-        warnings.append("Fields the plan did not cover (added since the plan) are planned whole: "
-                        + ", ".join(f"FIELDS feature {a.fid} ({a.area_m2:,.0f} m²)" for a in ground.added[:10])
-                        + (" and more" if len(ground.added) > 10 else "") + ".")
+        added = joined(", ", [coded("FEATURE_AREA", "{label} ({area:,.0f} m²)", label=feature_label("FIELDS", a.fid),
+                                    area=a.area_m2) for a in ground.added[:10]])
+        if len(ground.added) > 10:
+            added = coded("AND_MORE", "{names} and more", names=added)
+        warnings.append(coded("REPLAN_ADDED", "Fields the plan did not cover (added since the plan) are planned "
+                              "whole: {fields}.", fields=added))
     if ground.removed_subareas:
-        warnings.append(f"Sub-area{'s' if len(ground.removed_subareas) > 1 else ''} "
-                        f"{_id_list(ground.removed_subareas)} of the plan lie mostly outside FIELDS (removed since "
-                        "the plan?): their ground outside FIELDS is not planned.")
+        warnings.append(coded("REPLAN_REMOVED", "Sub-area(s) {ids} of the plan lie mostly outside FIELDS (removed "
+                              "since the plan?): their ground outside FIELDS is not planned.",
+                              ids=_id_list(ground.removed_subareas)))
     start = car_start(prep, prior, done, car_position, warnings, progress)
     farm = ground.farm
     timings["prepare_s"] = time.perf_counter() - t
@@ -626,11 +630,13 @@ def replan_mission(
         progress=SubProgress(progress, *_SPAN["partition"]),
     )
     if not any(sa.trails for sa in part.subareas):
-        raise InputError(no_trail_message(farm, fleet))
+        raise InputError.of(no_trail_message(farm, fleet))
     part = _renumber(part, prior.max_subarea, prior.max_trail)
     timings["partition_s"] = time.perf_counter() - t
-    progress.info(f"Partition of the ground left: {part.n_final} sub-areas ({part.subareas[0].subarea_id}–"
-                  f"{part.subareas[-1].subarea_id}) in {timings['partition_s']:.1f} s.")
+    progress.info(coded("REPLAN_PARTITION", "Partition of the ground left: {n} sub-areas ({first}–{last}) in "
+                        "{s:.1f} s.", n=part.n_final, first=part.subareas[0].subarea_id,
+                        last=part.subareas[-1].subarea_id,
+                        s=timings["partition_s"]))
 
     # 2. the sorties of each sub-area
     t = time.perf_counter()
@@ -659,13 +665,11 @@ def replan_mission(
     timings["check_s"] = time.perf_counter() - t
     timings["total_s"] = time.perf_counter() - t_all
     if not chk.ok:
-        raise PlanCheckError(
-            "The plan checker rejected the plan of the ground left, so nothing was written: "
-            + "; ".join(chk.failures())
-        )
+        raise PlanCheckError.coded("REPLAN_CHECK_FAILED", "The plan checker rejected the plan of the ground left, so "
+                                   "nothing was written: {problems}", problems=joined("; ", chk.failures()))
     if twice > TWICE_WARN_M2:
-        warnings.append(f"{twice:,.0f} m² is sprayed twice: the new swaths reach over ground COMPLETED or SPRAYED "
-                        "already (where the ground left meets it).")
+        warnings.append(coded("REPLAN_TWICE", "{m2:,.0f} m² is sprayed twice: the new swaths reach over ground "
+                              "COMPLETED or SPRAYED already (where the ground left meets it).", m2=twice))
     progress.set_fraction(1.0)
     mission = MissionResult(
         farm=farm, graph=prep.graph, partition=part, plans=car.plans, ga_plans={s: u.ga for s, u in uav.items()},
