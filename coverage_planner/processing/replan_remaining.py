@@ -159,6 +159,9 @@ class ReplanRemaining(CoveragePlannerAlgorithm):
         res = rep.mission
         begin_step(progress, "write")
         rows = mission_rows(res)
+        # planmission's NO_SPRAY reads the farm's outline less what is to spray: for the rest that would show the
+        # ground sprayed already as walled in, so the rest has no NO_SPRAY layer (the report's done/left table says it)
+        rows["NO_SPRAY"] = []
         summary = mission_summary(res)
         report_path = self.parameterAsFileOutput(parameters, "REPORT", context)
         pdf_path = self.parameterAsFileOutput(parameters, "REPORT_PDF", context)
@@ -176,7 +179,7 @@ class ReplanRemaining(CoveragePlannerAlgorithm):
                                  tables=replan_tables(rep, inputs=inputs, tr=tr))
         # All computed and checked: only now write, so a failure leaves nothing half-written.
         out = {name: self.write_rows(parameters, name, context, layer.fields, wkb_type(layer), crs, rows[name])
-               for name, layer in MISSION_LAYERS.items()}
+               for name, layer in MISSION_LAYERS.items() if name != "NO_SPRAY"}
         if export:
             out["EXPORT_FOLDER"] = export.write(feedback)
         if report_path:
