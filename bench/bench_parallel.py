@@ -4,8 +4,9 @@
    defaults) on the sample farm and, unless PARALLEL_QUICK is set, on the 162 Bayreuth fields:
    wall time of the whole process, the algorithm's own PLANNING_TIME_S, and whether the five
    layers are identical (digests).
-2. Where the time goes (the sample farm in the core, no QGIS): prepare, partition, UAV stage,
-   car, checker, for 1 and 2 workers. Only the UAV stage runs on the workers.
+2. Where the time goes (the sample farm in the core, no QGIS): prepare, partition (and inside it
+   trail lengths, sample grid, GA, feasibility checks), UAV stage, car, checker, for 1 and 2
+   workers. The partition's evaluations and the UAV stage run on the workers.
 3. A season: the 162 OSM farmland fields north of Bayreuth grouped into farms by k-means on
    their centroids (scipy kmeans2, seed 0; SEASON_BAYREUTH_FARMS, default 24), each with its
    OSM roads within 1.5 km, plus the first SEASON_FIBOA (default 4) fields of fiboa de_sh and of
@@ -88,17 +89,24 @@ def part_breakdown() -> tuple[float, float]:
     print("\n## 2. Where the time goes: the sample farm in the core (no QGIS), seconds\n")
     fields, obstacles, roads, depot = sample_farm_layers()
     keys = ("prepare_s", "partition_s", "uav_s", "car_s", "check_s", "total_s")
-    print("WORKERS | " + " | ".join(k[:-2] for k in keys))
-    print(" | ".join("---" for _ in range(len(keys) + 1)))
+    part_keys = ("length_s", "grid_s", "ga_s", "check_s")  # the partition's own (wall) times
+    print("WORKERS | " + " | ".join(k[:-2] for k in keys) + " | partition: trail lengths | grid | GA | checks "
+          "| rest")
+    print(" | ".join("---" for _ in range(len(keys) + 6)))
     one = (0.0, 0.0)
     for w in (1, 2):
         res = plan_mission(fields, obstacles, roads, depot, crs="EPSG:4326", settings=MissionSettings(seed=0),
                            execution=Execution(workers=w))
-        print(f"{w} | " + " | ".join(f"{res.timings[k]:.1f}" for k in keys))
+        pt = res.partition.timings
+        rest = pt["total_s"] - sum(pt[k] for k in part_keys)
+        print(f"{w} | " + " | ".join(f"{res.timings[k]:.1f}" for k in keys) + " | "
+              + " | ".join(f"{pt[k]:.1f}" for k in part_keys) + f" | {rest:.1f}")
         if w == 1:
             one = (res.farm.area, res.timings["total_s"])
-    print("\n(only `uav` runs on the workers; the partition's GA, the car and the checker run in one process; "
-          f"now {load()})")
+    print("\n(on the workers: the partition's trail lengths, each GA generation's fitness (the GA's selection, "
+          "crossover and mutation stay in the process, inside `GA`) and the candidates' feasibility checks, then "
+          "the UAV stage; in one process: preparing, the partition's grid, clip and search, the car and the "
+          f"checker; now {load()})")
     return one
 
 

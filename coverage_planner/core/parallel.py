@@ -277,6 +277,7 @@ class WorkerPool:
     def __init__(self, execution: Execution) -> None:
         self.execution = execution
         self._pool = None
+        self._warming: list[Future] = []
         local = execution.engine == "local"
         #: Workers of :meth:`map` (1: in this process).
         self.size = default_workers(execution.workers) if local else 1
@@ -290,9 +291,18 @@ class WorkerPool:
         """Spawns the local workers now (each imports the planner), without waiting for them."""
         if self.size > 1 and self._pool is None:
             self._pool = _new_pool(self.size)
-            for _ in range(self.size):
-                self._pool.submit(_warm_up)
+            self._warming = [self._pool.submit(_warm_up) for _ in range(self.size)]
         return self
+
+    @property
+    def ready(self) -> bool:
+        """True once the workers have started up (until then :meth:`map` works here: a spawned
+        worker takes seconds to import the planner, and this process would only wait)."""
+        if self._pool is None:  # never started, or dropped after a dead worker: start (again)
+            self.start()
+            return False
+        self._warming = [f for f in self._warming if not f.done()]
+        return not self._warming
 
     def close(self, now: bool = False) -> None:
         """Stops the workers: after their running tasks, or ``now`` (killed; a failed plan does not
@@ -320,6 +330,8 @@ class WorkerPool:
     def map(self, fn: Callable[[Any], Any], args: Sequence[Any], progress: Progress | None = None) -> list[Any]:
         """``fn(arg)`` for every arg, results in order, no progress fraction (the caller reports its own);
         cancel is polled every :data:`POLL_S`. The first task's PlanningError (in task order) is raised.
+        Before the workers are :attr:`ready` (and with one worker) the tasks run here, in turn: ``fn``
+        must give the same result wherever it runs.
 
         Raises
         ------
@@ -327,8 +339,13 @@ class WorkerPool:
         Canceled : the user cancelled (the workers are stopped).
         """
         progress = progress or NullProgress()
-        if self.size == 1 or len(args) <= 1:
-            return [fn(a) for a in args]
+        if self.size == 1 or len(args) <= 1 or not self.ready:
+            out = []
+            for a in args:
+                if progress.canceled():
+                    raise canceled_error()
+                out.append(fn(a))
+            return out
         results: dict[int, Outcome] = {}
         broken = self._pass(fn, args, list(range(len(args))), results, progress, None, fraction=False)
         for k in broken:
@@ -347,6 +364,7 @@ class WorkerPool:
         (the next step starts a new one)."""
         if self._pool is None:
             self._pool = _new_pool(self.size)
+            self._warming = []
         try:
             broken = _pool_pass(self._pool, fn, args, todo, results, progress, done, fraction)
         except BaseException:

@@ -122,6 +122,15 @@ def test_python_exits_after_a_cancel_with_big_tasks_queued(tmp_path):
 # ---------------------------------------------------------------------------- one pool for a whole plan
 
 
+def started(pool):
+    """``pool`` once its workers have started up (before that, its map works in this process)."""
+    deadline = time.perf_counter() + 60
+    while not pool.ready:
+        assert time.perf_counter() < deadline, "the workers did not start"
+        time.sleep(0.1)
+    return pool
+
+
 def test_a_plans_pool_maps_in_order_keeps_its_workers_and_retries_a_dead_one(tmp_path):
     import multiprocessing
 
@@ -129,15 +138,18 @@ def test_a_plans_pool_maps_in_order_keeps_its_workers_and_retries_a_dead_one(tmp
 
     with Execution(workers=2).open() as pool:
         assert pool.size == 2
+        assert pool.map(tasks.pid, range(2)) == [os.getpid()] * 2  # here while the workers start up
+        started(pool)
         assert pool.map(tasks.square, range(7)) == [x * x for x in range(7)]
         pids = {p for _ in range(3) for p in pool.map(tasks.pid, range(6))}
         assert len(pids) <= 2 and os.getpid() not in pids  # the same two workers, call after call
         assert pool.map(tasks.die_once, [str(tmp_path / "a"), str(tmp_path / "b")]) == ["second try"] * 2
-        assert pool.map(tasks.square, range(3)) == [0, 1, 4]  # a new pool after the broken one
+        assert pool.map(tasks.square, range(3)) == [0, 1, 4]  # here, while a new pool starts up
+        assert os.getpid() not in started(pool).map(tasks.pid, range(4))
         with pytest.raises(InfeasibleError, match="farm 1"):
             pool.map(tasks.refuse_odd, range(4))
         with pytest.raises(WorkerLost):
-            pool.map(tasks.die_always, [1, 2])
+            started(pool).map(tasks.die_always, [1, 2])
     assert not multiprocessing.active_children()
     with Execution(workers=1).open() as here:
         assert here.size == 1 and here.map(tasks.pid, range(2)) == [os.getpid()] * 2
@@ -166,12 +178,14 @@ def test_the_partition_on_two_workers_is_the_partition_in_this_process():
     farm, stops = _spread_farm()
     kw = dict(stop_candidates=stops, seed=1, population=40, iterations=6)
     with Execution(workers=2).open() as pool:
+        started(pool)
         sent: list[str] = []
         real = pool.map
-        pool.map = lambda fn, args, progress=None: (sent.append(fn.__name__), real(fn, args, progress))[1]
+        pool.map = lambda fn, args, progress=None: (sent.append((fn.__name__, pool.ready)), real(fn, args, progress))[1]
         two = partition_farm(farm, SMALL, workers=pool, **kw)
     one = partition_farm(farm, SMALL, **kw)
-    assert {"_cell_stats_task", "_check_task", "_trail_length_task"} <= set(sent)
+    assert {"_cell_stats_task", "_check_task", "_trail_length_task"} <= {name for name, _ in sent}
+    assert all(on_workers for _, on_workers in sent)
     assert [shapely.to_wkb(s.geometry) for s in one.subareas] == [shapely.to_wkb(s.geometry) for s in two.subareas]
     assert one.subareas == two.subareas and one.stops == two.stops and one.sorties == two.sorties
     assert [r.best for r in one.ga_runs] == [r.best for r in two.ga_runs]
@@ -201,6 +215,7 @@ def test_cancel_during_a_partition_on_workers_stops_them_within_two_seconds():
     p = CancelAfterAGeneration()
     with pytest.raises(Canceled, match="Canceled by the user"):
         with Execution(workers=2).open() as pool:
+            started(pool)
             partition_farm(box(0, 0, 1010, 611.1), Fleet(), seed=0, population=4000, iterations=200,
                            workers=pool, progress=p)
     assert p.asked_at is not None and time.perf_counter() - p.asked_at < 2.0
