@@ -2368,6 +2368,14 @@
             <translation>飛行禁止区域に囲まれて届かない部分</translation>
         </message>
         <message>
+            <source>%1: planned</source>
+            <translation>%1: 計画済み</translation>
+        </message>
+        <message>
+            <source>%1: not planned</source>
+            <translation>%1: 計画できず</translation>
+        </message>
+        <message>
             <source>The style file {} is missing from the plugin: {} keeps QGIS's default look.</source>
             <translation>スタイルファイル {} がプラグインにありません。{} は QGIS の既定の表示のままです。</translation>
         </message>

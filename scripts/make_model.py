@@ -87,10 +87,13 @@ def build_model():
         "ALG_CREATOR": "coverage_planner",
     })
 
+    order: list[str] = []
+
     def add_input(definition, x, y):
         p = QgsProcessingModelParameter(definition.name())
         p.setPosition(QPointF(x, y))
         model.addModelParameter(definition, p)
+        order.append(definition.name())
 
     poly, line, point = (QgsProcessing.SourceType.TypeVectorPolygon, QgsProcessing.SourceType.TypeVectorLine,
                          QgsProcessing.SourceType.TypeVectorPoint)
@@ -113,6 +116,7 @@ def build_model():
             p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
         add_input(p, x, 60)
         x += 160
+    model.setParameterOrder(order)  # the dialog asks for the layers first, as the stages do (else: by name)
 
     def child(alg, child_id, x, y, inputs, outputs):
         c = QgsProcessingModelChildAlgorithm(alg.id())

@@ -37,7 +37,8 @@ def _dd(expression: str):
     return QgsProperty.fromExpression(expression)
 
 
-def _labels(layer, expression: str, *, size: float = 9.0, placement=None, buffer: bool = True) -> None:
+def _labels(layer, expression: str, *, size: float = 9.0, placement=None, buffer: bool = True,
+            all_shown: bool = False) -> None:
     from qgis.core import (
         QgsPalLayerSettings,
         QgsTextBufferSettings,
@@ -62,6 +63,9 @@ def _labels(layer, expression: str, *, size: float = 9.0, placement=None, buffer
         b.setColor(QColor("#ffffff"))
         fmt.setBuffer(b)
     s.setFormat(fmt)
+    if all_shown:  # a label on every feature, even where the trails' and stops' labels crowd it
+        s.displayAll = True
+        s.priority = 10
     layer.setLabeling(QgsVectorLayerSimpleLabeling(s))
     layer.setLabelsEnabled(True)
 
@@ -87,7 +91,7 @@ def subareas(layer) -> None:
     # format() templates, so the plugin can put the words in the user's language (styles.translate_style)
     label = (f"if(\"visit_order\" IS NULL, format({_quoted(WORDS['subarea'])}, \"subarea_id\"), "
              f"format({_quoted(WORDS['subarea_visit'])}, \"subarea_id\", \"visit_order\"))")
-    _labels(layer, label, size=10, placement=QgsPalLayerSettings.OverPoint)
+    _labels(layer, label, size=10, placement=QgsPalLayerSettings.OverPoint, all_shown=True)
 
 
 def _line(layer, color: str, width: str, line_style: str, arrow_interval_mm: float) -> None:
@@ -158,6 +162,18 @@ def no_spray(layer) -> None:
     layer.setRenderer(QgsCategorizedSymbolRenderer("kind", cats))
 
 
+def farms(layer) -> None:
+    """Each farm's outline, dark and dashed over the plan (no fill), labelled with its id and status."""
+    from qgis.core import QgsFillSymbol, QgsPalLayerSettings, QgsSingleSymbolRenderer
+
+    sym = QgsFillSymbol.createSimple({"style": "no", "outline_color": "#263238", "outline_width": "0.8",
+                                      "outline_style": "dash"})
+    layer.setRenderer(QgsSingleSymbolRenderer(sym))
+    label = (f"if(\"status\" = 'planned', format({_quoted(WORDS['farm_planned'])}, \"farm_id\"), "
+             f"format({_quoted(WORDS['farm_failed'])}, \"farm_id\"))")
+    _labels(layer, label, size=10, placement=QgsPalLayerSettings.OverPoint, all_shown=True)
+
+
 #: output parameter name -> (style file, geometry type for an empty layer, fields, builder)
 STYLES = {
     "subareas": ("Polygon", "subarea_id:integer&field=visit_order:integer", subareas),
@@ -166,6 +182,7 @@ STYLES = {
     "car_route": ("LineString", "leg:integer", car_route),
     "stops": ("Point", "subarea_id:integer&field=kind:string&field=arrive_s:double", stops),
     "no_spray": ("Polygon", "field_fid:integer&field=kind:string&field=area_m2:double", no_spray),
+    "farms": ("Polygon", "farm_id:string&field=status:string", farms),
 }
 
 

@@ -289,11 +289,16 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
 
         from .staging import is_plain_file
 
+        given = parameters.get(name)
+        raw = given.sink.staticValue() if isinstance(given, QgsProcessingOutputLayerDefinition) else given
+        if not sink_requested(parameters, name) or str(raw).startswith((QgsProcessing.TEMPORARY_OUTPUT, "memory:")):
+            # Not parameterAsOutputLayer: it would register "memory:<name>" to load on completion beside
+            # the layer the sink really makes, and the desktop would report it as "not correctly generated".
+            return parameters, None
         dest = self.parameterAsOutputLayer(parameters, name, context)
-        if not sink_requested(parameters, name) or not is_plain_file(dest):
+        if not is_plain_file(dest):
             return parameters, None
         tmp = self._staging.stage(dest)
-        given = parameters.get(name)
         if isinstance(given, QgsProcessingOutputLayerDefinition):
             definition = QgsProcessingOutputLayerDefinition(given)
             definition.sink = QgsProperty.fromValue(tmp)

@@ -47,8 +47,9 @@ class StepFeedback(FeedbackProgress):
         self.multi.setCurrentStep(i)
         self.multi.setProgress(0.0)  # QgsFeedback drops a value equal to its last: the new step starts at 0
         label = tr(STEP_LABELS[key])
+        # the progress text is the step's log line too: the dialog's log and qgis_process show it
+        # (a pushInfo as well printed every step twice there)
         self.multi.setProgressText(tr("Step {} of {}: {}").format(i + 1, len(self.keys), label))
-        self.multi.pushInfo(tr("Step {} of {}: {}").format(i + 1, len(self.keys), label))
 
     def set_fraction(self, fraction: float) -> None:
         """A core step's fraction is the core driver's (mapped onto the step); the floor's own

@@ -134,6 +134,23 @@ def _param_label(alg: QgsProcessingAlgorithm, name: str) -> str:
     return f"<b>{html.escape(short_label(d.description()), quote=False)}</b>"
 
 
+def _wide(ch: str) -> bool:
+    import unicodedata
+
+    return unicodedata.east_asian_width(ch) in "WF"
+
+
+def reflow(lines: list[str]) -> str:
+    """Lines of a paragraph as one: joined by a space, or by nothing between two Japanese characters
+    (Japanese has no spaces between words, so a line break there is no space either)."""
+    out = ""
+    for line in lines:
+        if out and not (_wide(out[-1]) and _wide(line[0])):
+            out += " "
+        out += line
+    return out
+
+
 def markdown_to_html(text: str, alg: QgsProcessingAlgorithm | None = None, *, lang: str = "en",
                      title: bool = True) -> str:
     """The Markdown of a help page as HTML blocks, one per line of output.
@@ -150,10 +167,10 @@ def markdown_to_html(text: str, alg: QgsProcessingAlgorithm | None = None, *, la
 
     def flush() -> None:
         if para:
-            blocks.append(f"<p>{_inline(' '.join(para), alg, lang, cited)}</p>")
+            blocks.append(f"<p>{_inline(reflow(para), alg, lang, cited)}</p>")
             para.clear()
         if items:
-            lis = "".join(f"<li>{_inline(' '.join(it), alg, lang, cited)}</li>" for it in items)
+            lis = "".join(f"<li>{_inline(reflow(it), alg, lang, cited)}</li>" for it in items)
             blocks.append(f"<ul>{lis}</ul>")
             items.clear()
 

@@ -24,7 +24,13 @@ STYLE_OF = {
     "CAR_ROUTE": "car_route",
     "STOPS": "stops",
     "NO_SPRAY": "no_spray",
+    "FARMS": "farms",
 }
+#: Where a loaded output goes in the Layers panel, top first (points over lines over areas), so the
+#: car route and its stops are not hidden under the sub-areas' fill; other layers keep their place.
+LAYER_ORDER = ("STOPS", "CAR_ROUTE", "UAV_PATHS", "TIMED_UAV_PATHS", "TRAILS", "NO_SPRAY", "SUBAREAS", "FARMS")
+#: The custom property that tells a layer loaded from one of the outputs which output it is.
+OUTPUT_PROPERTY = "coverage_planner/output"
 STYLE_NAME = "coverage_planner"
 #: The words the styles put on the map (label expressions, as QGIS ``format()`` templates) and in the
 #: legend (category labels). The QML files hold them in English (scripts/make_styles.py builds the
@@ -37,6 +43,8 @@ STYLE_LABELS = {
     "obstacle": "No-spray obstacle",
     "no_fly": "No-fly area and its clearance",
     "walled_in": "Walled in by no-fly areas",
+    "farm_planned": "%1: planned",
+    "farm_failed": "%1: not planned",
 }
 
 
@@ -149,8 +157,32 @@ class StylePostProcessor(QgsProcessingLayerPostProcessorInterface):
             return
         if layer.providerType() == "ogr" and layer.listStylesInDatabase()[0]:
             layer.loadDefaultStyle()  # the file's own style: ours, or the user's kept one
-            return
-        apply_style(layer, self.output, feedback.pushWarning if feedback is not None else None)
+        else:
+            apply_style(layer, self.output, feedback.pushWarning if feedback is not None else None)
+        project = context.project() if context is not None else None
+        if project is not None:
+            place_in_layer_tree(layer, self.output, project)
+
+
+def place_in_layer_tree(layer: QgsVectorLayer, output: str, project) -> None:
+    """Moves the loaded outputs of a run among themselves into :data:`LAYER_ORDER` (the desktop
+    adds each on top, in the order of their layer ids), where the first of them stands."""
+    layer.setCustomProperty(OUTPUT_PROPERTY, output)
+    node = project.layerTreeRoot().findLayer(layer.id())
+    if node is None or output not in LAYER_ORDER:
+        return
+    parent = node.parent()
+    ours = [(i, c) for i, c in enumerate(parent.children()) if hasattr(c, "layer") and c.layer() is not None
+            and c.layer().customProperty(OUTPUT_PROPERTY) in LAYER_ORDER]
+    wanted = sorted(ours, key=lambda ic: LAYER_ORDER.index(ic[1].layer().customProperty(OUTPUT_PROPERTY)))
+    if [c for _, c in wanted] == [c for _, c in ours]:
+        return
+    top = ours[0][0]
+    # the moved copies first: a layer whose last node leaves the tree is removed from the project
+    for k, (_, c) in enumerate(wanted):
+        parent.insertChildNode(top + k, c.clone())
+    for _, c in ours:
+        parent.removeChildNode(c)
 
 
 __all__ = ["STYLE_LABELS", "STYLE_OF", "StylePostProcessor", "apply_style", "store_style", "style_file",

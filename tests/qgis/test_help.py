@@ -73,6 +73,13 @@ def test_every_parameter_is_described_in_both_languages(provider):
                 (alg.name(), pattern)
 
 
+def test_japanese_lines_join_without_a_space():
+    from coverage_planner.processing.help import markdown_to_html
+
+    html = markdown_to_html("飛行、\n散布経路と UAV\nの移動。\nA line\nand the next.", lang="ja")
+    assert html == "<h1>飛行、散布経路と UAV の移動。 A line and the next.</h1>".replace("h1", "p")
+
+
 def test_help_panel_has_no_title_of_its_own_and_no_line_break(provider):
     """The dialog puts the algorithm's name above the help and turns each newline into <br>."""
     for alg in algorithms(provider):

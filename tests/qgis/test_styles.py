@@ -31,6 +31,7 @@ def _plan(tmp_path, context=None, **dest):
 
     fl, ob, rd, dp = layers_of(*mini_farm(3))
     outs = {k: dest.get(k, str(tmp_path / f"{k.lower()}.gpkg")) for k in OUTS + ("NO_SPRAY",)}
+    outs.update({k: v for k, v in dest.items() if k not in outs})
     fb = QgsProcessingFeedback()
     warnings: list[str] = []
     fb.pushWarning = warnings.append  # type: ignore[method-assign]
@@ -80,18 +81,45 @@ def test_every_output_file_carries_its_style(provider, tmp_path):
 
 
 def test_loaded_layers_get_the_style_through_a_post_processor(provider, tmp_path):
+    """Temporary outputs loaded as the desktop loads them (Processing's handleAlgorithmResults): every
+    one loads, gets its style from its post-processor, and they stand points over lines over areas."""
+    from processing.gui.Postprocessing import handleAlgorithmResults
+
     ctx = QgsProcessingContext()
     project = QgsProject()
     ctx.setProject(project)
-    dest = QgsProcessingOutputLayerDefinition("TEMPORARY_OUTPUT", project)
-    res, _ = _plan(tmp_path, ctx, SUBAREAS=dest)
-    (details,) = [d for d in ctx.layersToLoadOnCompletion().values() if d.postProcessor() is not None]
-    assert details.outputName == "SUBAREAS"
-    layer = res["SUBAREAS"]  # processing.run hands back the temporary layer the desktop would load
+    temp = {k: QgsProcessingOutputLayerDefinition("TEMPORARY_OUTPUT", project)
+            for k in OUTS + ("NO_SPRAY", "FARMS")}
+    res, _ = _plan(tmp_path, ctx, **temp)
+    assert {d.outputName for d in ctx.layersToLoadOnCompletion().values() if d.postProcessor() is not None} == \
+        set(temp)
+    layer = res["SUBAREAS"]  # processing.run hands back the temporary layers the desktop would load
     assert isinstance(layer, QgsVectorLayer) and layer.featureCount() > 0
     assert not layer.labelsEnabled()  # a temporary layer has no style until the post-processor runs
-    details.postProcessor().postProcessLayer(layer, ctx, QgsProcessingFeedback())
+    for name in temp:  # processing.run took them out of the context's store: put them back, as after a run
+        ctx.temporaryLayerStore().addMapLayer(res[name])
+    assert handleAlgorithmResults(provider.algorithm("planmission"), ctx, QgsProcessingFeedback())
     assert layer.labelsEnabled() and "subarea_id" in layer.labeling().settings().fieldName
+    order = [n.layer().name() for n in project.layerTreeRoot().findLayers()]
+    assert order == ["Car stops", "Car route", "UAV paths", "Trails", "No-spray areas", "Sub-areas", "Farms"]
+    assert sorted(lyr.name() for lyr in project.mapLayers().values()) == sorted(order)  # moved, not removed
+
+
+def test_every_layer_to_load_on_completion_is_there(provider):
+    """What the desktop loads after a run exists: a temporary output registers its layer only, not
+    also "memory:<name>" (which the dialog reported as "not correctly generated")."""
+    import processing
+
+    from .conftest import memory_layer
+
+    ctx = QgsProcessingContext()
+    project = QgsProject()
+    ctx.setProject(project)
+    fields, _, _, _ = mini_farm(2)
+    fl = memory_layer("Polygon", "EPSG:4326", [g.wkt for _, g in fields])
+    res = processing.run("coverageplanner:generatetrails", {
+        "FIELDS": fl, "TRAILS": QgsProcessingOutputLayerDefinition("TEMPORARY_OUTPUT", project)}, context=ctx)
+    assert list(ctx.layersToLoadOnCompletion()) == [res["TRAILS"].id()]  # processing.run took it from the store
 
 
 def test_a_users_own_style_in_an_existing_output_is_kept(provider, tmp_path):
