@@ -173,8 +173,9 @@ class NoFlyAreas:
         assert self._part_tree is not None
         near = set(int(i) for i in self._part_tree.query(LineString([a, b]), predicate="intersects"))
         memo: dict = {}
+        prune = True
         while True:
-            path = self._shortest(a, b, sorted(near), memo)
+            path = self._shortest(a, b, sorted(near), memo, prune)
             if path is not None:
                 grown = near | self._parts_near(path)
                 if grown == near:
@@ -187,6 +188,12 @@ class NoFlyAreas:
             cap = min(self.reach / 2.0, self.span + math.dist(a, b) / 2.0) + 0.5
             scale = min(scale, max(2.0, 2.0 * cap / max(math.dist(a, b), 1.0)))
             wider = self._parts_in_box(a, b, scale=scale)
+            if wider <= near and prune:
+                # the tangent rule holds for the areas' own corners; the nodes stand NODE_SLACK out, on a
+                # simplified outline, where a nearly straight stretch can need an edge the rule drops: before
+                # saying there is no way, every edge of the widest set is tried (once; the blocks are cached)
+                prune = False
+                continue
             if wider <= near:
                 if math.isfinite(cap) and scale * max(math.dist(a, b), 1.0) >= 2.0 * cap - 1e-9:
                     raise InfeasibleError.coded(
@@ -347,16 +354,13 @@ class NoFlyAreas:
             base += len(self._corners_of(i).xy)
         return np.concatenate(idx).astype(int), np.concatenate(dist)
 
-    def _shortest(self, a: XY, b: XY, parts: Sequence[int], memo: dict | None = None) -> list[XY] | None:
+    def _shortest(self, a: XY, b: XY, parts: Sequence[int], memo: dict | None = None,
+                  prune: bool = True) -> list[XY] | None:
         """The shortest path a → b over the visibility graph of ``a``, ``b`` and the corners of ``parts``
         (the straight line a-b is blocked: :meth:`leg` asked). Only tangent edges are kept (a shortest
         path never bends at a corner it could cut); the corners' edges come from the cache, and ``a``
         and ``b`` join them by one bulk visibility query each (``memo`` keeps those per part)."""
-        memo = {} if memo is None else memo
-        path = self._search(a, b, parts, memo, True)
-        # the tangent rule holds for the areas' own corners; the nodes stand NODE_SLACK out, on a simplified
-        # outline, where a nearly straight stretch can need an edge the rule drops: then every edge is tried
-        return path if path is not None else self._search(a, b, parts, memo, False)
+        return self._search(a, b, parts, {} if memo is None else memo, prune)
 
     def _search(self, a: XY, b: XY, parts: Sequence[int], memo: dict, prune: bool) -> list[XY] | None:
         from scipy.sparse import coo_matrix
