@@ -443,8 +443,12 @@ def _drain(queue, timeout: float = 2.0) -> None:
                 reader.recv_bytes()
         except (OSError, EOFError):
             break
-    if feeder is not None:
-        feeder.join(timeout=max(0.0, end - time.monotonic()))
+    if feeder is not None and feeder.ident is not None:
+        # the pool's manager thread creates the feeder and then starts it: one not yet started has written nothing
+        try:
+            feeder.join(timeout=max(0.0, end - time.monotonic()))
+        except RuntimeError:  # created but not started between the check and the join
+            pass
 
 
 @contextmanager

@@ -106,3 +106,17 @@ def test_a_subarea_whose_worker_dies_twice_is_named():
 
     with pytest.raises(WorkerLost, match=r"^sub-area 4: the worker process planning it died on both tries"):
         run_in_order(tasks.die_always, [1, 2], ["sub-area 4", "sub-area 9"], Execution(workers=2), NullProgress())
+
+
+def test_draining_a_pool_whose_feeder_is_created_but_not_started_does_not_raise():
+    """The pool's manager thread creates the call queue's feeder thread and then starts it; a plan
+    that stops on bad input at that moment drained the queue and joined a thread not started
+    ("cannot join thread before it is started": an internal error instead of the input's message)."""
+    import threading
+    from types import SimpleNamespace
+
+    from coverage_planner.core.parallel import _drain
+
+    queue = SimpleNamespace(_thread=threading.Thread(target=lambda: None), _reader=None)
+    _drain(queue, timeout=0.1)  # raised RuntimeError before
+    assert not queue._thread.is_alive()
