@@ -5,8 +5,9 @@ ENV := source $(ROOT)/scripts/env.sh &&
 PY := $(ROOT)/.venv/bin/python
 DEMO_OUT ?= $(ROOT)/out/demo
 PYTEST_ARGS ?=
-# the suite on every core, each test file whole on one worker (its module fixtures computed once)
-PYTEST_PARALLEL ?= -n auto --dist loadfile
+# serial by default: run on every core with PYTEST_PARALLEL='-n auto --dist loadfile' (pytest-xdist). Not the default
+# yet: in one process, test_plan_mission after test_progress once failed (an order dependence still open).
+PYTEST_PARALLEL ?=
 
 .PHONY: setup demo test unit bench zip lint i18n sample-farm clean
 
