@@ -419,6 +419,7 @@ def _terminate(pool) -> None:
     the call queue is told first not to wait for its feeder (a daemon thread, gone at exit)."""
     procs = list((getattr(pool, "_processes", None) or {}).values())
     queue = getattr(pool, "_call_queue", None)
+    manager = getattr(pool, "_executor_manager_thread", None)
     if queue is not None:
         queue.cancel_join_thread()
     pool.shutdown(wait=False, cancel_futures=True)
@@ -426,8 +427,19 @@ def _terminate(pool) -> None:
         p.terminate()
     for p in procs:
         p.join(timeout=2.0)
+    for p in procs:  # SIGTERM not yet acted on (a worker stalled in a page fault under load): SIGKILL
+        if p.is_alive():
+            p.kill()
+            p.join(timeout=2.0)
     if queue is not None:
         _drain(queue)
+    # The pool's manager thread joins the dead workers too; one it reaped first reads as alive here
+    # until that thread has recorded its exit code (a plan's caller must find no worker left).
+    if manager is not None and manager.is_alive():
+        manager.join(timeout=2.0)
+    end = time.monotonic() + 2.0
+    while any(p.is_alive() for p in procs) and time.monotonic() < end:
+        time.sleep(0.02)
 
 
 def _drain(queue, timeout: float = 2.0) -> None:
