@@ -1984,6 +1984,10 @@
             <translation>{}（'{}'）の座標参照系は '{}' です（座標参照系なしで書かれた GeoPackage）。座標はその座標参照系として読みます。計画の位置がずれる場合は、レイヤの正しい座標参照系を設定してください（レイヤプロパティ &gt; ソース）。</translation>
         </message>
         <message>
+            <source>{} ('{}'): feature {} could not be reprojected from {} to {} (the coordinate transform gave no finite coordinates). Check that the layer's CRS is the one its coordinates are in (Layer Properties &gt; Source), or save the layer in the FIELDS layer's CRS and run again.</source>
+            <translation>{0}（'{1}'）: 地物 {2} を {3} から {4} へ再投影できませんでした（座標変換で有限の座標が得られませんでした）。レイヤの CRS が座標の実際の CRS か確認するか（レイヤのプロパティ &gt; ソース）、レイヤを FIELDS レイヤの CRS で保存し直して再実行してください。</translation>
+        </message>
+        <message>
             <source>{} stopped on an internal error ({}: {}). Nothing was written. Please report it with the log (Processing &gt; History).</source>
             <translation>{} は内部エラーで停止しました（{}: {}）。何も書き出していません。ログ（プロセシング &gt; 履歴）を添えて報告してください。</translation>
         </message>

@@ -405,21 +405,48 @@ class CoveragePlannerAlgorithm(QgsProcessingAlgorithm):
                 "{} ('{}') has the CRS '{}' (a GeoPackage written without one): its coordinates are read as "
                 "that CRS. Set the layer's true CRS (Layer Properties > Source) if the plan lands in the wrong place."
             ).format(name, layer_name, crs.description()))
-        req = QgsFeatureRequest()
+        src_crs = crs
         if dest_crs is not None and dest_crs != crs:
-            req.setDestinationCrs(dest_crs, context.transformContext())
             crs = dest_crs
+        names = [f.name() for f in source.fields()]
+        out, failed = self._read_all(source, names, attributes, src_crs, crs, context, feedback)
+        if failed:  # a transform that failed once is tried again, afresh, before the user is told
+            out, failed = self._read_all(source, names, attributes, src_crs, crs, context, feedback)
+        if failed:
+            raise QgsProcessingException(self.tr(
+                "{} ('{}'): feature {} could not be reprojected from {} to {} (the coordinate transform gave no "
+                "finite coordinates). Check that the layer's CRS is the one its coordinates are in (Layer Properties > "
+                "Source), or save the layer in the FIELDS layer's CRS and run again."
+            ).format(name, layer_name, ", ".join(str(i) for i in failed[:5]) + (" …" if len(failed) > 5 else ""),
+                     src_crs.authid() or src_crs.description(), crs.authid() or crs.description()))
+        return out, crs, layer_name
+
+    @staticmethod
+    def _read_all(source, names, attributes, src_crs, crs, context, feedback):
+        """Every feature of ``source`` in ``crs``, and the ids of those whose geometry the transform
+        lost (QGIS reports a failed transform through the request's callback, or leaves coordinates
+        that are not finite): a geometry is never dropped or bent without the user knowing."""
+        import numpy as np
+        import shapely
+
         from .convert import to_shapely
 
-        names = [f.name() for f in source.fields()]
+        failed: list[int] = []
+        req = QgsFeatureRequest()
+        if crs != src_crs:
+            req.setDestinationCrs(crs, context.transformContext())
+            req.setTransformErrorCallback(lambda f: failed.append(int(f.id())))
         out = []
         for f in source.getFeatures(req):
             if feedback is not None and feedback.isCanceled():
                 break
             attrs = {a: (f[a] if a in names else None) for a in attributes}
             attrs = {k: (None if v is None or (hasattr(v, "isNull") and v.isNull()) else v) for k, v in attrs.items()}
-            out.append((f.id(), to_shapely(f.geometry()), attrs))
-        return out, crs, layer_name
+            g = to_shapely(f.geometry())
+            if crs != src_crs and g is not None and not np.all(np.isfinite(shapely.get_coordinates(g))):
+                failed.append(int(f.id()))
+            out.append((f.id(), g, attrs))
+        return out, sorted(set(failed))
 
 
 def sink_requested(parameters: dict[str, Any], name: str) -> bool:

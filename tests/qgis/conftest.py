@@ -40,6 +40,7 @@ def run_alg(provider):
             self.warnings: list[str] = []
             self.infos: list[str] = []
             self.texts: list[str] = []  # progress texts: the named steps
+            self.debug: list[str] = []  # an internal error's traceback goes here (shown if a test fails)
 
         def pushWarning(self, text):  # noqa: N802
             self.warnings.append(text)
@@ -53,10 +54,21 @@ def run_alg(provider):
             self.texts.append(text)
             super().setProgressText(text)
 
+        def pushDebugInfo(self, text):  # noqa: N802
+            self.debug.append(text)
+            super().pushDebugInfo(text)
+
     def run(alg: str, params: dict, feedback=None):
+        import sys
+
         fb = feedback or Recorder()
         ctx = QgsProcessingContext()
-        res = processing.run(f"coverageplanner:{alg}", params, context=ctx, feedback=fb)
+        try:
+            res = processing.run(f"coverageplanner:{alg}", params, context=ctx, feedback=fb)
+        except Exception:
+            for text in getattr(fb, "debug", ()):  # pytest shows it with the failing test
+                print(text, file=sys.stderr)
+            raise
         return res, fb
 
     return run

@@ -223,3 +223,20 @@ def test_scripts_qgis_process_plans_the_sample_farm(tmp_path):
     r = doc["results"]
     assert int(r["SUBAREA_COUNT"]) >= 7 and float(r["COVERAGE"]) >= 0.99
     assert read(outs["UAV_PATHS"]).featureCount() == int(r["SORTIE_COUNT"])
+
+
+def test_a_road_the_transform_cannot_reproject_is_named(run_alg, tmp_path):
+    """A line whose coordinates are not in the layer's CRS (here far outside UTM's domain) is not
+    dropped without a word (the car would then lack a road): the error names the layer, the feature
+    and what to check."""
+    from pyproj import Transformer
+    from shapely.ops import transform
+
+    fields, obstacles, roads, depot = mini_farm(3)
+    tr = Transformer.from_crs("EPSG:4326", "EPSG:32654", always_xy=True).transform
+    wkts = [transform(tr, g).wkt for g, _ in roads] + ["LINESTRING (1e25 1e25, 2e25 2e25)"]
+    fl, ob, _, dp = layers_of(fields, obstacles, roads, depot)
+    rd = memory_layer("LineString", "EPSG:32654", wkts, {"highway": [h for _, h in roads] + ["track"]}, name="roads")
+    _fails(run_alg, tmp_path, (fl, ob, rd, dp),
+           r"ROADS \('roads'\): feature 4 could not be reprojected from EPSG:32654 to EPSG:4326 .*Check that the "
+           r"layer's CRS is the one its coordinates are in")
