@@ -88,6 +88,8 @@ class NoFlyAreas:
         self._corners: dict[int, _Corners] = {}
         self._blocks: dict[tuple[int, int, bool], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self._graphs: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
+        # per end point: the corners of each part it sees (a trail's end starts and ends many legs)
+        self._seen: dict[tuple[XY, bool], dict] = {}
 
     @property
     def empty(self) -> bool:
@@ -172,10 +174,9 @@ class NoFlyAreas:
                     "a NO_FLY area: no UAV may take off, spray or turn there.", x=p[0], y=p[1], c=self.clearance)
         assert self._part_tree is not None
         near = set(int(i) for i in self._part_tree.query(LineString([a, b]), predicate="intersects"))
-        memo: dict = {}
         prune = True
         while True:
-            path = self._shortest(a, b, sorted(near), memo, prune)
+            path = self._search(a, b, sorted(near), prune)
             if path is not None:
                 grown = near | self._parts_near(path)
                 if grown == near:
@@ -312,12 +313,15 @@ class NoFlyAreas:
             off = dict(zip(parts, np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)))
             xy = np.concatenate([self._corners_of(i).xy for i in parts]) if len(parts) else np.zeros((0, 2))
             rows, cols, ws = [np.zeros(0, dtype=int)], [np.zeros(0, dtype=int)], [np.zeros(0)]
-            for k, i in enumerate(parts):
+            blocks = self._blocks
+            for k, i in enumerate(parts):  # most pairs of a wide set share no edge: only the others are stacked
+                oi = off[i]
                 for j in parts[k:]:
-                    u, v, w = self._blocks[(i, j, prune)]
-                    rows.append(u + off[i])
-                    cols.append(v + off[j])
-                    ws.append(w)
+                    u, v, w = blocks[(i, j, prune)]
+                    if len(u):
+                        rows.append(u + oi)
+                        cols.append(v + off[j])
+                        ws.append(w)
             if len(self._graphs) > 4096:
                 self._graphs.clear()
             g = self._graphs[key] = (xy, np.concatenate(rows), np.concatenate(cols), np.concatenate(ws))
@@ -354,15 +358,23 @@ class NoFlyAreas:
             base += len(self._corners_of(i).xy)
         return np.concatenate(idx).astype(int), np.concatenate(dist)
 
-    def _shortest(self, a: XY, b: XY, parts: Sequence[int], memo: dict | None = None,
-                  prune: bool = True) -> list[XY] | None:
+    def _seen_from(self, p: XY, prune: bool) -> dict:
+        """The memo of :meth:`_ends` for the point ``p``: what it sees depends on the point alone, and
+        the legs of a sortie search (the greedy's, the access points') start and end at the same trail
+        ends again and again."""
+        key = (p, prune)
+        got = self._seen.get(key)
+        if got is None:
+            if len(self._seen) > 20000:
+                self._seen.clear()
+            got = self._seen[key] = {}
+        return got
+
+    def _search(self, a: XY, b: XY, parts: Sequence[int], prune: bool = True) -> list[XY] | None:
         """The shortest path a → b over the visibility graph of ``a``, ``b`` and the corners of ``parts``
         (the straight line a-b is blocked: :meth:`leg` asked). Only tangent edges are kept (a shortest
         path never bends at a corner it could cut); the corners' edges come from the cache, and ``a``
-        and ``b`` join them by one bulk visibility query each (``memo`` keeps those per part)."""
-        return self._search(a, b, parts, {} if memo is None else memo, prune)
-
-    def _search(self, a: XY, b: XY, parts: Sequence[int], memo: dict, prune: bool) -> list[XY] | None:
+        and ``b`` join them by one bulk visibility query each, remembered per point and part."""
         from scipy.sparse import coo_matrix
         from scipy.sparse.csgraph import dijkstra
 
@@ -370,8 +382,8 @@ class NoFlyAreas:
         n = len(xy)
         if n == 0:
             return None
-        ia, da = self._ends(a, parts, memo.setdefault(("a", prune), {}), prune)
-        ib, db = self._ends(b, parts, memo.setdefault(("b", prune), {}), prune)
+        ia, da = self._ends(a, parts, self._seen_from(a, prune), prune)
+        ib, db = self._ends(b, parts, self._seen_from(b, prune), prune)
         if not len(ia) or not len(ib):
             return None
         r = np.concatenate([rows, np.full(len(ia), n), ib])

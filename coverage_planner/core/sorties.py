@@ -271,6 +271,10 @@ def split_long_trails(
 # --------------------------------------------------------------------------- greedy baseline
 
 
+#: Metres of slack on the straight-leg bound of :func:`_pack` (rounding only: it never rules out a fit).
+_SLACK_M = 1e-6
+
+
 def _d(p: Point, q: Point) -> float:
     return math.hypot(p[0] - q[0], p[1] - q[1])
 
@@ -308,18 +312,27 @@ def _pack(
         flown = 0.0
         seq: list[tuple[int, float]] = []
         while True:
-            best = None
+            # The nearest (straight) entry whose sortie still fits; ties to the first in pool order. The
+            # candidates are tried nearest first, so the no-fly detours of the legs (transit_m) are searched
+            # only for the few that come first; a straight leg's flight, never more than the detour's, rules
+            # out at once those that cannot fit even straight.
+            cands = []
             for idx in left:
-                length = trails[idx].length
-                if spray + length > spray_cap:
+                if spray + trails[idx].length > spray_cap:
                     continue
                 for entry, exit_, key in ends[idx]:
-                    leg = _d(cur, entry)
-                    if (flown + fleet.transit_m(cur, entry) + trail_m[idx]
-                            + fleet.transit_m(exit_, landing) > flight_cap):
-                        continue
-                    if best is None or leg < best[0]:
-                        best = (leg, idx, exit_, key, entry)
+                    cands.append((_d(cur, entry), len(cands), idx, entry, exit_, key))
+            cands.sort(key=lambda c: (c[0], c[1]))
+            best = None
+            for leg, _, idx, entry, exit_, key in cands:
+                if (flown + fleet.leg_m(leg) + trail_m[idx] + fleet.leg_m(_d(exit_, landing))
+                        > flight_cap + _SLACK_M):
+                    continue
+                if (flown + fleet.transit_m(cur, entry) + trail_m[idx]
+                        + fleet.transit_m(exit_, landing) > flight_cap):
+                    continue
+                best = (leg, idx, exit_, key, entry)
+                break
             if best is None:
                 break
             leg, idx, exit_, key, entry = best
@@ -367,6 +380,23 @@ def _balanced_pack(
     return out
 
 
+def _hopeless(trails: Sequence[Trail], ends: list[tuple[tuple[Point, Point, float], ...]], takeoff: Point,
+              landing: Point, fleet: Fleet, spray_cap: float, flight_cap: float, trail_m: Sequence[float]) -> bool:
+    """True when neither packing can cover the trails, known before either runs (no leg searched
+    round a no-fly area): more spraying than the K tanks hold, or a trail that no sortie from
+    ``takeoff`` to ``landing`` can hold even on straight legs (a sortie's flight up to a trail's entry
+    is never less than one straight leg from the take-off to it, rest to rest, and so on after its exit)."""
+    if sum(t.length for t in trails) > fleet.num_uavs * spray_cap * (1.0 + 1e-9) + 1e-6:
+        return True
+    for idx, t in enumerate(trails):
+        if t.length > spray_cap:
+            return True
+        if all(fleet.leg_m(_d(takeoff, entry)) + trail_m[idx] + fleet.leg_m(_d(exit_, landing)) > flight_cap + _SLACK_M
+               for entry, exit_, _ in ends[idx]):
+            return True
+    return False
+
+
 def greedy_sorties(
     trails: Sequence[Trail],
     takeoff: Point,
@@ -396,6 +426,8 @@ def greedy_sorties(
     flight_cap = fleet.flight_length - 1e-7
     ends = [_ends(t) for t in trails]
     trail_m = [fleet.trail_m(t) for t in trails]
+    if _hopeless(trails, ends, takeoff, landing, fleet, spray_cap, flight_cap, trail_m):
+        return None
     plan = _pack(list(range(len(trails))), trails, ends, takeoff, landing, fleet, spray_cap, flight_cap, trail_m)
     if plan is None:
         plan = _balanced_pack(trails, ends, takeoff, landing, fleet, spray_cap, flight_cap, trail_m)

@@ -100,6 +100,6 @@ def test_a_way_along_a_wiggly_outline_is_found_and_as_short_as_with_every_edge()
     a, b = (150.0, -20.0), (150.0, 100.0)  # the car south of the wood, the field in the bay
     leg = nf.leg(a, b)
     assert leg.detour and not nf.blocks(leg.path[0], leg.path[1])
-    full = nf._search(a, b, list(range(len(nf.parts))), {}, False)
+    full = nf._search(a, b, list(range(len(nf.parts))), False)
     full_len = sum(math.dist(p, q) for p, q in zip(full, full[1:]))
     assert leg.length <= full_len * 1.01
