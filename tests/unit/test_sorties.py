@@ -309,3 +309,76 @@ def test_checker_finds_a_path_that_is_not_the_trail():
     bad3 = Sortie(0, 1, s1.takeoff, s1.landing, (moved,) + s1.visits[1:])
     msgs = check_sorties([bad3, s2], trails, FLEET)
     assert any("does not start at its entry and end at its exit" in m for m in msgs)
+
+
+def _pack_every_candidate(order_pool, trails, ends, takeoff, landing, fleet, spray_cap, flight_cap, trail_m):
+    """The greedy's packing as first written: every candidate's legs measured (detours searched) before
+    the nearest that fits is taken. ``sorties._pack`` tries them nearest first; it must give the same."""
+    left = list(order_pool)
+    out = []
+    while left:
+        if len(out) == fleet.num_uavs:
+            return None
+        cur, spray, flown, seq = takeoff, 0.0, 0.0, []
+        while True:
+            best = None
+            for idx in left:
+                if spray + trails[idx].length > spray_cap:
+                    continue
+                for entry, exit_, key in ends[idx]:
+                    leg = math.hypot(cur[0] - entry[0], cur[1] - entry[1])
+                    if (flown + fleet.transit_m(cur, entry) + trail_m[idx]
+                            + fleet.transit_m(exit_, landing) > flight_cap):
+                        continue
+                    if best is None or leg < best[0]:
+                        best = (leg, idx, exit_, key, entry)
+            if best is None:
+                break
+            leg, idx, exit_, key, entry = best
+            seq.append((idx, key))
+            spray += trails[idx].length
+            flown += fleet.transit_m(cur, entry) + trail_m[idx]
+            cur = exit_
+            left.remove(idx)
+        if not seq:
+            return None
+        out.append(seq)
+    return out
+
+
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 10_000), acceleration=st.sampled_from([0.0, 2.5]), uavs=st.integers(1, 4))
+def test_the_greedy_with_no_fly_packs_as_if_every_candidate_were_measured(seed, acceleration, uavs):
+    """Nearest-first with the straight-leg bound, and the packings known hopeless before they run, give
+    the sorties of measuring every candidate's detours (or None exactly when that gives None)."""
+    import numpy as np
+
+    from coverage_planner.core import sorties as S
+    from coverage_planner.core.nofly import NoFlyAreas
+
+    rng = np.random.default_rng(seed)
+    fields = [box(x, y, x + w, y + h) for x, y, w, h in
+              zip(rng.uniform(0, 600, 3), rng.uniform(0, 600, 3), rng.uniform(20, 160, 3), rng.uniform(20, 160, 3))]
+    sheds = [box(x, y, x + 15, y + 40) for x, y in zip(rng.uniform(-50, 650, 6), rng.uniform(-50, 650, 6))]
+    fleet = Fleet(num_uavs=int(uavs), acceleration=acceleration, no_fly=NoFlyAreas(sheds, 2.0))
+    ground = shapely_union(fields).difference(fleet.no_fly.union)
+    trails = split_long_trails(offset_trails(ground, fleet.swath_width).trails, fleet) if not ground.is_empty else []
+    if not trails:
+        return
+    car = (float(rng.uniform(-100, 0)), float(rng.uniform(-100, 700)))
+    if fleet.no_fly.contains(car):
+        return
+    ends = [S._ends(t) for t in trails]
+    trail_m = [fleet.trail_m(t) for t in trails]
+    caps = (fleet.spray_length - 1e-7, fleet.flight_length - 1e-7)
+    ref = _pack_every_candidate(list(range(len(trails))), trails, ends, car, car, fleet, *caps, trail_m)
+    assert S._pack(list(range(len(trails))), trails, ends, car, car, fleet, *caps, trail_m) == ref
+    if S._hopeless(trails, ends, car, car, fleet, *caps, trail_m):
+        assert ref is None
+        assert S._balanced_pack(trails, ends, car, car, fleet, *caps, trail_m) is None
+
+
+def shapely_union(geoms):
+    import shapely
+
+    return shapely.union_all(geoms)
