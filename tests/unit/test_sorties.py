@@ -353,7 +353,7 @@ def test_the_greedy_with_no_fly_packs_as_if_every_candidate_were_measured(seed, 
     the sorties of measuring every candidate's detours (or None exactly when that gives None)."""
     import numpy as np
 
-    from coverage_planner.core import sorties as S
+    from coverage_planner.core import sorties as packing
     from coverage_planner.core.nofly import NoFlyAreas
 
     rng = np.random.default_rng(seed)
@@ -368,14 +368,14 @@ def test_the_greedy_with_no_fly_packs_as_if_every_candidate_were_measured(seed, 
     car = (float(rng.uniform(-100, 0)), float(rng.uniform(-100, 700)))
     if fleet.no_fly.contains(car):
         return
-    ends = [S._ends(t) for t in trails]
+    ends = [packing._ends(t) for t in trails]
     trail_m = [fleet.trail_m(t) for t in trails]
     caps = (fleet.spray_length - 1e-7, fleet.flight_length - 1e-7)
     ref = _pack_every_candidate(list(range(len(trails))), trails, ends, car, car, fleet, *caps, trail_m)
-    assert S._pack(list(range(len(trails))), trails, ends, car, car, fleet, *caps, trail_m) == ref
-    if S._hopeless(trails, ends, car, car, fleet, *caps, trail_m):
+    assert packing._pack(list(range(len(trails))), trails, ends, car, car, fleet, *caps, trail_m) == ref
+    if packing._hopeless(trails, ends, car, car, fleet, *caps, trail_m):
         assert ref is None
-        assert S._balanced_pack(trails, ends, car, car, fleet, *caps, trail_m) is None
+        assert packing._balanced_pack(trails, ends, car, car, fleet, *caps, trail_m) is None
 
 
 def shapely_union(geoms):
