@@ -227,17 +227,20 @@ class Fleet:
             return (tuple(a), tuple(b))
         return self.no_fly.leg(a, b).path
 
-    def transit_m(self, a: Point, b: Point) -> float:
+    def transit_m(self, a: Point, b: Point, within: float = math.inf) -> float:
         """Flight metres of the transit leg a → b flown from rest to rest (detours included); inf
-        when the no-fly areas close every way between."""
+        when the no-fly areas close every way between, or (``within`` given) when every way round
+        is longer than ``within`` m (a leg's flight metres are never fewer than its length, so the
+        search for a detour stops there)."""
         if not self.has_no_fly or not self.no_fly.blocks(tuple(a), tuple(b)):
             return self.leg_m(math.dist(a, b))
         from .errors import InfeasibleError
 
         try:
-            return self.path_m(self.no_fly.leg(a, b).path)
+            leg = self.no_fly.leg(a, b, limit=within)
         except InfeasibleError:
             return math.inf
+        return math.inf if leg is None else self.path_m(leg.path)
 
     def transit_matrix(self, frm: np.ndarray, to: np.ndarray) -> np.ndarray:
         """Flight metres of every transit leg ``frm[i]`` → ``to[j]`` from rest to rest (detours included).

@@ -32,6 +32,13 @@ NODE_SLACK = 0.2
 
 
 @dataclass(frozen=True)
+class _Beyond:
+    """A leg's cache entry: no way round is at most ``limit`` m long (a longer limit searches again)."""
+
+    limit: float
+
+
+@dataclass(frozen=True)
 class Leg:
     """A transit leg: its polyline (from ``a`` to ``b``) and length (m)."""
 
@@ -137,8 +144,11 @@ class NoFlyAreas:
             return False
         return len(self._hits(np.array([LineString([a, b])], dtype=object))) > 0
 
-    def leg(self, a: XY, b: XY) -> Leg:
+    def leg(self, a: XY, b: XY, limit: float = math.inf) -> Leg | None:
         """The shortest path from ``a`` to ``b`` that keeps the clearance (straight when it can).
+
+        With a ``limit`` (metres), None when no way round is that short: the search then stops as
+        soon as the ways it has left are longer (a sortie's budget bounds most legs the greedy asks).
 
         Raises
         ------
@@ -147,26 +157,32 @@ class NoFlyAreas:
         a = (float(a[0]), float(a[1]))
         b = (float(b[0]), float(b[1]))
         if not self.blocks(a, b):
-            return Leg((a, b), math.dist(a, b))
+            d = math.dist(a, b)
+            return Leg((a, b), d) if d <= limit else None
         key = (a, b)
-        if key not in self._cache:
+        got = self._cache.get(key)
+        if got is None:
             back = self._cache.get((b, a))  # the way back is the way there, reversed
             if isinstance(back, Leg):
-                self._cache[key] = Leg(back.path[::-1], back.length)
+                got = Leg(back.path[::-1], back.length)
             elif back is not None:
-                self._cache[key] = back  # no way there: no way back
-            else:
-                try:
-                    self._cache[key] = self._detour(a, b)
-                except InfeasibleError as exc:  # remembered: the search is the costly part
-                    self._cache[key] = exc
-        got = self._cache[key]
+                got = back  # no way there: no way back (or none within its limit)
+        if got is None or (isinstance(got, _Beyond) and got.limit < limit):
+            try:
+                got = self._detour(a, b, limit)
+            except InfeasibleError as exc:  # remembered: the search is the costly part
+                got = exc
+            if got is None:
+                got = _Beyond(limit)
+        self._cache[key] = got
         if isinstance(got, InfeasibleError):
             raise got
+        if isinstance(got, _Beyond) or got.length > limit:
+            return None
         return got
 
     # -- the search ------------------------------------------------------------------
-    def _detour(self, a: XY, b: XY) -> Leg:
+    def _detour(self, a: XY, b: XY, limit: float = math.inf) -> Leg | None:
         for p in (a, b):
             if self.contains(p):
                 raise InfeasibleError.coded(
@@ -175,12 +191,21 @@ class NoFlyAreas:
         assert self._part_tree is not None
         near = set(int(i) for i in self._part_tree.query(LineString([a, b]), predicate="intersects"))
         prune = True
+        # A way of at most `limit` m stays within limit/2 of the leg's middle, so it turns only at corners of
+        # the areas in that box. Once the search has them all, its graph holds every such way: a shortest
+        # way longer than `limit` (or, with every edge tried, none) means there is none that short, and the
+        # search stops where a search without a limit would go on to the same answer for the caller.
+        disc = (self._parts_in_box(a, b, scale=(limit + 1.0) / max(math.dist(a, b), 1.0))
+                if math.isfinite(limit) else None)
         while True:
             path = self._search(a, b, sorted(near), prune)
+            if disc is not None and disc <= near and (path is None and not prune or
+                                                      path is not None and _length(path) > limit):
+                return None
             if path is not None:
                 grown = near | self._parts_near(path)
                 if grown == near:
-                    return Leg(tuple(path), float(sum(math.dist(p, q) for p, q in zip(path, path[1:]))))
+                    return Leg(tuple(path), _length(path))
                 near = grown
                 continue
             scale = 2.0 + len(near) / 4.0
@@ -397,6 +422,10 @@ class NoFlyAreas:
         while path[-1] != n:
             path.append(int(pred[path[-1]]))
         return [a, *(tuple(map(float, xy[k])) for k in reversed(path[1:-1])), b]
+
+
+def _length(path: Sequence[XY]) -> float:
+    return float(sum(math.dist(p, q) for p, q in zip(path, path[1:])))
 
 
 def _stack(parts: list[np.ndarray]) -> np.ndarray:

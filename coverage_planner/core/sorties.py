@@ -325,11 +325,16 @@ def _pack(
             cands.sort(key=lambda c: (c[0], c[1]))
             best = None
             for leg, _, idx, entry, exit_, key in cands:
-                if (flown + fleet.leg_m(leg) + trail_m[idx] + fleet.leg_m(_d(exit_, landing))
-                        > flight_cap + _SLACK_M):
+                home = fleet.leg_m(_d(exit_, landing))
+                if flown + fleet.leg_m(leg) + trail_m[idx] + home > flight_cap + _SLACK_M:
                     continue
-                if (flown + fleet.transit_m(cur, entry) + trail_m[idx]
-                        + fleet.transit_m(exit_, landing) > flight_cap):
+                # each detour is searched only as far as the battery left could fly it (then it is inf)
+                there = fleet.transit_m(cur, entry, within=flight_cap - flown - trail_m[idx] - home + _SLACK_M)
+                if flown + there + trail_m[idx] + home > flight_cap:
+                    continue
+                if (flown + there + trail_m[idx]
+                        + fleet.transit_m(exit_, landing, within=flight_cap - flown - there - trail_m[idx] + _SLACK_M)
+                        > flight_cap):
                     continue
                 best = (leg, idx, exit_, key, entry)
                 break

@@ -46,6 +46,21 @@ def test_a_wall_of_buildings_is_gone_round_not_through():
     assert leg.length > 150.0
 
 
+def test_a_leg_searched_within_a_limit_is_the_leg_or_none():
+    """``leg(a, b, limit)``: the very leg when its way round is that short, None when it is longer (the
+    search stopped early); a later search without the limit, or with a longer one, is not misled."""
+    sheds = [box(40 + 12 * i, -30, 51 + 12 * i, 30) for i in range(5)]
+    full = NoFlyAreas(sheds, clearance=2.0).leg((0, 0), (150, 0))
+    nf = NoFlyAreas(sheds, clearance=2.0)
+    assert nf.leg((0, 0), (150, 0), limit=full.length - 1.0) is None
+    assert nf.leg((150, 0), (0, 0), limit=full.length - 2.0) is None  # the way back, from the memo
+    got = nf.leg((0, 0), (150, 0), limit=full.length + 1e-6)
+    assert got == full
+    assert nf.leg((0, 0), (150, 0)) == full
+    assert nf.leg((0, 0), (10, 0), limit=5.0) is None  # a straight leg longer than the limit
+    assert nf.leg((0, 0), (10, 0), limit=10.0).length == 10.0
+
+
 def test_a_ring_of_woods_closes_every_way_in():
     ring = box(-50, -50, 50, 50).difference(box(-30, -30, 30, 30))
     nf = NoFlyAreas([ring], clearance=2.0)

@@ -359,7 +359,7 @@ def test_the_greedy_with_no_fly_packs_as_if_every_candidate_were_measured(seed, 
     rng = np.random.default_rng(seed)
     fields = [box(x, y, x + w, y + h) for x, y, w, h in
               zip(rng.uniform(0, 600, 3), rng.uniform(0, 600, 3), rng.uniform(20, 160, 3), rng.uniform(20, 160, 3))]
-    sheds = [box(x, y, x + 15, y + 40) for x, y in zip(rng.uniform(-50, 650, 6), rng.uniform(-50, 650, 6))]
+    sheds = [box(x, y, x + 15, y + 40) for x, y in zip(rng.uniform(-50, 650, 12), rng.uniform(-50, 650, 12))]
     fleet = Fleet(num_uavs=int(uavs), acceleration=acceleration, no_fly=NoFlyAreas(sheds, 2.0))
     ground = shapely_union(fields).difference(fleet.no_fly.union)
     trails = split_long_trails(offset_trails(ground, fleet.swath_width).trails, fleet) if not ground.is_empty else []
