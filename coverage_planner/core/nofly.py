@@ -287,22 +287,27 @@ class NoFlyAreas:
             ok[moving[self._hits(lines)]] = False
         return ok
 
+    def _pairs(self, parts: Sequence[int]) -> list[tuple[int, int]]:
+        """The pairs (i, j) of ``parts`` (i before or equal to j, in their order) that may share an edge:
+        those no further apart than ``span`` (parts further apart share no piece of a way)."""
+        ps = np.asarray(parts, dtype=int)
+        k, m = np.triu_indices(len(ps))
+        if math.isfinite(self.span) and len(k):
+            bb = self._bounds
+            bi, bj = bb[ps[k]], bb[ps[m]]
+            gap = np.max(np.stack([bi[:, 0] - bj[:, 2], bj[:, 0] - bi[:, 2], bi[:, 1] - bj[:, 3],
+                                   bj[:, 1] - bi[:, 3]]), axis=0)
+            keep = gap <= self.span
+            k, m = k[keep], m[keep]
+        return list(zip(ps[k].tolist(), ps[m].tolist()))
+
     def _ensure_blocks(self, parts: Sequence[int], prune: bool = True) -> None:
         """Compute (in one bulk query) the visible tangent edges between the corners of every pair of
         ``parts`` not yet known. Visibility is against every grown area, so a pair's block holds for
         any search that meets it."""
-        todo = [(i, j) for k, i in enumerate(parts) for j in parts[k:] if (i, j, prune) not in self._blocks]
+        todo = [(i, j) for i, j in self._pairs(parts) if (i, j, prune) not in self._blocks]
         if not todo:
             return
-        if math.isfinite(self.span):  # parts further apart than `span` share no piece of a way
-            bb = self._bounds
-            gap = [max(bb[i, 0] - bb[j, 2], bb[j, 0] - bb[i, 2], bb[i, 1] - bb[j, 3], bb[j, 1] - bb[i, 3])
-                   for i, j in todo]
-            empty = (np.zeros(0, dtype=int), np.zeros(0, dtype=int), np.zeros(0))
-            for (i, j), g in zip(todo, gap):
-                if g > self.span:
-                    self._blocks[(i, j, prune)] = empty
-            todo = [(i, j) for (i, j), g in zip(todo, gap) if g <= self.span]
         cand = []
         for i, j in todo:
             ci, cj = self._corners_of(i), self._corners_of(j)
@@ -339,14 +344,12 @@ class NoFlyAreas:
             xy = np.concatenate([self._corners_of(i).xy for i in parts]) if len(parts) else np.zeros((0, 2))
             rows, cols, ws = [np.zeros(0, dtype=int)], [np.zeros(0, dtype=int)], [np.zeros(0)]
             blocks = self._blocks
-            for k, i in enumerate(parts):  # most pairs of a wide set share no edge: only the others are stacked
-                oi = off[i]
-                for j in parts[k:]:
-                    u, v, w = blocks[(i, j, prune)]
-                    if len(u):
-                        rows.append(u + oi)
-                        cols.append(v + off[j])
-                        ws.append(w)
+            for i, j in self._pairs(parts):  # most pairs of a wide set share no edge: only the others are stacked
+                u, v, w = blocks[(i, j, prune)]
+                if len(u):
+                    rows.append(u + off[i])
+                    cols.append(v + off[j])
+                    ws.append(w)
             if len(self._graphs) > 4096:
                 self._graphs.clear()
             g = self._graphs[key] = (xy, np.concatenate(rows), np.concatenate(cols), np.concatenate(ws))
