@@ -26,6 +26,8 @@ XY = tuple[float, float]
 
 #: Metres: a path may run along a grown area's edge; it must not go deeper in than this.
 EDGE_TOL = 1e-3
+#: Metres round every area's box: the frame of :meth:`NoFlyAreas._piece_of` (its pieces of free air).
+FRAME_M = 1000.0
 #: Metres: the visibility graph's corners stand this far out from the grown areas, on an outline
 #: simplified within half of it (fewer nodes; never inside an area).
 NODE_SLACK = 0.2
@@ -93,8 +95,10 @@ class NoFlyAreas:
         self._bounds = shapely.bounds(np.array(self.parts, dtype=object)).reshape(-1, 4)
         self._cache: dict[tuple[XY, XY], Leg | InfeasibleError] = {}  # a leg, or why there is none
         self._corners: dict[int, _Corners] = {}
-        self._blocks: dict[tuple[int, int, bool], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        # the visible edges between the corners of each pair of parts, per prune flag: one flat store
+        self._store = {True: _BlockStore(), False: _BlockStore()}
         self._graphs: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._free: tuple[np.ndarray, shapely.STRtree] | None = None  # the pieces of free air (lazy)
         # per end point: the corners of each part it sees (a trail's end starts and ends many legs)
         self._seen: dict[tuple[XY, bool], dict] = {}
 
@@ -189,6 +193,12 @@ class NoFlyAreas:
                     "NO_FLY_POINT", "the point ({x:.1f}, {y:.1f}) of the local frame is within CLEARANCE ({c:g} m) of "
                     "a NO_FLY area: no UAV may take off, spray or turn there.", x=p[0], y=p[1], c=self.clearance)
         assert self._part_tree is not None
+        ra, rb = self._piece_of(a), self._piece_of(b)
+        if ra is not None and rb is not None and ra != rb:  # no search can join two pieces of free air
+            raise InfeasibleError.coded(
+                "NO_FLY_CLOSED", "no way from ({ax:.1f}, {ay:.1f}) to ({bx:.1f}, {by:.1f}) in the local frame "
+                "keeps CLEARANCE ({c:g} m) from the NO_FLY areas: they close every way between.", ax=a[0],
+                ay=a[1], bx=b[0], by=b[1], c=self.clearance)
         near = set(int(i) for i in self._part_tree.query(LineString([a, b]), predicate="intersects"))
         prune = True
         # A way of at most `limit` m stays within limit/2 of the leg's middle, so it turns only at corners of
@@ -233,6 +243,24 @@ class NoFlyAreas:
                     "keeps CLEARANCE ({c:g} m) from the NO_FLY areas: they close every way between.", ax=a[0],
                     ay=a[1], bx=b[0], by=b[1], c=self.clearance)
             near |= wider
+
+    def _piece_of(self, p: XY) -> int | None:
+        """Which piece of free air ``p`` is in: the ground outside the areas (a millimetre in, as every
+        path's check) within a frame round them all, cut into its connected pieces: the open country
+        and each clearing or courtyard the areas close. Every way the search can find runs inside one
+        piece (its corners and ends lie in the frame), so two ends in two pieces have none, and a wood
+        round a clearing is not searched edge by edge to learn it. None when ``p`` lies outside the frame
+        or on a piece's edge (the search decides)."""
+        if self._free is None:
+            x0, y0 = self._bounds[:, :2].min(axis=0) - FRAME_M
+            x1, y1 = self._bounds[:, 2:].max(axis=0) + FRAME_M
+            free = shapely.box(x0, y0, x1, y1).difference(shapely.union_all(self._inner))
+            pieces = np.array([g for g in getattr(free, "geoms", [free]) if not g.is_empty], dtype=object)
+            shapely.prepare(pieces)
+            self._free = (pieces, shapely.STRtree(pieces))
+        pieces, tree = self._free
+        hit = tree.query(Point(p), predicate="within")
+        return int(hit[0]) if len(hit) == 1 else None
 
     def _parts_near(self, path: Sequence[XY]) -> set[int]:
         assert self._part_tree is not None
@@ -287,10 +315,10 @@ class NoFlyAreas:
             ok[moving[self._hits(lines)]] = False
         return ok
 
-    def _pairs(self, parts: Sequence[int]) -> list[tuple[int, int]]:
-        """The pairs (i, j) of ``parts`` (i before or equal to j, in their order) that may share an edge:
+    def _pairs(self, parts: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
+        """The pairs (k, m) of positions in ``parts`` (k <= m, row by row) whose parts may share an edge:
         those no further apart than ``span`` (parts further apart share no piece of a way)."""
-        ps = np.asarray(parts, dtype=int)
+        ps = np.asarray(parts, dtype=np.int64)
         k, m = np.triu_indices(len(ps))
         if math.isfinite(self.span) and len(k):
             bb = self._bounds
@@ -299,13 +327,18 @@ class NoFlyAreas:
                                    bj[:, 1] - bi[:, 3]]), axis=0)
             keep = gap <= self.span
             k, m = k[keep], m[keep]
-        return list(zip(ps[k].tolist(), ps[m].tolist()))
+        return k, m
 
     def _ensure_blocks(self, parts: Sequence[int], prune: bool = True) -> None:
         """Compute (in one bulk query) the visible tangent edges between the corners of every pair of
         ``parts`` not yet known. Visibility is against every grown area, so a pair's block holds for
         any search that meets it."""
-        todo = [(i, j) for i, j in self._pairs(parts) if (i, j, prune) not in self._blocks]
+        store = self._store[prune]
+        ps = np.asarray(parts, dtype=np.int64)
+        k, m = self._pairs(parts)
+        keys = ps[k] * len(self.parts) + ps[m]
+        new = ~store.known(keys)
+        todo = list(zip(ps[k[new]].tolist(), ps[m[new]].tolist()))
         if not todo:
             return
         cand = []
@@ -330,7 +363,8 @@ class NoFlyAreas:
             start += len(u)
             u, v = u[seg], v[seg]
             w = np.hypot(*(self._corners_of(i).xy[u] - self._corners_of(j).xy[v]).T)
-            self._blocks[(i, j, prune)] = (u, v, w)
+            store.add(i * len(self.parts) + j, u, v, w)
+        store.commit()
 
     def _graph(self, parts: Sequence[int], prune: bool = True) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """The corner nodes of ``parts`` (xy, and the node offset of each part) and the edges between them
@@ -342,17 +376,14 @@ class NoFlyAreas:
             sizes = [len(self._corners_of(i).xy) for i in parts]
             off = dict(zip(parts, np.concatenate([[0], np.cumsum(sizes)[:-1]]).astype(int)))
             xy = np.concatenate([self._corners_of(i).xy for i in parts]) if len(parts) else np.zeros((0, 2))
-            rows, cols, ws = [np.zeros(0, dtype=int)], [np.zeros(0, dtype=int)], [np.zeros(0)]
-            blocks = self._blocks
-            for i, j in self._pairs(parts):  # most pairs of a wide set share no edge: only the others are stacked
-                u, v, w = blocks[(i, j, prune)]
-                if len(u):
-                    rows.append(u + off[i])
-                    cols.append(v + off[j])
-                    ws.append(w)
+            # every pair's block, pair after pair (row by row) as a loop over the pairs would stack them
+            ps = np.asarray(parts, dtype=np.int64)
+            k, m = self._pairs(parts)
+            offs = np.array([off[i] for i in parts], dtype=np.int64)
+            u, v, w, pair = self._store[prune].gather(ps[k] * len(self.parts) + ps[m])
             if len(self._graphs) > 4096:
                 self._graphs.clear()
-            g = self._graphs[key] = (xy, np.concatenate(rows), np.concatenate(cols), np.concatenate(ws))
+            g = self._graphs[key] = (xy, u + offs[k[pair]], v + offs[m[pair]], w)
         return g
 
     def _ends(self, p: XY, parts: Sequence[int], memo: dict, prune: bool = True) -> tuple[np.ndarray, np.ndarray]:
@@ -425,6 +456,58 @@ class NoFlyAreas:
         while path[-1] != n:
             path.append(int(pred[path[-1]]))
         return [a, *(tuple(map(float, xy[k])) for k in reversed(path[1:-1])), b]
+
+
+class _BlockStore:
+    """The edges of every pair of parts computed so far, in one flat array per field, and per pair key
+    (``i * n + j``) where its block starts and ends: a graph of hundreds of parts gathers its pairs'
+    blocks by a few array operations (a loop over its pairs in Python was most of a search's time)."""
+
+    def __init__(self) -> None:
+        self.keys = np.zeros(0, dtype=np.int64)  # sorted
+        self.start = np.zeros(0, dtype=np.int64)
+        self.end = np.zeros(0, dtype=np.int64)
+        self.u = np.zeros(0, dtype=np.int64)
+        self.v = np.zeros(0, dtype=np.int64)
+        self.w = np.zeros(0)
+        self._new: list[tuple[int, np.ndarray, np.ndarray, np.ndarray]] = []
+
+    def known(self, keys: np.ndarray) -> np.ndarray:
+        if not len(self.keys):
+            return np.zeros(len(keys), dtype=bool)
+        at = np.searchsorted(self.keys, keys)
+        return (at < len(self.keys)) & (self.keys[np.minimum(at, len(self.keys) - 1)] == keys)
+
+    def add(self, key: int, u: np.ndarray, v: np.ndarray, w: np.ndarray) -> None:
+        self._new.append((int(key), u, v, w))
+
+    def commit(self) -> None:
+        if not self._new:
+            return
+        n0 = len(self.u)
+        lens = np.array([len(u) for _, u, _, _ in self._new], dtype=np.int64)
+        starts = n0 + np.concatenate([[0], np.cumsum(lens)[:-1]]).astype(np.int64)
+        keys = np.array([k for k, _, _, _ in self._new], dtype=np.int64)
+        self.u = np.concatenate([self.u, *(np.asarray(u, dtype=np.int64) for _, u, _, _ in self._new)])
+        self.v = np.concatenate([self.v, *(np.asarray(v, dtype=np.int64) for _, _, v, _ in self._new)])
+        self.w = np.concatenate([self.w, *(np.asarray(w, dtype=float) for _, _, _, w in self._new)])
+        allk = np.concatenate([self.keys, keys])
+        order = np.argsort(allk, kind="stable")
+        self.keys = allk[order]
+        self.start = np.concatenate([self.start, starts])[order]
+        self.end = np.concatenate([self.end, starts + lens])[order]
+        self._new = []
+
+    def gather(self, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The blocks of ``keys`` (all known), concatenated in that order, and for each edge the index
+        of its pair in ``keys``."""
+        at = np.searchsorted(self.keys, keys)
+        st, en = self.start[at], self.end[at]
+        lens = en - st
+        total = int(lens.sum())
+        pair = np.repeat(np.arange(len(keys)), lens)
+        idx = np.arange(total) - np.repeat(np.cumsum(lens) - lens, lens) + st[pair]
+        return self.u[idx], self.v[idx], self.w[idx], pair
 
 
 def _length(path: Sequence[XY]) -> float:

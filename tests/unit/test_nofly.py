@@ -68,6 +68,26 @@ def test_a_ring_of_woods_closes_every_way_in():
         nf.leg((0, 0), (200, 0))
 
 
+def test_a_clearing_is_known_closed_without_a_search_and_ways_inside_it_fly():
+    """The pieces of free air: a leg from the open country into a clearing is refused before any
+    visibility graph is built (a wood of thousands of corners took a minute to learn it edge by edge);
+    legs within the clearing, and round the wood outside, are searched and flown as before."""
+    ring = box(-50, -50, 50, 50).difference(box(-30, -30, 30, 30))
+    shed = box(-5, -20, 5, 20)  # inside the clearing
+    nf = NoFlyAreas([ring, shed], clearance=2.0)
+    searched = []
+    real = nf._search
+    nf._search = lambda *a, **k: (searched.append(a), real(*a, **k))[1]
+    with pytest.raises(InfeasibleError, match="close every way"):
+        nf.leg((-20, 0), (200, 0))
+    assert searched == []
+    inside = nf.leg((-20, 0), (20, 0))  # round the shed, within the clearing
+    assert inside.detour and all(abs(x) <= 28 and abs(y) <= 28 for x, y in inside.path)
+    outside = nf.leg((-80, 0), (80, 0))
+    assert outside.detour and max(abs(y) for _, y in outside.path) >= 52.0 - 1e-6
+    assert len(searched) >= 2
+
+
 def test_an_end_inside_the_clearance_is_refused():
     nf = NoFlyAreas([box(0, 0, 10, 10)], clearance=2.0)
     assert nf.contains((11.0, 5.0)) and not nf.contains((12.5, 5.0))
