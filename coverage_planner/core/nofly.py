@@ -99,6 +99,7 @@ class NoFlyAreas:
         self._store = {True: _BlockStore(), False: _BlockStore()}
         self._graphs: dict[tuple, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
         self._free: tuple[np.ndarray, shapely.STRtree] | None = None  # the pieces of free air (lazy)
+        self._piece_memo: dict[XY, int | None] = {}
         # per end point: the corners of each part it sees (a trail's end starts and ends many legs)
         self._seen: dict[tuple[XY, bool], dict] = {}
 
@@ -258,9 +259,18 @@ class NoFlyAreas:
             pieces = np.array([g for g in getattr(free, "geoms", [free]) if not g.is_empty], dtype=object)
             shapely.prepare(pieces)
             self._free = (pieces, shapely.STRtree(pieces))
+        got = self._piece_memo.get(p, -1)
+        if got != -1:
+            return got
         pieces, tree = self._free
-        hit = tree.query(Point(p), predicate="within")
-        return int(hit[0]) if len(hit) == 1 else None
+        pt = Point(p)
+        cand = tree.query(pt)  # boxes; then each prepared piece's own test, the piece first
+        hit = cand[shapely.contains_properly(pieces[cand], pt)] if len(cand) else cand
+        got = int(hit[0]) if len(hit) == 1 else None
+        if len(self._piece_memo) > 50000:
+            self._piece_memo.clear()
+        self._piece_memo[p] = got
+        return got
 
     def _parts_near(self, path: Sequence[XY]) -> set[int]:
         assert self._part_tree is not None
