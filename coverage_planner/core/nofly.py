@@ -203,9 +203,10 @@ class NoFlyAreas:
         near = set(int(i) for i in self._part_tree.query(LineString([a, b]), predicate="intersects"))
         prune = True
         # A way of at most `limit` m stays within limit/2 of the leg's middle, so it turns only at corners of
-        # the areas in that box. Once the search has them all, its graph holds every such way: a shortest
-        # way longer than `limit` (or, with every edge tried, none) means there is none that short, and the
-        # search stops where a search without a limit would go on to the same answer for the caller.
+        # the areas in that box, and the search's box grows no further. Once the search has them all, its
+        # graph holds every such way (visibility is checked against every area): a shortest way longer than
+        # `limit` (or, with every edge tried, none) means there is none that short. A search without the
+        # limit finds a way of the same length when there is one that short, and none otherwise.
         disc = (self._parts_in_box(a, b, scale=(limit + 1.0) / max(math.dist(a, b), 1.0))
                 if math.isfinite(limit) else None)
         while True:
@@ -222,7 +223,8 @@ class NoFlyAreas:
             scale = 2.0 + len(near) / 4.0
             # a way of at most `reach` m stays within reach/2 of the leg's middle: once the box holds that
             # disc and every area in it, a longer search cannot find a way a UAV could fly
-            cap = min(self.reach / 2.0, self.span + math.dist(a, b) / 2.0) + 0.5
+            cap_all = min(self.reach / 2.0, self.span + math.dist(a, b) / 2.0) + 0.5
+            cap = min(cap_all, limit / 2.0 + 0.5)  # and a way of at most `limit` m within limit/2
             scale = min(scale, max(2.0, 2.0 * cap / max(math.dist(a, b), 1.0)))
             wider = self._parts_in_box(a, b, scale=scale)
             if wider <= near and prune:
@@ -232,6 +234,8 @@ class NoFlyAreas:
                 prune = False
                 continue
             if wider <= near:
+                if cap < cap_all and scale * max(math.dist(a, b), 1.0) >= 2.0 * cap - 1e-9:
+                    return None  # every area within limit/2 searched, every edge tried: none that short
                 if math.isfinite(cap) and scale * max(math.dist(a, b), 1.0) >= 2.0 * cap - 1e-9:
                     raise InfeasibleError.coded(
                         "NO_FLY_OUT_OF_REACH", "no way from ({ax:.1f}, {ay:.1f}) to ({bx:.1f}, {by:.1f}) in the "
