@@ -572,12 +572,12 @@
             <translation>{flight:,.0f} m 飛びますが、1 バッテリーで飛べるのは {battery:,.0f} m です</translation>
         </message>
         <message>
-            <source>the point ({x:.1f}, {y:.1f}) of the local frame is within CLEARANCE ({c:g} m) of a NO_FLY area: no UAV may take off, spray or turn there.</source>
-            <translation>局所座標の点 ({x:.1f}, {y:.1f}) は飛行禁止区域から CLEARANCE（{c:g} m）以内です。そこでは UAV は離陸・散布・旋回できません。</translation>
-        </message>
-        <message>
             <source>no way from ({ax:.1f}, {ay:.1f}) to ({bx:.1f}, {by:.1f}) in the local frame keeps CLEARANCE ({c:g} m) from the NO_FLY areas: they close every way between.</source>
             <translation>局所座標の ({ax:.1f}, {ay:.1f}) から ({bx:.1f}, {by:.1f}) まで、飛行禁止区域から CLEARANCE（{c:g} m）を保つ道がありません。飛行禁止区域が間の道をすべてふさいでいます。</translation>
+        </message>
+        <message>
+            <source>the point ({x:.1f}, {y:.1f}) of the local frame is within CLEARANCE ({c:g} m) of a NO_FLY area: no UAV may take off, spray or turn there.</source>
+            <translation>局所座標の点 ({x:.1f}, {y:.1f}) は飛行禁止区域から CLEARANCE（{c:g} m）以内です。そこでは UAV は離陸・散布・旋回できません。</translation>
         </message>
         <message>
             <source>no way from ({ax:.1f}, {ay:.1f}) to ({bx:.1f}, {by:.1f}) in the local frame keeps CLEARANCE ({c:g} m) from the NO_FLY areas within one battery's flight ({reach:.0f} m) and radio range ({radio:.0f} m).</source>
@@ -866,6 +866,10 @@
         <message>
             <source>{layer} has no features: give the TRAILS layer of the plan being resumed (planmission's, or replanremaining's).</source>
             <translation>{layer} に地物がありません。再開する計画の TRAILS レイヤ（planmission または replanremaining の出力）を与えてください。</translation>
+        </message>
+        <message>
+            <source>{trails}'s trails lie {got:.1f} m apart, but SWATH_WIDTH is {w:g} m: the ground sprayed is measured with SWATH_WIDTH, so the rest would leave strips unsprayed or spray some twice. Set SWATH_WIDTH to the plan's ({got:.1f} m, e.g. 6.5 for a DJI T16) and run again.</source>
+            <translation>{trails} のトレイルの間隔は {got:.1f} m ですが、SWATH_WIDTH は {w:g} m です。散布済みの範囲は SWATH_WIDTH で測るため、このままでは残りの計画に散布されない帯や二重散布が生じます。SWATH_WIDTH を計画の値（{got:.1f} m、例: DJI T16 なら 6.5）にして再実行してください。</translation>
         </message>
         <message>
             <source>CAR_POSITION cannot be placed in the FIELDS CRS (its coordinates do not transform): check the CAR_POSITION layer's CRS (Layer Properties &gt; Source), or leave CAR_POSITION empty (the car then starts at the landing stop of the last completed sortie).</source>

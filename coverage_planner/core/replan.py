@@ -349,6 +349,51 @@ def _bands(lines: Sequence[BaseGeometry], half: float) -> BaseGeometry:
     return shapely.union_all(shapely.buffer(np.array(lines, dtype=object), half, quad_segs=16))
 
 
+#: SWATH_WIDTH may differ from the plan's trail spacing by this share at most (the plan's trails are one
+#: swath apart; the ground done is measured with SWATH_WIDTH, so another width would leave gaps or spray twice).
+SWATH_TOLERANCE = 0.1
+#: At least this many of the plan's trails with a neighbour give the plan's swath.
+SWATH_MIN_TRAILS = 5
+
+
+def plan_swath(farm: Farm, plan: _Plan) -> float | None:
+    """The swath the plan was made with, read from its trails: along a trail (19 points from end to end)
+    the nearest other trail beside it (the next offset loop, the next zigzag lane) is one swath away, less
+    at the pulled corners and in narrow ends; a trail's median distance, and the 90th percentile of those
+    over the plan (6.50 m for the sample farm's 6.5 m loops, 9.00 m for 9 m ones). None when fewer than
+    :data:`SWATH_MIN_TRAILS` trails have a neighbour within 30 m."""
+    lines = _lines_to_local(farm, [g for items in plan.trails.values() for _, g in items if g is not None])
+    arr = np.array([g for g in lines if not g.is_empty and g.length > 0], dtype=object)
+    if len(arr) < SWATH_MIN_TRAILS + 1:
+        return None
+    tree = shapely.STRtree(arr)
+    at = np.linspace(0.05, 0.95, 19)
+    per_trail: list[float] = []
+    for k, g in enumerate(arr):
+        cand = [int(c) for c in tree.query(g.buffer(30.0)) if int(c) != k]
+        if not cand:
+            continue
+        pts = shapely.line_interpolate_point(g, at, normalized=True)
+        d = np.min(shapely.distance(arr[cand][None, :], pts[:, None]), axis=1)
+        d = d[d > 0.5]  # arcs of one loop meet at their ends
+        if len(d):
+            per_trail.append(float(np.median(d)))
+    if len(per_trail) < SWATH_MIN_TRAILS:
+        return None
+    return float(np.percentile(per_trail, 90))
+
+
+def check_swath(farm: Farm, plan: _Plan, swath_width: float) -> None:
+    """SWATH_WIDTH must be the plan's: the ground done is the completed trails' swaths, measured with it."""
+    got = plan_swath(farm, plan)
+    if got is not None and abs(got - swath_width) > SWATH_TOLERANCE * swath_width:
+        raise InputError.coded(
+            "REPLAN_SWATH", "{trails}'s trails lie {got:.1f} m apart, but SWATH_WIDTH is {w:g} m: the ground sprayed "
+            "is measured with SWATH_WIDTH, so the rest would leave strips unsprayed or spray some twice. Set "
+            "SWATH_WIDTH to the plan's ({got:.1f} m, e.g. 6.5 for a DJI T16) and run again.",
+            trails=plan.trails_name, got=got, w=swath_width)
+
+
 def ground_left(farm: Farm, plan: _Plan, completed: Completed, sprayed: Sequence[BaseGeometry],
                 swath_width: float, progress: Progress | None = None) -> Ground:
     """The ground done (completed swaths and SPRAYED) and the ground left, field by field.
@@ -596,6 +641,7 @@ def replan_mission(
     if not done.sorties and not sprayed_local:
         progress.info(coded("REPLAN_ALL_LEFT", "Neither COMPLETED nor SPRAYED says anything was done: the whole farm "
                             "is planned, from where the car stands."))
+    check_swath(prep.farm, prior, fleet.swath_width)
     ground = ground_left(prep.farm, prior, done, sprayed_local, fleet.swath_width, progress)
     if ground.left_m2 <= 0:
         raise nothing_left_error(ground, prep.farm.area)

@@ -182,3 +182,21 @@ def test_a_field_removed_since_the_plan_is_not_planned_and_is_said(farm):
     assert rep.ground.done_m2 == 0.0 and rep.start.source == "depot"
     row = dict(next(t for t in replan_tables(rep) if t.key == "replan").rows)
     assert row["plan's ground no longer in the fields"].startswith(f"{rep.ground.removed_m2:,.0f} m²")
+
+
+def test_the_plan_swath_is_read_from_its_trails_and_another_swath_width_is_refused(farm):
+    """SWATH_WIDTH is the plan's or the rest is wrong (the ground done is measured with it): the plan's
+    trails give its swath, and a width 1.5 m off is refused by name before anything is planned."""
+    from dataclasses import replace
+
+    from coverage_planner.core.errors import InputError
+    from coverage_planner.core.geometry import local_frame
+    from coverage_planner.core.replan import plan_swath, read_plan
+
+    class _Farm:  # plan_swath needs the farm's frame only
+        frame = local_frame("EPSG:4326", [g for _, g in farm["fields"]])
+
+    assert plan_swath(_Farm, read_plan(farm["plan"])) == pytest.approx(FAST.fleet.swath_width, rel=0.02)
+    wide = replace(FAST, fleet=replace(FAST.fleet, swath_width=FAST.fleet.swath_width + 1.5))
+    with pytest.raises(InputError, match=r"PLAN_TRAILS's trails lie 6\.\d m apart, but SWATH_WIDTH is 8 m"):
+        replan(farm, "1", settings=wide)
