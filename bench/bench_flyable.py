@@ -9,6 +9,13 @@
    (with ../shared/data/graphhopper_osm/north_bayreuth_nofly.geojson, 1,113 OSM buildings and woods):
    the paper's model; ACCELERATION 2.5 with APPLICATION_RATE 10 L/ha; the same with NO_FLY. Planning time,
    sub-areas, sorties, mission time, UAV transit (from UAV_PATHS) and the longest sortie.
+3. The partition alone on the Bayreuth fields with and without that NO_FLY layer (the core, no QGIS;
+   ACCELERATION 2.5, 10 L/ha, seed 0, a small GA: population 20, 3 generations, one process): its wall and
+   CPU time, sub-areas and feasibility checks, and the no-fly legs it searched. The no-fly search's cost sits
+   in the feasibility checks' witness sorties, and this part shows it in minutes rather than an hour.
+
+    make bench BENCH=flyable               (parts 1-3; part 2 plans Bayreuth three times)
+    FLYABLE_PARTS=3 make bench BENCH=flyable
 """
 
 from __future__ import annotations
@@ -105,9 +112,72 @@ def mission_table() -> None:
                                     f"{r[7]:.2f}", f"{r[8]:,.0f}"])
 
 
+def partition_table() -> None:
+    import json
+    import os
+    import time
+
+    import shapely
+    from pyproj import Transformer
+    from shapely.geometry import shape
+
+    from coverage_planner.core import nofly
+    from coverage_planner.core.model import Fleet, MissionSettings
+    from coverage_planner.core.partition import partition_farm
+    from coverage_planner.core.pipeline import prepare_mission
+    from coverage_planner.core.progress import NullProgress
+    from tests import datasets
+
+    path = SHARED / "graphhopper_osm" / "north_bayreuth_nofly.geojson"
+    print("\nThe partition alone, Bayreuth fields, ACCELERATION 2.5, 10 L/ha, seed 0, GA population 20 x 3 "
+          f"(load average {os.getloadavg()[0]:.1f})")
+    if not path.exists():
+        print(f"skipped: {path} not found")
+        return
+    fields, crs = datasets.bayreuth_farmland()
+    roads = datasets.bayreuth_roads(crs)
+    tr = Transformer.from_crs("EPSG:4326", crs, always_xy=True)
+    areas = []
+    for i, f in enumerate(json.loads(path.read_text())["features"]):
+        g = shapely.force_2d(shape(f["geometry"]))
+        areas.append((i, shapely.transform(g, lambda xy: np.column_stack(tr.transform(xy[:, 0], xy[:, 1])))))
+    legs = {"n": 0}
+    real = nofly.NoFlyAreas._detour
+
+    def counted(self, a, b, *args, **kw):
+        legs["n"] += 1
+        return real(self, a, b, *args, **kw)
+
+    nofly.NoFlyAreas._detour = counted
+    rows = []
+    try:
+        for label, nf in (("without NO_FLY", ()), (f"NO_FLY ({len(areas):,} OSM areas)", areas)):
+            legs["n"] = 0
+            settings = MissionSettings(fleet=Fleet(acceleration=2.5, application_rate=10.0))
+            prep = prepare_mission([(f.name, f.polygon) for f in fields], [], roads, None, crs=crs,
+                                   settings=settings, progress=NullProgress(), no_fly=nf)
+            w0, c0 = time.perf_counter(), time.process_time()
+            part = partition_farm([(fa.fid, fa.sprayable) for fa in prep.farm.fields if not fa.sprayable.is_empty],
+                                  prep.settings.fleet, stop_candidates=prep.candidates, seed=0, population=20,
+                                  iterations=3)
+            rows.append((label, time.perf_counter() - w0, time.process_time() - c0, part.n_final,
+                         int(part.timings.get("checks", 0)), float(part.timings.get("check_s", 0.0)), legs["n"]))
+    finally:
+        nofly.NoFlyAreas._detour = real
+    md_table(["NO_FLY", "partition s", "CPU s", "sub-areas", "feasibility checks", "checks s", "no-fly legs searched"],
+             rows, lambda r: [r[0], f"{r[1]:.1f}", f"{r[2]:.1f}", str(r[3]), str(r[4]), f"{r[5]:.1f}", f"{r[6]:,}"])
+
+
 def main() -> None:
-    pattern_table()
-    mission_table()
+    import os
+
+    parts = os.environ.get("FLYABLE_PARTS", "1 2 3").split()
+    if "1" in parts:
+        pattern_table()
+    if "2" in parts:
+        mission_table()
+    if "3" in parts:
+        partition_table()
 
 
 if __name__ == "__main__":
