@@ -33,6 +33,20 @@ FRAME_M = 1000.0
 NODE_SLACK = 0.2
 
 
+#: The built state of the areas this process has unpickled (a worker's), by their digest: see
+#: :meth:`NoFlyAreas.__setstate__`.
+_BUILT: dict[tuple, dict] = {}
+
+
+def _digest(areas: Sequence[BaseGeometry]) -> str:
+    import hashlib
+
+    h = hashlib.sha1()
+    for wkb in shapely.to_wkb(np.array(list(areas), dtype=object)) if len(areas) else ():
+        h.update(wkb)
+    return h.hexdigest()
+
+
 @dataclass(frozen=True)
 class _Beyond:
     """A leg's cache entry: no way round is at most ``limit`` m long (a longer limit searches again)."""
@@ -74,14 +88,27 @@ class NoFlyAreas:
         self.areas: tuple[BaseGeometry, ...] = tuple(a for a in areas if a is not None and not a.is_empty)
         self._build()
 
-    def __getstate__(self) -> dict:  # workers rebuild the trees (and start with an empty cache)
+    def __getstate__(self) -> dict:  # workers rebuild the trees (and start with an empty cache of legs)
         return {"clearance": self.clearance, "areas": self.areas, "reach": self.reach, "span": self.span}
 
     def __setstate__(self, state: dict) -> None:
         self.clearance, self.areas = state["clearance"], state["areas"]
         self.reach = state.get("reach", math.inf)
         self.span = state.get("span", math.inf)
-        self._build()
+        # A worker gets the fleet, and these areas, with every task: the areas it has built before are
+        # taken as built, with their corners, edges and pieces of free air (each a function of the areas
+        # alone), so a task does not grow and index a thousand woods again and search their edges anew.
+        # Each task starts with an empty cache of legs, as it would alone.
+        key = (self.clearance, self.reach, self.span, _digest(self.areas))
+        built = _BUILT.get(key)
+        if built is None:
+            self._build()
+            if len(_BUILT) >= 4:
+                _BUILT.clear()
+            _BUILT[key] = self.__dict__
+        else:
+            self.__dict__.update(built)
+            self._cache = {}
 
     def _build(self) -> None:
         grown = [a.buffer(self.clearance, join_style="mitre", mitre_limit=2.0) for a in self.areas]
