@@ -453,7 +453,9 @@ def _drain(queue, timeout: float = 2.0) -> None:
         try:
             if reader.poll(0.05):
                 reader.recv_bytes()
-        except (OSError, EOFError):
+        except (OSError, EOFError, TypeError, ValueError):
+            # the pool's manager thread closed the queue meanwhile: a closed connection's handle is None,
+            # and reading it raises TypeError ('NoneType' object cannot be interpreted as an integer)
             break
     if feeder is not None and feeder.ident is not None:
         # the pool's manager thread creates the feeder and then starts it: one not yet started has written nothing
