@@ -336,14 +336,14 @@ def _pack(
                         + fleet.transit_m(exit_, landing, within=flight_cap - flown - there - trail_m[idx] + _SLACK_M)
                         > flight_cap):
                     continue
-                best = (leg, idx, exit_, key, entry)
+                best = (idx, exit_, key, there)
                 break
             if best is None:
                 break
-            leg, idx, exit_, key, entry = best
+            idx, exit_, key, there = best
             seq.append((idx, key))
             spray += trails[idx].length
-            flown += fleet.transit_m(cur, entry) + trail_m[idx]
+            flown += there + trail_m[idx]  # the leg measured above (a finite `there` is the leg's whole flight)
             cur = exit_
             left.remove(idx)
         if not seq:
