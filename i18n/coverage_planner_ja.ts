@@ -344,6 +344,30 @@
             <translation>作業区画 {sid}、UAV {uav}: {min:.1f} 分に {m:,.0f} m</translation>
         </message>
         <message>
+            <source>Battery cycles: {n} for {m} sub-areas ({saved} swaps saved; flown on without a swap: {parts}).</source>
+            <translation>バッテリーサイクル: 作業区画 {m} に対して {n} 回（交換 {saved} 回を省略。交換せずに続けて飛行した区画: {parts}）。</translation>
+        </message>
+        <message>
+            <source>CYCLE must be one of {choices}; got {value!r}.</source>
+            <translation>CYCLE は {choices} のいずれかにしてください（指定値: {value!r}）。</translation>
+        </message>
+        <message>
+            <source>Battery cycles: one per sub-area (CYCLE=subarea), {n} in all.</source>
+            <translation>バッテリーサイクル: 作業区画ごとに 1 回（CYCLE=subarea）、合計 {n} 回。</translation>
+        </message>
+        <message>
+            <source>Battery cycles: one per sub-area ({why}), {n} in all.</source>
+            <translation>バッテリーサイクル: 作業区画ごとに 1 回（{why}）、合計 {n} 回。</translation>
+        </message>
+        <message>
+            <source>joined cycles were found but the whole mission was not quicker</source>
+            <translation>区画をつないだサイクルは見つかりましたが、作業全体は短くなりませんでした</translation>
+        </message>
+        <message>
+            <source>no two neighbouring sub-areas fit one battery cycle with the car in radio range</source>
+            <translation>隣り合う 2 区画を、車を無線範囲に保ったまま 1 回のバッテリーサイクルで飛べる組はありませんでした</translation>
+        </message>
+        <message>
             <source>The Python package '{package}' is not installed in the Python that runs QGIS. Install it from Plugins &gt; Coverage planner &gt; Install Python packages… (outside QGIS: pip install -r requirements.txt).</source>
             <translation>Python パッケージ '{package}' が QGIS を動かす Python にインストールされていません。プラグイン &gt; 散布計画ツール &gt; Python パッケージのインストール… からインストールしてください（QGIS の外では: pip install -r requirements.txt）。</translation>
         </message>
@@ -1052,6 +1076,10 @@
             <translation>概要</translation>
         </message>
         <message>
+            <source>Mission time against its bound T*</source>
+            <translation>作業時間と下限 T* の比較</translation>
+        </message>
+        <message>
             <source> (no application rate: a tank lasts the spraying time)</source>
             <translation>（散布量の指定なし: 1 タンクで散布時間分）</translation>
         </message>
@@ -1272,6 +1300,38 @@
             <translation>計画時間</translation>
         </message>
         <message>
+            <source>battery cycles (CYCLE)</source>
+            <translation>バッテリーサイクル（CYCLE）</translation>
+        </message>
+        <message>
+            <source>fewest cycles the tanks need</source>
+            <translation>タンク容量から必要な最少サイクル数</translation>
+        </message>
+        <message>
+            <source>T* = spraying / K + (fewest cycles − 1) · service</source>
+            <translation>T* = 散布時間 / K + (最少サイクル数 − 1)・補給時間</translation>
+        </message>
+        <message>
+            <source>mission time / T*</source>
+            <translation>作業時間 / T*</translation>
+        </message>
+        <message>
+            <source>gap: swaps beyond the fewest</source>
+            <translation>差の内訳: 最少を超える交換</translation>
+        </message>
+        <message>
+            <source>gap: car driving with every UAV on it</source>
+            <translation>差の内訳: 全 UAV を載せた車の走行</translation>
+        </message>
+        <message>
+            <source>gap: UAV transit (per UAV)</source>
+            <translation>差の内訳: UAV の移動飛行（1 機あたり）</translation>
+        </message>
+        <message>
+            <source>gap: UAVs waiting on the car (per UAV)</source>
+            <translation>差の内訳: 車上で待つ UAV（1 機あたり）</translation>
+        </message>
+        <message>
             <source> at {} L/ha = {} m</source>
             <translation>、{} L/ha で {} m</translation>
         </message>
@@ -1378,6 +1438,10 @@
         <message>
             <source>Timeline</source>
             <translation>タイムライン</translation>
+        </message>
+        <message>
+            <source>Sub-areas flown on without a swap: {}.</source>
+            <translation>交換せずに続けて飛行した区画: {}。</translation>
         </message>
         <message>
             <source>all checks passed</source>
@@ -2356,6 +2420,10 @@
             <translation>作業区画、機体と車両</translation>
         </message>
         <message>
+            <source>Mission time against its bound</source>
+            <translation>作業時間と下限の比較</translation>
+        </message>
+        <message>
             <source>Car legs and plan checker</source>
             <translation>車両の区間と計画チェック</translation>
         </message>
@@ -2428,6 +2496,10 @@
             <translation>作業全体の計画</translation>
         </message>
         <message>
+            <source>Battery cycles (needed: fly on into the next sub-area when battery, tank and radio allow; subarea: the paper's one sub-area per cycle)</source>
+            <translation>バッテリーサイクル（needed: バッテリー・タンク・無線が許す限り次の区画へ続けて飛行、subarea: 論文どおり 1 区画 1 サイクル）</translation>
+        </message>
+        <message>
             <source>Road classes the car may drive (comma-separated; empty: OSM's drivable classes)</source>
             <translation>車両が走行できる道路種別 (カンマ区切り。空欄: OSM の走行可能な種別)</translation>
         </message>
@@ -2464,6 +2536,10 @@
             <translation>PDF ファイル (*.pdf)</translation>
         </message>
         <message>
+            <source>CYCLE must be one of {} (got {!r}).</source>
+            <translation>CYCLE は {} のいずれかにしてください（指定値: {!r}）。</translation>
+        </message>
+        <message>
             <source>DEPOT ('{}') has no point: add the yard where the car starts, or leave DEPOT empty.</source>
             <translation>DEPOT（'{}'）に点がありません。車両が出発する場所を追加するか、DEPOT を空欄にしてください。</translation>
         </message>
@@ -2476,8 +2552,8 @@
             <translation>ROADS（'{}'）に地物がありません。圃場の道路レイヤ（例: OSM のライン）を読み込むか、農道を描いてください。</translation>
         </message>
         <message>
-            <source>{} sub-areas, {} sorties; mission {:.2f} h (lower bound {:.2f} h); coverage {:.4f}; transit share {:.3f}; planned in {:.1f} s; plan checker: all checks passed.</source>
-            <translation>作業区画 {}、飛行 {} 回。作業時間 {:.2f} 時間（下限 {:.2f} 時間）、被覆率 {:.4f}、移動の割合 {:.3f}、計画 {:.1f} 秒。計画チェック: すべて合格。</translation>
+            <source>{} sub-areas, {} sorties; mission {:.2f} h (lower bound {:.2f} h; {:.3f} × T* = {:.2f} h); coverage {:.4f}; transit share {:.3f}; planned in {:.1f} s; plan checker: all checks passed.</source>
+            <translation>作業区画 {}、飛行 {} 回。作業時間 {:.2f} 時間（下限 {:.2f} 時間、T* の {:.3f} 倍、T* = {:.2f} 時間）、被覆率 {:.4f}、移動の割合 {:.3f}、計画 {:.1f} 秒。計画チェック: すべて合格。</translation>
         </message>
         <message>
             <source>{} must be greater than 0 (got {}).</source>

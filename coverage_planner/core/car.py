@@ -442,6 +442,49 @@ class _StopSearch:
         return found, w_result, w_obj, checks, best_fail[0]
 
 
+def stops_landing_near(
+    graph: RoadGraph,
+    plan: UavPlan,
+    stops: SubAreaStops,
+    fleet: Fleet,
+    car: CarSpec,
+    target: Point,
+    *,
+    component: int | None = None,
+    tries: int = 6,
+) -> list[SubAreaStops]:
+    """Other landing stops for a sub-area whose take-off stop stays: the parking places nearest
+    ``target`` (where the car goes next) that keep every sortie within its battery and every UAV in
+    radio range of the car at every moment (the exact check :func:`choose_stops` applies), nearest
+    first; at most ``tries`` are checked. ``plan``'s sorties may use any stops (they are replaced)."""
+    flights = [_Flight.of(s, fleet) for s in plan.sorties if s.visits]
+    if not flights:
+        return []
+    search = _StopSearch.build(graph, flights, fleet, car, radius=fleet.comm_radius, witness=None,
+                               component=component, departure_samples=DEPARTURE_SAMPLES, sid=plan.subarea_id,
+                               progress=None)
+    where = np.flatnonzero(search.cand == stops.takeoff.node)
+    if not len(where):
+        return []
+    i = int(where[0])
+    ok, lo, hi, _ = search.window(i)
+    near = np.argsort(np.hypot(*(search.cxy - np.asarray(target, dtype=float)).T), kind="stable")
+    out = []
+    for j in near[:tries]:
+        j = int(j)
+        if not ok[j] or int(search.cand[j]) == stops.landing.node:
+            continue
+        worst, dep, path, _ = search.exact(i, j, float(lo[j]), float(hi[j]))
+        if worst > fleet.comm_radius + LENGTH_TOL:
+            continue
+        lj = int(search.cand[j])
+        out.append(replace(stops, landing=Stop(plan.subarea_id, "landing", graph.point(lj), lj),
+                           depart_after_s=float(dep), drive_m=polyline_length(path), drive_coords=tuple(path),
+                           objective=float(search.fa[i] + search.gb[j]), worst_separation_m=float(worst),
+                           from_witness=False))
+    return out
+
+
 def _nearest_parking(graph: RoadGraph, hull, component: int | None) -> tuple[float, int]:
     idx = np.flatnonzero(graph.parking & ((graph.component == component) if component is not None else True))
     if not len(idx):

@@ -348,6 +348,7 @@ class MissionSettings:
     miqp_time_limit_s: float = 10.0  # a safety cap: SCIP stops on a node budget
     drivable: tuple[str, ...] | None = None  # default roads.DRIVABLE_HIGHWAYS
     depot_snap_warn_m: float = 500.0
+    cycle: str = "needed"  # CYCLE: "needed" (a swap when a battery or tank needs it) | "subarea" (the paper)
 
     def __post_init__(self) -> None:
         if self.fleet is None:

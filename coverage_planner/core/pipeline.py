@@ -11,7 +11,7 @@ results in the local metric frame (:mod:`steps` holds those the stage algorithms
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Mapping, Sequence
 
 import numpy as np
@@ -20,6 +20,8 @@ from shapely.geometry.base import BaseGeometry
 from . import outputs
 from .access import RefineReport
 from .checker import PlanCheck, check_plan
+from .cycles import Cycles, MissionBound, check_cycle, join_cycles, joined_refine, mission_bound, paper_cycles
+from .cycles import describe as describe_cycles
 from .errors import InputError, PlanCheckError, RoadError, Text, coded, feature_label, joined
 from .fanout import plan_subareas
 from .geometry import Farm, prepare_farm
@@ -199,6 +201,7 @@ class MissionResult:
     depot: Point
     warnings: tuple[str, ...] = ()
     timings: dict = field(default_factory=dict, compare=False)
+    cycles: Cycles | None = None  # the battery cycles (CYCLE); None: one per sub-area
 
     @property
     def trails(self) -> list[Trail]:
@@ -451,6 +454,7 @@ def plan_mission(
     PlanCheckError : the finished plan fails a check (it is never returned).
     """
     settings = settings or MissionSettings()
+    settings = replace(settings, cycle=check_cycle(settings.cycle))
     progress = progress or NullProgress()
     with open_pool(execution) as workers:  # spawned now: they start up while the farm is prepared
         return _plan_mission(fields, obstacles, roads, depot, crs, settings, progress, no_fly, workers)
@@ -507,8 +511,19 @@ def _plan_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn], r
     t = time.perf_counter()
     begin_step(progress, "car")
     witnesses = {sa.subarea_id: stop for sa, stop in zip(part.subareas, part.stops)}
+    c0, c1 = _SPAN["car"]
+    cmid = c0 + 0.7 * (c1 - c0) if settings.cycle == "needed" else c1
     car = plan_car(graph, {sid: u.plan for sid, u in uav.items()}, prep.depot, settings, witnesses=witnesses,
-                   area_m2=farm.area, progress=SubProgress(progress, *_SPAN["car"]))
+                   area_m2=farm.area, progress=SubProgress(progress, c0, cmid))
+    refine = {s: u.refine for s, u in uav.items()}
+    if settings.cycle == "needed":
+        # battery cycles over several sub-areas where the fleet can fly on (docs/cycles.md)
+        part, car, cycles = join_cycles(graph, part, car, settings, prep.depot, area_m2=farm.area,
+                                        progress=SubProgress(progress, cmid, c1))
+        refine = joined_refine(refine, cycles)
+    else:
+        cycles = paper_cycles(car.tour.order)
+    progress.info(describe_cycles(cycles))
     timings["car_s"] = time.perf_counter() - t
 
     # 4. the checker: the plan is returned only if every promise holds
@@ -525,9 +540,9 @@ def _plan_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn], r
     progress.set_fraction(1.0)
     return MissionResult(
         farm=farm, graph=graph, partition=part, plans=car.plans, ga_plans={s: u.ga for s, u in uav.items()},
-        refine={s: u.refine for s, u in uav.items()}, stops=car.stops, tour=car.tour, timeline=car.timeline,
+        refine=refine, stops=car.stops, tour=car.tour, timeline=car.timeline,
         check=chk, settings=settings, depot=prep.depot, warnings=prep.warnings + tuple(part.warnings),
-        timings=timings)
+        timings=timings, cycles=cycles)
 
 
 def car_legs(res: MissionResult) -> list[CarRouteLeg]:
@@ -560,4 +575,26 @@ def mission_summary(res: MissionResult) -> dict[str, Any]:
         "TRANSIT_SHARE": round(transit / flown, 4) if flown else 0.0,
         "CAR_DISTANCE_M": round(res.timeline.car_distance_m, 1),
         "PLANNING_TIME_S": round(res.timings.get("total_s", 0.0), 2),
+        **bound_summary(res),
+    }
+
+
+def mission_bound_of(res: MissionResult) -> MissionBound:
+    """T* of the plan and what its gap is made of (:func:`cycles.mission_bound`)."""
+    spray_m = sum(s.spray_length for p in res.plans.values() for s in p.sorties)
+    return mission_bound(res.timeline, res.settings.fleet, res.settings.car, spray_m)
+
+
+def bound_summary(res: MissionResult) -> dict[str, Any]:
+    """The figures of T* and the gap that planmission returns."""
+    b = mission_bound_of(res)
+    cyc = res.cycles or paper_cycles(res.tour.order)
+    return {
+        "CYCLE_COUNT": len(cyc.groups),
+        "MISSION_BOUND_S": round(b.bound_s, 1),
+        "MISSION_OVER_BOUND": round(b.ratio, 4),
+        "GAP_SWAPS_S": round(b.swaps_s, 1),
+        "GAP_CAR_ALONE_S": round(b.car_alone_s, 1),
+        "GAP_TRANSIT_S": round(b.transit_s, 1),
+        "GAP_WAITING_S": round(b.waiting_s, 1),
     }

@@ -94,6 +94,26 @@ def report_tables(res, *, inputs: dict[str, str] | None = None, tr: Translate = 
         (tr("car distance"), f"{tl.car_distance_m / 1000:,.2f} km"),
         (tr("planning time"), f"{summ['PLANNING_TIME_S']:.1f} s"),
     )))
+    from .pipeline import mission_bound_of
+
+    bnd = mission_bound_of(res)
+    cyc = res.cycles
+    joined = [g for g in (cyc.groups if cyc else ()) if len(g) > 1]
+
+    def share(v: float) -> str:
+        return f"{v / 60:,.1f} min ({v / bnd.bound_s:.3f} × T*)" if bnd.bound_s > 0 else f"{v / 60:,.1f} min"
+
+    out.append(ReportTable("bound", tr("Mission time against its bound T*"), (tr("figure"), tr("value")), (
+        (tr("battery cycles (CYCLE)"), f"{len(tl.subareas)} ({cyc.mode if cyc else 'subarea'})"),
+        (tr("fewest cycles the tanks need"), str(bnd.min_cycles)),
+        (tr("T* = spraying / K + (fewest cycles − 1) · service"), f"{bnd.bound_s / 3600:.2f} h"),
+        (tr("mission time / T*"), f"{bnd.ratio:.3f}"),
+        (tr("gap: swaps beyond the fewest"), share(bnd.swaps_s)),
+        (tr("gap: car driving with every UAV on it"), share(bnd.car_alone_s)),
+        (tr("gap: UAV transit (per UAV)"), share(bnd.transit_s)),
+        (tr("gap: UAVs waiting on the car (per UAV)"), share(bnd.waiting_s)),
+    ), tr("Sub-areas flown on without a swap: {}.").format(
+        "; ".join(" + ".join(str(x) for x in g) for g in joined)) if joined else ""))
     tank = f"{fleet.tank_volume:g} L" + (
         tr(" at {} L/ha = {} m").format(f"{fleet.application_rate:g}", f"{fleet.tank_spray_length:,.0f}")
         if fleet.application_rate > 0 else tr(" (no application rate: a tank lasts the spraying time)"))

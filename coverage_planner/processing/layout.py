@@ -260,6 +260,7 @@ class ReportLayout:
             self._subarea_page(sid, k, n)
         self._timeline_page(timeline_svg)
         self._tables_page(tr("Sub-areas, fleet and car"), ("replan", "subareas", "fleet", "inputs"))
+        self._tables_page(tr("Mission time against its bound"), ("bound",))
         self._tables_page(tr("Sorties"), ("sorties",))
         self._tables_page(tr("Car legs and plan checker"), ("car", "checker"))
 

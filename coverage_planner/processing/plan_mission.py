@@ -6,6 +6,7 @@ from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingParameterDefinition,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
     QgsProcessingParameterFileDestination,
@@ -51,6 +52,10 @@ class MissionParameters:
             if v <= 0:
                 raise QgsProcessingException(alg.tr("{} must be greater than 0 (got {}).").format(name, v))
             kw[name.lower()] = v
+        if alg.parameterDefinition("CYCLE") is not None:
+            from ..core.cycles import CYCLES
+
+            kw["cycle"] = cycle_from(alg, parameters, context, CYCLES)
         return MissionSettings(
             fleet=alg.fleet_from(parameters, context),
             car=alg.car_from(parameters, context) if car else None,
@@ -58,6 +63,29 @@ class MissionParameters:
             drivable=drivable,
             **kw,
         )
+
+
+def add_cycle_parameter(alg: CoveragePlannerAlgorithm) -> None:
+    """CYCLE: a battery swap when a battery or tank needs it (needed), or at every sub-area (the paper)."""
+    from ..core.cycles import CYCLES, DEFAULT_CYCLE
+
+    p = QgsProcessingParameterEnum(
+        "CYCLE", alg.tr("Battery cycles (needed: fly on into the next sub-area when battery, tank and radio allow; "
+                        "subarea: the paper's one sub-area per cycle)"), list(CYCLES), False, DEFAULT_CYCLE, False,
+        usesStaticStrings=True)
+    p.setFlags(p.flags() | QgsProcessingParameterDefinition.Flag.FlagAdvanced)
+    alg.addParameter(p)
+
+
+def cycle_from(alg: CoveragePlannerAlgorithm, parameters, context, choices) -> str:
+    """CYCLE's value; an index (a model or a script may pass one) is taken as the choice it numbers."""
+    raw = parameters.get("CYCLE") if parameters is not None else None
+    value = alg.parameterAsEnumString(parameters, "CYCLE", context)
+    if isinstance(raw, int) and not isinstance(raw, bool) and 0 <= raw < len(choices):
+        value = choices[raw]
+    if value not in choices:
+        raise QgsProcessingException(alg.tr("CYCLE must be one of {} (got {!r}).").format(", ".join(choices), raw))
+    return value
 
 
 def read_depot(alg: CoveragePlannerAlgorithm, parameters, context, crs, progress):
@@ -133,6 +161,7 @@ class PlanMission(CoveragePlannerAlgorithm):
         self.add_fleet_parameters(car=True)
         self.add_seed_parameter()
         MissionParameters.add_advanced(self)
+        add_cycle_parameter(self)
         add_parallel_parameters(self)
         for name, label, typ in (
             ("SUBAREAS", "Sub-areas", QgsProcessing.SourceType.TypeVectorPolygon),
@@ -210,10 +239,11 @@ class PlanMission(CoveragePlannerAlgorithm):
         for w in res.warnings:
             progress.warn(w)
         feedback.pushInfo(self.tr(
-            "{} sub-areas, {} sorties; mission {:.2f} h (lower bound {:.2f} h); coverage {:.4f}; transit share "
-            "{:.3f}; planned in {:.1f} s; plan checker: all checks passed."
+            "{} sub-areas, {} sorties; mission {:.2f} h (lower bound {:.2f} h; {:.3f} × T* = {:.2f} h); coverage "
+            "{:.4f}; transit share {:.3f}; planned in {:.1f} s; plan checker: all checks passed."
         ).format(summary["SUBAREA_COUNT"], summary["SORTIE_COUNT"], summary["MISSION_TIME_S"] / 3600,
-                 summary["MISSION_LOWER_BOUND_S"] / 3600, summary["COVERAGE"], summary["TRANSIT_SHARE"],
+                 summary["MISSION_LOWER_BOUND_S"] / 3600, summary["MISSION_OVER_BOUND"],
+                 summary["MISSION_BOUND_S"] / 3600, summary["COVERAGE"], summary["TRANSIT_SHARE"],
                  summary["PLANNING_TIME_S"]))
         out.update(summary)
         return out

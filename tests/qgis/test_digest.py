@@ -20,6 +20,18 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from plan_digest import layer_digest  # noqa: E402
 
 DEMO_DIGESTS = {
+    # Since issue 14 the default is CYCLE=needed: the sample farm's eight sub-areas stay eight cycles (no
+    # two fit one cycle's tanks), but each cycle lands as near the next take-off as the radio allows, so
+    # the stops, the car route and the sorties' landing legs change. SUBAREA_DIGESTS keeps the plan of before.
+    "SUBAREAS": "d5363fde8b1b192b (8 features)",
+    "TRAILS": "93686b70d0f9b47f (486 features)",
+    "UAV_PATHS": "c0ca636543963511 (32 features)",
+    "CAR_ROUTE": "bc4d6344dcdcdfe0 (17 features)",
+    "STOPS": "fb77e8dd28fa9ec5 (16 features)",
+}
+
+#: CYCLE=subarea (the paper's one sub-area per cycle): the default plan of before issue 14, byte for byte.
+SUBAREA_DIGESTS = {
     # Since issue 10 (items 2 and 3) every layer is new: braking for corners (ACCELERATION 2.5 m/s² by default)
     # changes the partition, the sorties and the times; the sample farm's NO_FLY layer (village houses, a barn, a
     # shed in the largest paddy) changes the trails and the transit. PAPER_DIGESTS keeps the plan of before.
@@ -32,8 +44,8 @@ DEMO_DIGESTS = {
 }
 
 
-#: The same farm under the paper's fleet model (ACCELERATION 0: constant speed, corners free) and without
-#: NO_FLY: the plan of before issue 10's items 2 and 3, byte for byte, except that UAV_PATHS gained
+#: The same farm under the paper's fleet model (ACCELERATION 0: constant speed, corners free), one cycle per
+#: sub-area (CYCLE=subarea) and without NO_FLY: the plan of before issue 10's items 2 and 3, byte for byte, except that UAV_PATHS gained
 #: speed_mps (e05e5befc04adc25 before; the same digest with that field dropped by ogr2ogr -select).
 PAPER_DIGESTS = {
     "SUBAREAS": "ebcf823cde23edf0 (8 features)",
@@ -58,5 +70,11 @@ def test_make_demo_plan_is_unchanged(run_alg, tmp_path):
 
 
 @pytest.mark.skipif(not (FARM / "fields.geojson").exists(), reason="sample farm not generated")
+def test_one_cycle_per_subarea_plans_as_before(run_alg, tmp_path):
+    assert _digests(run_alg, tmp_path, CYCLE="subarea") == SUBAREA_DIGESTS
+
+
+@pytest.mark.skipif(not (FARM / "fields.geojson").exists(), reason="sample farm not generated")
 def test_the_papers_model_plans_as_before(run_alg, tmp_path):
-    assert _digests(run_alg, tmp_path, ("FIELDS", "OBSTACLES", "ROADS", "DEPOT"), ACCELERATION=0.0) == PAPER_DIGESTS
+    assert _digests(run_alg, tmp_path, ("FIELDS", "OBSTACLES", "ROADS", "DEPOT"), ACCELERATION=0.0,
+                    CYCLE="subarea") == PAPER_DIGESTS
