@@ -46,7 +46,8 @@ SUBAREA_DIGESTS = {
 
 #: The same farm under the paper's fleet model (ACCELERATION 0: constant speed, corners free), one cycle per
 #: sub-area (CYCLE=subarea) and without NO_FLY: the plan of before issue 10's items 2 and 3, byte for byte,
-#: except that UAV_PATHS gained speed_mps (e05e5befc04adc25 before; the same digest with that field dropped by ogr2ogr -select).
+#: except that UAV_PATHS gained speed_mps (e05e5befc04adc25 before; the same digest with that field dropped
+#: by ogr2ogr -select).
 PAPER_DIGESTS = {
     "SUBAREAS": "ebcf823cde23edf0 (8 features)",
     "TRAILS": "df3f8b5023b90b56 (488 features)",
