@@ -20,6 +20,7 @@
 
     make bench BENCH=parallel                      (about 12 minutes on 2 cores)
     PARALLEL_QUICK=1 make bench BENCH=parallel     (no Bayreuth in part 1, about 6 minutes)
+    PARALLEL_PARTS="1 2" make bench BENCH=parallel (only those parts; 4 needs 3)
 """
 
 from __future__ import annotations
@@ -244,14 +245,18 @@ def main() -> None:
     sys.path.insert(0, str(ROOT / "scripts"))
     print(f"(before: {load()})")
     quick = bool(os.environ.get("PARALLEL_QUICK"))
-    planning = part_workers(quick)
-    area, secs = part_breakdown()
-    whole = [("sample farm (core)", area, secs)]
+    parts = {int(p) for p in os.environ.get("PARALLEL_PARTS", "1 2 3 4").split()}
+    planning = part_workers(quick) if 1 in parts else {}
+    if 2 in parts or 4 in parts:
+        area, secs = part_breakdown()
+        whole = [("sample farm (core)", area, secs)]
     bay = [t for name, t in planning.items() if name.startswith("Bayreuth")]
-    if bay:  # its field area (shared/data/README.md: 5.84 km²), planning time through qgis_process
+    if bay and 4 in parts:  # its field area (shared/data/README.md: 5.84 km²), planning time through qgis_process
         whole.append(("Bayreuth, 162 fields (qgis_process)", 5.84e6, bay[0]))
-    runs = part_season()
-    part_growth(runs, whole)
+    if 3 in parts or 4 in parts:
+        runs = part_season()
+        if 4 in parts:
+            part_growth(runs, whole)
     print(f"\n(after: {load()})")
 
 

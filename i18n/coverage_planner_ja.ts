@@ -344,8 +344,8 @@
             <translation>作業区画 {sid}、UAV {uav}: {min:.1f} 分に {m:,.0f} m</translation>
         </message>
         <message>
-            <source>Battery cycles: {n} for {m} sub-areas ({saved} swaps saved; flown on without a swap: {parts}).</source>
-            <translation>バッテリーサイクル: 作業区画 {m} に対して {n} 回（交換 {saved} 回を省略。交換せずに続けて飛行した区画: {parts}）。</translation>
+            <source>Battery cycles: {n} for {m} sub-areas ({saved} swaps saved{flown}); {moved} stops moved so that the car drives on while the UAVs fly.</source>
+            <translation>バッテリーサイクル: 作業区画 {m} に対して {n} 回（交換 {saved} 回を省略{flown}）。UAV の飛行中に車が先へ進めるよう、停車地点を {moved} か所移しました。</translation>
         </message>
         <message>
             <source>CYCLE must be one of {choices}; got {value!r}.</source>
@@ -356,16 +356,20 @@
             <translation>バッテリーサイクル: 作業区画ごとに 1 回（CYCLE=subarea）、合計 {n} 回。</translation>
         </message>
         <message>
-            <source>Battery cycles: one per sub-area ({why}), {n} in all.</source>
-            <translation>バッテリーサイクル: 作業区画ごとに 1 回（{why}）、合計 {n} 回。</translation>
+            <source>Battery cycles: one per sub-area, the paper's plan ({why}), {n} in all.</source>
+            <translation>バッテリーサイクル: 作業区画ごとに 1 回、論文どおりの計画（{why}）、合計 {n} 回。</translation>
         </message>
         <message>
-            <source>joined cycles were found but the whole mission was not quicker</source>
-            <translation>区画をつないだサイクルは見つかりましたが、作業全体は短くなりませんでした</translation>
+            <source>; flown on without a swap: {parts}</source>
+            <translation>。交換せずに続けて飛行した区画: {parts}</translation>
         </message>
         <message>
-            <source>no two neighbouring sub-areas fit one battery cycle with the car in radio range</source>
-            <translation>隣り合う 2 区画を、車を無線範囲に保ったまま 1 回のバッテリーサイクルで飛べる組はありませんでした</translation>
+            <source>no plan with cycles over several sub-areas or moved stops was quicker</source>
+            <translation>複数区画にまたがるサイクルや停車地点の移動で短くなる計画はありませんでした</translation>
+        </message>
+        <message>
+            <source>one sub-area</source>
+            <translation>作業区画が 1 つ</translation>
         </message>
         <message>
             <source>The Python package '{package}' is not installed in the Python that runs QGIS. Install it from Plugins &gt; Coverage planner &gt; Install Python packages… (outside QGIS: pip install -r requirements.txt).</source>

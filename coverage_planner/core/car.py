@@ -442,7 +442,7 @@ class _StopSearch:
         return found, w_result, w_obj, checks, best_fail[0]
 
 
-def stops_landing_near(
+def stops_near(
     graph: RoadGraph,
     plan: UavPlan,
     stops: SubAreaStops,
@@ -450,35 +450,48 @@ def stops_landing_near(
     car: CarSpec,
     target: Point,
     *,
+    move: str = "landing",
     component: int | None = None,
     tries: int = 6,
 ) -> list[SubAreaStops]:
-    """Other landing stops for a sub-area whose take-off stop stays: the parking places nearest
-    ``target`` (where the car goes next) that keep every sortie within its battery and every UAV in
-    radio range of the car at every moment (the exact check :func:`choose_stops` applies), nearest
-    first; at most ``tries`` are checked. ``plan``'s sorties may use any stops (they are replaced)."""
+    """Other stops for a sub-area, one of its two stops kept: with ``move="landing"`` the landing stop
+    moves to the parking places nearest ``target`` (where the car goes next), with ``"takeoff"`` the
+    take-off stop (to near where the car comes from). Only pairs that keep every sortie within its
+    battery and every UAV in radio range of the car at every moment (the exact check
+    :func:`choose_stops` applies) are returned, nearest first; at most ``tries`` are checked.
+    ``plan``'s sorties may use any stops (they are replaced)."""
     flights = [_Flight.of(s, fleet) for s in plan.sorties if s.visits]
     if not flights:
         return []
     search = _StopSearch.build(graph, flights, fleet, car, radius=fleet.comm_radius, witness=None,
                                component=component, departure_samples=DEPARTURE_SAMPLES, sid=plan.subarea_id,
                                progress=None)
-    where = np.flatnonzero(search.cand == stops.takeoff.node)
+    keep = stops.takeoff.node if move == "landing" else stops.landing.node
+    where = np.flatnonzero(search.cand == keep)
     if not len(where):
         return []
-    i = int(where[0])
-    ok, lo, hi, _ = search.window(i)
+    fixed = int(where[0])
     near = np.argsort(np.hypot(*(search.cxy - np.asarray(target, dtype=float)).T), kind="stable")
     out = []
-    for j in near[:tries]:
-        j = int(j)
-        if not ok[j] or int(search.cand[j]) == stops.landing.node:
+    if move == "landing":
+        ok, lo, hi, _ = search.window(fixed)
+    for m in near[:tries]:
+        m = int(m)
+        if int(search.cand[m]) in (stops.landing.node if move == "landing" else stops.takeoff.node,):
+            continue
+        if move == "landing":
+            i, j = fixed, m
+        else:
+            i, j = m, fixed
+            ok, lo, hi, _ = search.window(i)
+        if not ok[j]:
             continue
         worst, dep, path, _ = search.exact(i, j, float(lo[j]), float(hi[j]))
         if worst > fleet.comm_radius + LENGTH_TOL:
             continue
-        lj = int(search.cand[j])
-        out.append(replace(stops, landing=Stop(plan.subarea_id, "landing", graph.point(lj), lj),
+        ti, lj = int(search.cand[i]), int(search.cand[j])
+        out.append(replace(stops, takeoff=Stop(plan.subarea_id, "takeoff", graph.point(ti), ti),
+                           landing=Stop(plan.subarea_id, "landing", graph.point(lj), lj),
                            depart_after_s=float(dep), drive_m=polyline_length(path), drive_coords=tuple(path),
                            objective=float(search.fa[i] + search.gb[j]), worst_separation_m=float(worst),
                            from_witness=False))
@@ -527,6 +540,49 @@ def _no_feasible_error(
         checks=checks, pairs="s" if checks != 1 else "", closest=closest)
 
 
+@dataclass(frozen=True)
+class _StopsChunk:
+    """Some sub-areas' stop searches, for one worker (picklable)."""
+
+    graph: RoadGraph
+    plans: tuple[UavPlan, ...]
+    fleet: Fleet
+    car: CarSpec
+    witnesses: tuple[Point | None, ...]
+    component: int
+    max_checks: int
+    radio_margin: float
+
+
+def _stops_chunk(task: _StopsChunk) -> list[tuple[object, tuple[str, ...]]]:
+    """:func:`choose_stops` of each plan of a chunk in a worker, with the warnings it gave; a planning
+    error is returned in its place, so the caller raises the first in sub-area order (top-level:
+    workers import it)."""
+    from .errors import PlanningError
+    from .progress import NullProgress
+
+    out: list[tuple[object, tuple[str, ...]]] = []
+    for plan, w in zip(task.plans, task.witnesses):
+        rec = NullProgress()
+        try:
+            got: object = choose_stops(task.graph, plan, task.fleet, task.car, witness=w, component=task.component,
+                                       max_checks=task.max_checks, radio_margin=task.radio_margin, progress=rec)
+        except _NotInComponentError as e:
+            got = _Unreachable(e.subarea_id, e.text)
+        except PlanningError as e:
+            got = e
+        out.append((got, tuple(rec.warnings)))
+    return out
+
+
+@dataclass(frozen=True)
+class _Unreachable:
+    """A worker's :class:`_NotInComponentError`, as data."""
+
+    subarea_id: int
+    text: Text
+
+
 def choose_all_stops(
     graph: RoadGraph,
     plans: Sequence[UavPlan],
@@ -538,11 +594,13 @@ def choose_all_stops(
     max_checks: int = MAX_CHECKS,
     radio_margin: float = 0.0,
     progress: Progress | None = None,
+    workers=None,
 ) -> dict[int, SubAreaStops]:
     """Stops for every sub-area, all on the depot's piece of the road network.
 
     ``witnesses`` maps sub-area id to the partition's stop; the other options are those of
-    :func:`choose_stops`.
+    :func:`choose_stops`. ``workers`` (an open :class:`parallel.WorkerPool`) searches the sub-areas'
+    stops side by side; the stops are the same.
 
     Raises
     ------
@@ -555,15 +613,36 @@ def choose_all_stops(
     out: dict[int, SubAreaStops] = {}
     unreachable: list[Text] = []
     n = max(len(plans), 1)
+    if workers is not None and workers.size > 1 and len(plans) > 1:
+        # in chunks, one per worker (the road graph is sent once per chunk); each sub-area's stops
+        # depend on its plan alone, so the result is the same as here
+        cuts = np.linspace(0, len(plans), min(workers.size, len(plans)) + 1).round().astype(int)
+        tasks = [_StopsChunk(graph, tuple(plans[a:b]), fleet, car, tuple((witnesses or {}).get(p.subarea_id)
+                                                                         for p in plans[a:b]), comp, max_checks,
+                             radio_margin) for a, b in zip(cuts[:-1], cuts[1:])]
+        got = [r for chunk in workers.map(_stops_chunk, tasks, progress) for r in chunk]
+    else:
+        got = None
     for k, plan in enumerate(plans):
         check_canceled(progress)
         w = (witnesses or {}).get(plan.subarea_id)
         try:
-            out[plan.subarea_id] = choose_stops(
-                graph, plan, fleet, car, witness=w, component=comp, max_checks=max_checks,
-                radio_margin=radio_margin,
-                progress=SubProgress(progress, k / n, (k + 1) / n) if progress is not None else None,
-            )
+            if got is not None:
+                res, warned = got[k]
+                for m in warned:
+                    if progress is not None:
+                        progress.warn(m)
+                if isinstance(res, _Unreachable):
+                    raise _NotInComponentError(res.subarea_id, res.text)
+                if isinstance(res, BaseException):
+                    raise res
+                out[plan.subarea_id] = res
+            else:
+                out[plan.subarea_id] = choose_stops(
+                    graph, plan, fleet, car, witness=w, component=comp, max_checks=max_checks,
+                    radio_margin=radio_margin,
+                    progress=SubProgress(progress, k / n, (k + 1) / n) if progress is not None else None,
+                )
         except _NotInComponentError as e:
             unreachable.append(e.text)
         if progress is not None:
@@ -640,8 +719,12 @@ def plan_car_tour(
     solution_limit: int | None = None,
     progress: Progress | None = None,
     end: Point | None = None,
+    order: Sequence[int] | None = None,
 ) -> CarTour:
     """The car's tour from ``depot`` through every sub-area and back (paper's ATSP).
+
+    ``order`` (sub-area ids): drive them in this order instead of solving the ATSP (the legs are
+    the same shortest road paths).
 
     Parameters
     ----------
@@ -681,7 +764,10 @@ def plan_car_tour(
     np.fill_diagonal(d, 0.0)
     cost = np.ceil(d).astype(np.int64)
     check_canceled(progress)
-    if n <= 1:
+    if order is not None:
+        at = {s.subarea_id: k + 1 for k, s in enumerate(stops)}
+        order, status = [at[sid] for sid in order], "given"
+    elif n <= 1:
         order, status = list(range(1, n + 1)), "trivial"
     else:
         lim = solution_limit if solution_limit is not None else 20 * n + 100

@@ -150,6 +150,7 @@ class Cycles:
     subareas: int = 0  # the partition's sub-areas
     tried: int = 0  # joins examined
     kept_paper: bool = False  # joins were found but the whole mission was not quicker: the paper's plan kept
+    moved_stops: int = 0  # stops moved towards the next cycle or from the last
     seconds: float = 0.0
 
     @property
@@ -222,7 +223,7 @@ def _try_join(graph, cur_plan: UavPlan, cur_st: SubAreaStops, nxt_plan: UavPlan,
         sorties = _joined_sorties(cur_plan.sorties, nxt_plan.sorties, pairing, sid, cur_st.takeoff.point,
                                   nxt_st.landing.point)
         if any(s.spray_length > fleet.spray_length + 1e-6 for s in sorties):
-            return None  # the tanks do not hold both parts, whatever the pairing
+            continue  # the tanks do not hold both parts so paired
         # A quick necessary test before the stop search: the part between the first entry and the
         # last exit must fit the battery alone.
         inner = [replace(s, takeoff=s.visits[0].entry, landing=s.visits[-1].exit) for s in sorties if s.visits]
@@ -455,44 +456,98 @@ class _Walker:
         return out
 
 
-def _land_towards_next(graph, cycles: list[_Cycle], fleet: Fleet, car: CarSpec, comp: int,
-                       progress: Progress | None, memo: dict | None = None) -> int:
-    """Each cycle's landing stop moved towards the next cycle's take-off stop where the car can drive
-    there while the UAVs still fly (radio and battery checked as the car stage checks them), when the
-    cycle then ends sooner, counting the drive on to the next take-off. Returns how many moved."""
-    from .car import apply_stops, stops_landing_near
+def _better_stop(graph, mine: _Cycle, move: str, node: int, fleet: Fleet, car: CarSpec, comp: int) -> _Cycle | None:
+    """``mine`` with its landing stop moved towards road node ``node`` (where the car goes next), or its
+    take-off stop moved towards it (where the car comes from), when the car can get there while the
+    UAVs still fly and the cycle with that drive then ends sooner; None otherwise."""
+    from .car import apply_stops, stops_near
 
+    def dist(a: int, b: Sequence[int]) -> np.ndarray:
+        return graph.dijkstra([a])[0][0, list(b)]
+
+    alts = stops_near(graph, mine.plan, mine.st, fleet, car, graph.point(node), move=move, component=comp)
+    if not alts:
+        return None
+    if move == "landing":  # the cycle, then the drive from its landing to ``node``
+        now = _span_s(mine.plan, mine.st, fleet, car) + dist(mine.st.landing.node, [node])[0] / car.car_speed
+        ds = graph.dijkstra([a.landing.node for a in alts])[0][:, node]
+    else:  # the drive from ``node`` to the take-off, then the cycle
+        now = dist(node, [mine.st.takeoff.node])[0] / car.car_speed + _span_s(mine.plan, mine.st, fleet, car)
+        ds = dist(node, [a.takeoff.node for a in alts])
+    best = None
+    for a, d in zip(alts, ds):
+        plan = apply_stops(mine.plan, a)
+        if any(fleet.sortie_problems(s) for s in plan.sorties):
+            continue
+        t = _span_s(plan, a, fleet, car) + d / car.car_speed
+        if t < now - 1.0 and (best is None or t < best[0]):
+            best = (t, _Cycle(mine.cid, plan, a, mine.parts))
+    return None if best is None else best[1]
+
+
+@dataclass(frozen=True)
+class _Batch:
+    """Stop moves or joins for one worker (picklable): the road graph goes once per batch."""
+
+    graph: object
+    fleet: Fleet
+    car: CarSpec
+    comp: int
+    items: tuple  # ("move", cycle, "landing" | "takeoff", node) or ("join", cycle, cycle, between_m)
+
+
+def _batch_task(task: _Batch) -> list:
+    """The batch's moves (:func:`_better_stop`) and joins (:func:`_try_join`), in order (top-level:
+    workers import it)."""
+    out = []
+    for item in task.items:
+        if item[0] == "move":
+            out.append(_better_stop(task.graph, item[1], item[2], item[3], task.fleet, task.car, task.comp))
+        else:
+            cur, nxt, between = item[1], item[2], item[3]
+            got = _try_join(task.graph, cur.plan, cur.st, _relabel(nxt.plan, cur.cid), nxt.st, task.fleet, task.car,
+                            task.comp, between)
+            out.append(None if got is None else _Cycle(cur.cid, got[0], got[1], cur.parts + nxt.parts))
+    return out
+
+
+def _run_batches(graph, items: Sequence[tuple], fleet: Fleet, car: CarSpec, comp: int, workers,
+                 progress: Progress | None) -> list:
+    """:func:`_batch_task` over ``items``: on ``workers`` in one batch per worker when there are several,
+    else here; the results are the same, in item order."""
+    if workers is None or workers.size <= 1 or len(items) <= 1:
+        return _batch_task(_Batch(graph, fleet, car, comp, tuple(items)))
+    cuts = np.linspace(0, len(items), min(workers.size, len(items)) + 1).round().astype(int)
+    tasks = [_Batch(graph, fleet, car, comp, tuple(items[a:b])) for a, b in zip(cuts[:-1], cuts[1:])]
+    return [r for got in workers.map(_batch_task, tasks, progress) for r in got]
+
+
+def _move_stops(graph, cycles: list[_Cycle], fleet: Fleet, car: CarSpec, comp: int, progress: Progress | None,
+                memo: dict | None = None, depot: int | None = None, end: int | None = None, workers=None) -> int:
+    """Stops moved so that the car drives with UAVs in the air rather than aboard (:func:`_better_stop`),
+    in two rounds, each over all cycles at once: every landing stop towards the next cycle's take-off
+    (the last towards ``end``), then every take-off towards the previous cycle's landing as it now is
+    (the first towards ``depot``). Returns how many moved."""
+    memo = memo if memo is not None else {}
     moved = 0
-    for k in range(len(cycles) - 1):
+    n = len(cycles)
+    for move in ("landing", "takeoff"):
         check_canceled(progress)
-        c, nxt = cycles[k], cycles[k + 1]
-        target = nxt.st.takeoff
-        key = ("land", _signature(c), target.node)
-        if memo is not None and key in memo:
-            if memo[key] is not None:
-                cycles[k] = memo[key]
+        if move == "landing":
+            targets = [cycles[k + 1].st.takeoff.node for k in range(n - 1)] + [end]
+        else:
+            targets = [depot] + [cycles[k - 1].st.landing.node for k in range(1, n)]
+        todo = [(k, ("move", cycles[k], move, int(t))) for k, t in enumerate(targets) if t is not None]
+        keys = {k: (move, _signature(cycles[k]), item[3]) for k, item in todo}
+        fresh = [(k, item) for k, item in todo if keys[k] not in memo]
+        for (k, _), got in zip(fresh, _run_batches(graph, [item for _, item in fresh], fleet, car, comp, workers,
+                                                   progress)):
+            memo[keys[k]] = got
+        for k, _ in todo:
+            got = memo[keys[k]]
+            if got is not None:
+                cycles[k] = got
                 moved += 1
-            continue
-        alts = stops_landing_near(graph, c.plan, c.st, fleet, car, target.point, component=comp)
-        if memo is not None:
-            memo[key] = None
-        if not alts:
-            continue
-        nodes = [c.st.landing.node] + [a.landing.node for a in alts]
-        road = graph.dijkstra(nodes)[0][:, target.node]
-        best = (_span_s(c.plan, c.st, fleet, car) + road[0] / car.car_speed, None)
-        for a, d in zip(alts, road[1:]):
-            plan = apply_stops(c.plan, a)
-            if any(fleet.sortie_problems(s) for s in plan.sorties):
-                continue
-            end = _span_s(plan, a, fleet, car) + d / car.car_speed
-            if end < best[0] - 1.0:
-                best = (end, (plan, a))
-        if best[1] is not None:
-            cycles[k] = _Cycle(c.cid, best[1][0], best[1][1], c.parts)
-            moved += 1
-            if memo is not None:
-                memo[key] = cycles[k]
     return moved
 
 
@@ -503,14 +558,17 @@ def _subareas(part, cycles: Sequence[_Cycle], swath: float) -> list[SubArea]:
     trail_of = {t.trail_id: t for sa in part.subareas for t in sa.trails}
     owner = {t.trail_id: sa.subarea_id for sa in part.subareas for t in sa.trails}
     left = {sid: sa.geometry for sid, sa in by_id.items()}
+    last = {sid: k for k, c in enumerate(cycles) for sid in c.parts}  # the cycle that flies a sub-area's rest
     out = []
-    for c in cycles:
+    for k, c in enumerate(cycles):
         flown = {v.trail_id for s in c.plan.sorties for v in s.visits}
         pieces, trails = [], []
         for sid in c.parts:
             mine = [t for t in by_id[sid].trails if t.trail_id in flown]
             trails.extend(mine)
-            if len(mine) == len(by_id[sid].trails) or not mine:
+            if not mine:
+                continue
+            if last[sid] == k:
                 piece = left[sid]
             else:
                 band = shapely.union_all([shapely.buffer(shapely.LineString(t.coords), swath / 2.0, cap_style="flat",
@@ -520,6 +578,8 @@ def _subareas(part, cycles: Sequence[_Cycle], swath: float) -> list[SubArea]:
             pieces.append(piece)
         extra = [trail_of[t] for t in sorted(flown) if owner.get(t) not in c.parts]
         trails.extend(extra)
+        if not pieces:  # nothing sprayed in it (a sub-area with no trail): what is left of its parts
+            pieces = [left[sid] for sid in c.parts]
         geom = shapely.union_all(pieces) if len(pieces) > 1 else pieces[0]
         out.append(SubArea(c.cid, geom, float(geom.area), float(geom.length), tuple(trails),
                            max(by_id[s].max_radius for s in c.parts)))
@@ -527,7 +587,7 @@ def _subareas(part, cycles: Sequence[_Cycle], swath: float) -> list[SubArea]:
 
 
 def join_cycles(graph, part, car_plan, settings: MissionSettings, depot: Point, *, area_m2: float | None,
-                progress: Progress | None = None, end: Point | None = None):
+                progress: Progress | None = None, end: Point | None = None, workers=None):
     """CYCLE=needed: neighbouring sub-areas of the tour flown in one battery cycle where the fleet can.
 
     ``part`` is the partition, ``car_plan`` the car stage's plan of it (one cycle per sub-area,
@@ -551,12 +611,22 @@ def join_cycles(graph, part, car_plan, settings: MissionSettings, depot: Point, 
     single = tuple((sid,) for sid in order)
     if len(order) < 2:
         return part, car_plan, Cycles(single, "needed", len(order), seconds=time.perf_counter() - t0)
-    comp = int(graph.component[int(graph.snap([depot])[0][0])])
+    dnode = int(graph.snap([depot])[0][0])
+    enode = int(graph.snap([end])[0][0]) if end is not None else dnode
+    comp = int(graph.component[dnode])
     best = None
     tried = 0
     found = False
     seen = []
     memo: dict = {}
+    # The first join each walk tries at every sub-area (its own cycle and the next), side by side on the
+    # workers; the walks then find them in ``memo`` (a join depends on its two cycles alone).
+    first = _Walker(graph, order, car_plan, fleet, car, comp, memo)
+    pairs = [(first.own(a), first.own(b)) for a, b in zip(order[:-1], order[1:]) if first.near(first.own(a), b)]
+    items = [("join", a, b, first.road_s(a, b) * car.car_speed) for a, b in pairs]
+    for (a, b), got in zip(pairs, _run_batches(graph, items, fleet, car, comp, workers, progress)):
+        memo[("join", _signature(a), b.cid)] = got
+        tried += 1
     for k, spill in enumerate((False, True)):
         sub = SubProgress(progress, k / 2, (k + 1) / 2) if progress is not None else None
         walker = _Walker(graph, order, car_plan, fleet, car, comp, memo)
@@ -566,20 +636,22 @@ def join_cycles(graph, part, car_plan, settings: MissionSettings, depot: Point, 
         if shape in seen:
             continue  # no spill: the same cycles as the walk before
         seen.append(shape)
-        _land_towards_next(graph, cycles, fleet, car, comp, sub, memo)
+        moved = _move_stops(graph, cycles, fleet, car, comp, sub, memo, depot=dnode, end=enode, workers=workers)
         found = True
         stops = {c.cid: c.st for c in cycles}
         plans = {c.cid: c.plan for c in cycles}
-        tour = plan_car_tour(graph, [c.st for c in cycles], depot, end=end)
-        tl = mission_timeline(tour, stops, plans, fleet, car, area_m2=area_m2)
-        if not tl.radio_ok or tl.battery:
-            continue
-        if tl.mission_s < car_plan.timeline.mission_s - 1e-6 and (best is None or tl.mission_s < best[0]):
-            best = (tl.mission_s, cycles, stops, plans, tour, tl)
+        # the walk's order (the stops were moved for it), and the ATSP's over the cycles
+        for given in ([c.cid for c in cycles], None):
+            tour = plan_car_tour(graph, [c.st for c in cycles], depot, end=end, order=given)
+            tl = mission_timeline(tour, stops, plans, fleet, car, area_m2=area_m2)
+            if not tl.radio_ok or tl.battery:
+                continue
+            if tl.mission_s < car_plan.timeline.mission_s - 1e-6 and (best is None or tl.mission_s < best[0] - 1e-6):
+                best = (tl.mission_s, cycles, stops, plans, tour, tl, moved)
     if best is None:
         return part, car_plan, Cycles(single, "needed", len(order), tried, kept_paper=found,
                                       seconds=time.perf_counter() - t0)
-    _, cycles, stops, plans, tour, tl = best
+    _, cycles, stops, plans, tour, tl, moved = best
     by_cid = {c.cid: c for c in cycles}
     wit = dict(zip((sa.subarea_id for sa in part.subareas), part.stops))
     subareas = _subareas(part, cycles, fleet.swath_width)
@@ -587,7 +659,7 @@ def join_cycles(graph, part, car_plan, settings: MissionSettings, depot: Point, 
                        sorties=tuple(plans[sa.subarea_id].sorties for sa in subareas))
     new_car = CarPlan(stops, plans, tour, tl, car_plan.stops_s, car_plan.tour_s)
     cyc = Cycles(tuple(tuple(by_cid[cid].parts) for cid in tour.order), "needed", len(order), tried,
-                 seconds=time.perf_counter() - t0)
+                 moved_stops=moved, seconds=time.perf_counter() - t0)
     return new_part, new_car, cyc
 
 
@@ -622,17 +694,17 @@ def cycle_info(cycles: Cycles) -> Mapping[str, object]:
 
 def describe(cycles: Cycles) -> str:
     """One line for the log."""
-    joined = [g for g in cycles.groups if len(g) > 1]
     if cycles.mode == "subarea":
         return coded("CYCLES_PAPER", "Battery cycles: one per sub-area (CYCLE=subarea), {n} in all.",
                      n=len(cycles.groups))
-    if not joined:
-        why = (coded("CYCLES_KEPT_PAPER", "joined cycles were found but the whole mission was not quicker")
-               if cycles.kept_paper else coded("CYCLES_NONE_FITS", "no two neighbouring sub-areas fit one battery "
-                                              "cycle with the car in radio range"))
-        return coded("CYCLES_NONE", "Battery cycles: one per sub-area ({why}), {n} in all.", why=why,
-                     n=len(cycles.groups))
+    if cycles.joined <= 0 and cycles.moved_stops <= 0:
+        why = (coded("CYCLES_KEPT_PAPER", "no plan with cycles over several sub-areas or moved stops was quicker")
+               if cycles.kept_paper else coded("CYCLES_ONE", "one sub-area"))
+        return coded("CYCLES_NONE", "Battery cycles: one per sub-area, the paper's plan ({why}), {n} in all.",
+                     why=why, n=len(cycles.groups))
+    joined = [g for g in cycles.groups if len(g) > 1]
     parts = "; ".join(" + ".join(str(s) for s in g) for g in joined)
-    return coded("CYCLES_JOINED", "Battery cycles: {n} for {m} sub-areas ({saved} swaps saved; flown on without a "
-                 "swap: {parts}).", n=len(cycles.groups), m=cycles.subareas,
-                 saved=cycles.joined, parts=parts)
+    flown = coded("CYCLES_FLOWN_ON", "; flown on without a swap: {parts}", parts=parts) if joined else ""
+    return coded("CYCLES_DONE", "Battery cycles: {n} for {m} sub-areas ({saved} swaps saved{flown}); {moved} stops "
+                 "moved so that the car drives on while the UAVs fly.", n=len(cycles.groups), m=cycles.subareas,
+                 saved=cycles.joined, flown=flown, moved=cycles.moved_stops)

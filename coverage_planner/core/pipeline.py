@@ -514,12 +514,12 @@ def _plan_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn], r
     c0, c1 = _SPAN["car"]
     cmid = c0 + 0.7 * (c1 - c0) if settings.cycle == "needed" else c1
     car = plan_car(graph, {sid: u.plan for sid, u in uav.items()}, prep.depot, settings, witnesses=witnesses,
-                   area_m2=farm.area, progress=SubProgress(progress, c0, cmid))
+                   area_m2=farm.area, progress=SubProgress(progress, c0, cmid), workers=workers)
     refine = {s: u.refine for s, u in uav.items()}
     if settings.cycle == "needed":
         # battery cycles over several sub-areas where the fleet can fly on (docs/cycles.md)
         part, car, cycles = join_cycles(graph, part, car, settings, prep.depot, area_m2=farm.area,
-                                        progress=SubProgress(progress, cmid, c1))
+                                        progress=SubProgress(progress, cmid, c1), workers=workers)
         refine = joined_refine(refine, cycles)
     else:
         cycles = paper_cycles(car.tour.order)

@@ -246,7 +246,7 @@ class CarPlan:
 
 def plan_car(graph: RoadGraph, plans: Mapping[int, UavPlan], depot: Point, settings: MissionSettings, *,
              witnesses: Mapping[int, Point], area_m2: float | None = None, progress: Progress,
-             end: Point | None = None) -> CarPlan:
+             end: Point | None = None, workers=None) -> CarPlan:
     """Stops under radio range and battery for every sub-area, the tour over them, and the timeline.
 
     The car starts at ``depot`` and comes back to it, or ends at ``end`` when given (a replanned
@@ -266,7 +266,7 @@ def plan_car(graph: RoadGraph, plans: Mapping[int, UavPlan], depot: Point, setti
     fleet, carspec = settings.fleet, settings.car
     t = time.perf_counter()
     stops = choose_all_stops(graph, list(plans.values()), fleet, carspec, depot=depot, witnesses=witnesses,
-                             progress=SubProgress(progress, 0.0, 0.7))
+                             progress=SubProgress(progress, 0.0, 0.7), workers=workers)
     stopped = {sid: apply_stops(p, stops[sid]) for sid, p in plans.items()}
     stops_s = time.perf_counter() - t
     t = time.perf_counter()
