@@ -475,9 +475,99 @@ def _cell_stats(
     return areas, perims, radii
 
 
-def _cell_stats_task(task: tuple[_Samples, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+_ARRAYS = ("origin", "xy", "w", "bxy", "bw", "pa", "pb", "pw", "points", "points64")
+
+
+@dataclass(frozen=True)
+class _SamplesFile:
+    """A GA run's samples written once to a file (in /dev/shm where there is one), so that each
+    generation's tasks carry its path and not the arrays (half a megabyte on the sample farm, sent
+    twice a generation, had cost the workers more than they saved)."""
+
+    path: str
+    area: float
+    h: float
+
+    @staticmethod
+    def write(smp: _Samples) -> _SamplesFile:
+        import os
+        import tempfile
+        import weakref
+
+        where = "/dev/shm" if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK) else None
+        _remove_orphans(where or tempfile.gettempdir())
+        fd, path = tempfile.mkstemp(prefix=f"{_PREFIX}{os.getpid()}_", suffix=".npz", dir=where)
+        with os.fdopen(fd, "wb") as f:
+            np.savez(f, **{k: getattr(smp, k) for k in _ARRAYS})
+        weakref.finalize(smp, _remove, path)  # gone with the GA run's samples (or at exit)
+        return _SamplesFile(path, float(smp.area), float(smp.h))
+
+    def read(self) -> _Samples:
+        got = _READ.get(self.path)
+        if got is None:
+            with np.load(self.path) as z:
+                arrays = {k: z[k] for k in _ARRAYS}
+            got = _Samples(area=self.area, h=self.h, geom=None, tree=None, **arrays)
+            _READ.clear()  # one GA run at a time per worker
+            _READ[self.path] = got
+        return got
+
+
+_READ: dict[str, _Samples] = {}  # a worker's samples of the GA run it evaluates
+_WRITTEN: dict[int, tuple[_Samples, _SamplesFile]] = {}  # this process's: id(samples) -> file
+
+
+_PREFIX = "coverage_planner_samples_"
+
+
+def _remove_orphans(folder: str) -> None:
+    """Removes sample files a killed plan left (its process is gone): /dev/shm is memory. POSIX only
+    (on Windows os.kill would end the process it asks about)."""
+    import os
+
+    if os.name != "posix":
+        return
+    try:
+        names = os.listdir(folder)
+    except OSError:
+        return
+    for name in names:
+        if not name.startswith(_PREFIX):
+            continue
+        pid = name[len(_PREFIX):].split("_", 1)[0]
+        if not pid.isdigit():
+            continue
+        try:
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            _remove(os.path.join(folder, name))
+        except OSError:
+            pass
+
+
+def _remove(path: str) -> None:
+    import os
+
+    try:
+        os.remove(path)
+    except OSError:
+        pass
+
+
+def _samples_file(smp: _Samples) -> _SamplesFile:
+    got = _WRITTEN.get(id(smp))
+    if got is None or got[0] is not smp:
+        _WRITTEN.clear()
+        got = (smp, _SamplesFile.write(smp))
+        _WRITTEN[id(smp)] = got
+    return got[1]
+
+
+def _cell_stats_task(task: tuple[_Samples | _SamplesFile, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`_cell_stats` of a slice of the population in a worker (top-level: workers import it)."""
     smp, pop = task
+    if isinstance(smp, _SamplesFile):
+        smp = smp.read()
     return _cell_stats(smp, pop, None)
 
 
@@ -491,8 +581,8 @@ def _population_stats(
     if parts <= 1 or len(pop) < 2 * parts:
         return _cell_stats(smp, pop, progress)
     cuts = np.linspace(0, len(pop), parts + 1).round().astype(int)
-    light = replace(smp, geom=None, tree=None)  # what the figures read (the prepared geometry stays here)
-    got = workers.map(_cell_stats_task, [(light, pop[a:b]) for a, b in zip(cuts[:-1], cuts[1:])], progress)
+    shared = _samples_file(smp)  # what the figures read (the prepared geometry stays here)
+    got = workers.map(_cell_stats_task, [(shared, pop[a:b]) for a, b in zip(cuts[:-1], cuts[1:])], progress)
     return tuple(np.concatenate([g[k] for g in got]) for k in range(3))  # type: ignore[return-value]
 
 
