@@ -405,9 +405,28 @@ ONE_THREAD_ENV = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
 
 def one_thread_per_worker() -> None:
-    """A local worker's initializer: runs before it imports numpy (spawn starts a fresh interpreter)."""
+    """A local worker's initializer: runs before it imports numpy (spawn starts a fresh interpreter).
+    It also starts :func:`_exit_with_parent`."""
     for name in ONE_THREAD_ENV:
         os.environ.setdefault(name, "1")
+    import threading
+
+    threading.Thread(target=_exit_with_parent, args=(os.getppid(),), name="exit-with-parent", daemon=True).start()
+
+
+#: How often a worker looks whether the process that started it is still there (s).
+PARENT_POLL_S = 1.0
+
+
+def _exit_with_parent(parent: int) -> None:
+    """Ends this worker when its parent is gone (QGIS or qgis_process killed, not closed): a pool's
+    workers hold both ends of their task queue, so they would otherwise wait on it for ever."""
+    import time
+
+    while True:
+        time.sleep(PARENT_POLL_S)
+        if os.getppid() != parent:
+            os._exit(0)
 
 
 def _terminate(pool) -> None:

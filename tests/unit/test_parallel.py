@@ -119,6 +119,58 @@ def test_python_exits_after_a_cancel_with_big_tasks_queued(tmp_path):
     assert time.perf_counter() - t < 4.0 + 20.0  # cancel at 4 s, then exit (spawn and imports included)
 
 
+def test_workers_end_when_their_parent_is_killed(tmp_path):
+    """QGIS or qgis_process killed (not closed) must not leave its workers behind: they held both ends of
+    their task queue and waited on it for ever (seen here: orphans of killed benchmarks, 40 min later)."""
+    import signal
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = tmp_path / "orphans.py"
+    script.write_text(
+        "import time\n"
+        "from coverage_planner.core.parallel import Execution\n"
+        "if __name__ == '__main__':\n"
+        "    with Execution(workers=2).open() as pool:\n"
+        "        while not pool.ready:\n"
+        "            time.sleep(0.1)\n"
+        "        print(' '.join(str(p) for p in pool._pool._processes), flush=True)\n"
+        "        time.sleep(600)\n")
+    root = Path(__file__).resolve().parents[2]
+    proc = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, text=True, cwd=root,
+                            env={**os.environ, "PYTHONPATH": str(root)})
+    try:
+        pids = [int(p) for p in proc.stdout.readline().split()]
+        assert len(pids) == 2
+        for pid in pids:
+            os.kill(pid, 0)  # alive
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(timeout=10)
+        deadline = time.perf_counter() + 10
+        alive = pids
+        while alive and time.perf_counter() < deadline:
+            time.sleep(0.2)
+            alive = [p for p in pids if _alive(p)]
+        assert not alive, f"workers {alive} outlived their killed parent"
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    # a zombie (exited, not yet reaped by init) counts as gone
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().split()[2] != "Z"
+    except OSError:
+        return False
+
+
 # ---------------------------------------------------------------------------- one pool for a whole plan
 
 
