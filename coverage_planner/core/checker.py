@@ -176,18 +176,12 @@ def check_plan(
     fleet: Fleet,
     min_coverage: float = MIN_COVERAGE,
     max_overspray: float = MAX_OVERSPRAY,
+    workers=None,
 ) -> PlanCheck:
-    """Every promise of a plan, re-measured. See the module docstring."""
-    from .sorties import check_sorties
-    from .trails import coverage_stats
-
+    """Every promise of a plan, re-measured. See the module docstring. ``workers`` (an open
+    :class:`parallel.WorkerPool`) measures the coverage and checks the sorties side by side; the
+    checks are the same."""
     items: list[CheckItem] = []
-    cs = coverage_stats(sprayable, trails, fleet.swath_width)
-    items.append(CheckItem("coverage of the coverable area", cs.coverage >= min_coverage - 1e-12,
-                           f"{cs.coverage:.4f}", f"≥ {min_coverage:.3f}"))
-    items.append(CheckItem("overspray", cs.overspray <= max_overspray + 1e-12, f"{cs.overspray:.5f}",
-                           f"≤ {max_overspray:.4f}"))
-
     by_sub: dict[int, list[Trail]] = {}
     trail_sub: dict[int, int] = {}
     for sid, plan in plans.items():
@@ -202,9 +196,18 @@ def check_plan(
     if unflown:
         problems.append(coded("CHECK_UNFLOWN", "{n} trail(s) flown by no UAV (e.g. trail {trail})", n=len(unflown),
                               trail=unflown[0].trail_id))
-    for sid, plan in plans.items():
-        for msg in check_sorties(plan.sorties, by_sub.get(sid, []), fleet):
-            problems.append(in_subarea(sid, msg))
+    tasks = [("coverage", sprayable, tuple(trails), fleet.swath_width),
+             ("sorties", tuple((sid, plan.sorties, tuple(by_sub.get(sid, []))) for sid, plan in plans.items()), fleet)]
+    if workers is not None and workers.size > 1:
+        cs, found = workers.map(_check_task, tasks)
+    else:
+        cs, found = (_check_task(t) for t in tasks)
+    items.append(CheckItem("coverage of the coverable area", cs.coverage >= min_coverage - 1e-12,
+                           f"{cs.coverage:.4f}", f"≥ {min_coverage:.3f}"))
+    items.append(CheckItem("overspray", cs.overspray <= max_overspray + 1e-12, f"{cs.overspray:.5f}",
+                           f"≤ {max_overspray:.4f}"))
+    for sid, msg in found:
+        problems.append(in_subarea(sid, msg))
     extra = set(trail_sub) - set(tmap)
     if extra:
         problems.append(coded("CHECK_EXTRA_TRAILS", "sorties fly trails that are not in the plan: {ids}",
@@ -269,6 +272,20 @@ def check_plan(
                            coded("CHECK_M_OUTSIDE", "{m:.2f} m outside", m=outside),
                            coded("CHECK_TOLERANCE", "0 m (tolerance {tol} m)", tol=TRAIL_TOL)))
     return PlanCheck(tuple(items), cs.coverage, cs.overspray, cs.raw_share)
+
+
+def _check_task(task: tuple):
+    """One of the plan checker's two big measurements, in a worker or here (top-level: workers import
+    it): the coverage of the sprayable area, or every sub-area's sorties against its trails (the
+    problems as (sub-area id, message) pairs)."""
+    from .sorties import check_sorties
+    from .trails import coverage_stats
+
+    if task[0] == "coverage":
+        _, sprayable, trails, swath = task
+        return coverage_stats(sprayable, list(trails), swath)
+    _, subs, fleet = task
+    return [(sid, msg) for sid, sorties, trails in subs for msg in check_sorties(sorties, list(trails), fleet)]
 
 
 def _backwards(route: np.ndarray, timeline) -> list[str]:

@@ -640,14 +640,14 @@ def join_cycles(graph, part, car_plan, settings: MissionSettings, depot: Point, 
         found = True
         stops = {c.cid: c.st for c in cycles}
         plans = {c.cid: c.plan for c in cycles}
-        # the walk's order (the stops were moved for it), and the ATSP's over the cycles
-        for given in ([c.cid for c in cycles], None):
-            tour = plan_car_tour(graph, [c.st for c in cycles], depot, end=end, order=given)
-            tl = mission_timeline(tour, stops, plans, fleet, car, area_m2=area_m2)
-            if not tl.radio_ok or tl.battery:
-                continue
-            if tl.mission_s < car_plan.timeline.mission_s - 1e-6 and (best is None or tl.mission_s < best[0] - 1e-6):
-                best = (tl.mission_s, cycles, stops, plans, tour, tl, moved)
+        # the walk's order: the paper's tour, whose stops were moved for it (solving the ATSP again over
+        # the cycles cost 3 s on Bayreuth and gave no quicker mission there or on the sample farm)
+        tour = plan_car_tour(graph, [c.st for c in cycles], depot, end=end, order=[c.cid for c in cycles])
+        tl = mission_timeline(tour, stops, plans, fleet, car, area_m2=area_m2)
+        if not tl.radio_ok or tl.battery:
+            continue
+        if tl.mission_s < car_plan.timeline.mission_s - 1e-6 and (best is None or tl.mission_s < best[0] - 1e-6):
+            best = (tl.mission_s, cycles, stops, plans, tour, tl, moved)
     if best is None:
         return part, car_plan, Cycles(single, "needed", len(order), tried, kept_paper=found,
                                       seconds=time.perf_counter() - t0)

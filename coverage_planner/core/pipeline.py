@@ -531,7 +531,7 @@ def _plan_mission(fields: Sequence[FeatureIn], obstacles: Sequence[FeatureIn], r
     begin_step(progress, "check")
     trails = [tr for sa in part.subareas for tr in sa.trails]
     chk = check_plan(sprayable=farm.sprayable, trails=trails, plans=car.plans, timeline=car.timeline,
-                     graph=graph, fleet=fleet)
+                     graph=graph, fleet=fleet, workers=workers)
     timings["check_s"] = time.perf_counter() - t
     timings["total_s"] = time.perf_counter() - t_all
     if not chk.ok:
