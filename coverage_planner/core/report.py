@@ -313,6 +313,8 @@ def mission_report(res, *, title: str | None = None, inputs: dict[str, str] | No
              _html_table(tables["summary"])]
     if "replan" in tables:
         parts.append(_html_table(tables["replan"]))
+    if "bound" in tables:
+        parts.append(_html_table(tables["bound"]))
     pictures = list(maps) or ([(tr("The plan"), map_png)] if map_png else [])
 
     def picture(caption: str, png: bytes) -> str:

@@ -227,7 +227,7 @@ def test_export_folder_has_a_sub_folder_per_planned_farm_that_reads_back(batch):
 
 def test_report_pdf_has_the_farms_page_then_each_planned_farms_pages(batch):
     """REPORT_PDF read back with poppler (pdfinfo, pdftotext): page 1 the table of every farm, the failed
-    one with why; then each planned farm's pages (its plan, a page per sub-area, timeline, 3 table pages)."""
+    one with why; then each planned farm's pages (its plan, a page per sub-area, timeline, 4 table pages)."""
     import subprocess
 
     res, _, outs, tmp = batch
@@ -236,7 +236,7 @@ def test_report_pdf_has_the_farms_page_then_each_planned_farms_pages(batch):
     info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True, check=True).stdout
     pages = int(next(line.split()[-1] for line in info.splitlines() if line.startswith("Pages:")))
     subareas = {a["farm_id"]: a["subareas"] for _, a in features(outs["FARMS"]) if a["status"] == "planned"}
-    assert pages == 1 + sum(n + 5 for n in subareas.values())
+    assert pages == 1 + sum(n + 6 for n in subareas.values())
 
     def text(page: int) -> str:
         return subprocess.run(["pdftotext", "-layout", "-f", str(page), "-l", str(page), str(pdf), "-"],
@@ -252,5 +252,5 @@ def test_report_pdf_has_the_farms_page_then_each_planned_farms_pages(batch):
         assert f"{subareas[farm]} sub-areas in visit order" in head
         for k in range(1, subareas[farm] + 1):
             assert "(visit " in text(page + k)
-        page += subareas[farm] + 5
+        page += subareas[farm] + 6
     assert page == pages + 1

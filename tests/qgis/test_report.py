@@ -54,7 +54,7 @@ def test_pdf_report_is_the_layout_one_page_per_map_and_table_page(reports):
     data = (tmp / "report.pdf").read_bytes()
     assert data.startswith(b"%PDF")
     pages = len(re.findall(rb"/Type\s*/Page[^s]", data))
-    assert pages == res["SUBAREA_COUNT"] + 5  # whole plan, sub-areas, timeline, 3 table pages
+    assert pages == res["SUBAREA_COUNT"] + 6  # whole plan, sub-areas, timeline, 4 table pages
     assert res["REPORT_PDF"] == str(tmp / "report.pdf")
 
 
