@@ -21,13 +21,14 @@ from plan_digest import layer_digest  # noqa: E402
 
 DEMO_DIGESTS = {
     # Since issue 14 the default is CYCLE=needed: the sample farm's eight sub-areas stay eight cycles (no
-    # two fit one cycle's tanks), but each cycle lands as near the next take-off as the radio allows, so
-    # the stops, the car route and the sorties' landing legs change. SUBAREA_DIGESTS keeps the plan of before.
+    # two fit one cycle's tanks), but landing stops move towards the next take-off and take-off stops towards
+    # the last landing (the first from the depot) where the radio allows, so the stops, the car route and the
+    # sorties' car legs change. SUBAREA_DIGESTS keeps the plan of before.
     "SUBAREAS": "d5363fde8b1b192b (8 features)",
     "TRAILS": "93686b70d0f9b47f (486 features)",
-    "UAV_PATHS": "c0ca636543963511 (32 features)",
-    "CAR_ROUTE": "bc4d6344dcdcdfe0 (17 features)",
-    "STOPS": "fb77e8dd28fa9ec5 (16 features)",
+    "UAV_PATHS": "9b98e6a8f71d773d (32 features)",
+    "CAR_ROUTE": "0e8293348a19f2d5 (17 features)",
+    "STOPS": "04a4544911dceaf5 (16 features)",
 }
 
 #: CYCLE=subarea (the paper's one sub-area per cycle): the default plan of before issue 14, byte for byte.
