@@ -36,12 +36,14 @@ import numpy as np
 import shapely
 
 from .errors import InfeasibleError, RoadError, coded
+from .model import CYCLES as _CYCLES
+from .model import DEFAULT_CYCLE as _DEFAULT_CYCLE
 from .model import CarSpec, Fleet, MissionSettings, Point, Sortie, SubArea, SubAreaStops, UavPlan
 from .progress import Progress, SubProgress, check_canceled
 
 #: CYCLE's values: a swap when a battery or tank needs it, or the paper's one sub-area per cycle.
-CYCLES = ("needed", "subarea")
-DEFAULT_CYCLE = "needed"
+CYCLES = _CYCLES
+DEFAULT_CYCLE = _DEFAULT_CYCLE
 
 #: Exact radio checks a join's stop search may spend (the sub-areas' own search may spend 3,000).
 JOIN_MAX_CHECKS = 60

@@ -329,6 +329,11 @@ class CarSpec:
                                    value=self.service_time)
 
 
+#: CYCLE's values (core/cycles.py): a swap when a battery or tank needs it, or the paper's one sub-area per cycle.
+CYCLES = ("needed", "subarea")
+DEFAULT_CYCLE = "needed"
+
+
 @dataclass(frozen=True)
 class MissionSettings:
     """Everything the mission needs besides the layers: the fleet, the car, the seed and the
@@ -348,7 +353,7 @@ class MissionSettings:
     miqp_time_limit_s: float = 10.0  # a safety cap: SCIP stops on a node budget
     drivable: tuple[str, ...] | None = None  # default roads.DRIVABLE_HIGHWAYS
     depot_snap_warn_m: float = 500.0
-    cycle: str = "needed"  # CYCLE: "needed" (a swap when a battery or tank needs it) | "subarea" (the paper)
+    cycle: str = DEFAULT_CYCLE  # CYCLE: "needed" (a swap when a battery or tank needs it) | "subarea" (the paper)
 
     def __post_init__(self) -> None:
         if self.fleet is None:

@@ -53,7 +53,7 @@ class MissionParameters:
                 raise QgsProcessingException(alg.tr("{} must be greater than 0 (got {}).").format(name, v))
             kw[name.lower()] = v
         if alg.parameterDefinition("CYCLE") is not None:
-            from ..core.cycles import CYCLES
+            from ..core.model import CYCLES
 
             kw["cycle"] = cycle_from(alg, parameters, context, CYCLES)
         return MissionSettings(
@@ -67,7 +67,7 @@ class MissionParameters:
 
 def add_cycle_parameter(alg: CoveragePlannerAlgorithm) -> None:
     """CYCLE: a battery swap when a battery or tank needs it (needed), or at every sub-area (the paper)."""
-    from ..core.cycles import CYCLES, DEFAULT_CYCLE
+    from ..core.model import CYCLES, DEFAULT_CYCLE
 
     p = QgsProcessingParameterEnum(
         "CYCLE", alg.tr("Battery cycles (needed: fly on into the next sub-area when battery, tank and radio allow; "
