@@ -173,14 +173,24 @@ def _span_s(plan: UavPlan, st: SubAreaStops, fleet: Fleet, car: CarSpec) -> floa
     return end
 
 
+def _flown_or_inf(fleet: Fleet, s: Sortie) -> float:
+    """The sortie's flown length; infinite when the NO_FLY areas close one of its legs."""
+    if not s.visits:
+        return 0.0
+    try:
+        return fleet.flown_length(s)
+    except InfeasibleError:
+        return math.inf
+
+
 def _pairings(a: Sequence[Sortie], b: Sequence[Sortie], fleet: Fleet) -> list[list[tuple[int, int]]]:
     """Ways to give each UAV's first-part sortie ``a[i]`` a second part ``b[j]``: the longest first
     part with the shortest second (levels the cycle), and the nearest second part (least transit)."""
     from scipy.optimize import linear_sum_assignment
 
     n = max(len(a), len(b))
-    la = [fleet.flown_length(s) if s.visits else 0.0 for s in a] + [0.0] * (n - len(a))
-    lb = [fleet.flown_length(s) if s.visits else 0.0 for s in b] + [0.0] * (n - len(b))
+    la = [_flown_or_inf(fleet, s) for s in a] + [0.0] * (n - len(a))
+    lb = [_flown_or_inf(fleet, s) for s in b] + [0.0] * (n - len(b))
     ia = sorted(range(n), key=lambda i: (-la[i], i))
     ib = sorted(range(n), key=lambda j: (lb[j], j))
     out = [sorted(zip(ia, ib))]
@@ -212,6 +222,21 @@ def _joined_sorties(a: Sequence[Sortie], b: Sequence[Sortie], pairing: Sequence[
     return sorted(out, key=lambda s: s.uav)
 
 
+def _closed_is_infeasible(fn):
+    """A join, spill or stop move whose new leg the NO_FLY areas close (the leg search raises
+    InfeasibleError) is one that cannot be flown: the function gives None, as for any infeasible one."""
+    import functools
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kw):
+        try:
+            return fn(*args, **kw)
+        except InfeasibleError:
+            return None
+    return wrapper
+
+
+@_closed_is_infeasible
 def _try_join(graph, cur_plan: UavPlan, cur_st: SubAreaStops, nxt_plan: UavPlan, nxt_st: SubAreaStops,
               fleet: Fleet, car: CarSpec, comp: int, between_m: float) -> tuple[UavPlan, SubAreaStops] | None:
     """``cur`` and ``nxt`` flown as one cycle, or None when that is not feasible or not quicker."""
@@ -249,6 +274,7 @@ def _relabel(plan: UavPlan, sid: int) -> UavPlan:
     return UavPlan(sid, tuple(replace(s, subarea_id=sid) for s in plan.sorties), plan.stats)
 
 
+@_closed_is_infeasible
 def _stopped(graph, plan: UavPlan, fleet: Fleet, car: CarSpec, comp: int) -> tuple[UavPlan, SubAreaStops] | None:
     """The plan with stops the car stage finds for it (radio at every moment), or None."""
     from .car import apply_stops, choose_stops
@@ -284,7 +310,7 @@ def _spills(cur_plan: UavPlan, cur_st: SubAreaStops, nxt_plan: UavPlan, nxt_st: 
             while take < len(bv) and bv[take].spray_length <= room + 1e-6:
                 room -= bv[take].spray_length
                 take += 1
-            while take > 0 and fleet.sortie_problems(Sortie(sid, uav, tp, lp, tuple(av) + tuple(bv[:take]))):
+            while take > 0 and not _fits(fleet, Sortie(sid, uav, tp, lp, tuple(av) + tuple(bv[:take]))):
                 take -= 1
             moved += take
             if av or take:
@@ -297,6 +323,15 @@ def _spills(cur_plan: UavPlan, cur_st: SubAreaStops, nxt_plan: UavPlan, nxt_st: 
             merged = [replace(s, uav=k + 1) for k, s in enumerate(merged)]
         out.append((sorted(merged, key=lambda s: s.uav), sorted(rest, key=lambda s: s.uav)))
     return out
+
+
+def _fits(fleet: Fleet, s: Sortie) -> bool:
+    """Tank and battery hold the sortie (:meth:`Fleet.sortie_problems`); a leg the NO_FLY areas close
+    does not fit."""
+    try:
+        return not fleet.sortie_problems(s)
+    except InfeasibleError:
+        return False
 
 
 def _tanks_hold(a: Sequence[Sortie], b: Sequence[Sortie], fleet: Fleet) -> bool:
@@ -381,6 +416,7 @@ class _Walker:
             self.memo[key] = None if got is None else _Cycle(cur.cid, got[0], got[1], cur.parts + [sid])
         return self.memo[key]
 
+    @_closed_is_infeasible
     def _could_chain(self, plan: UavPlan, st: SubAreaStops, k: int, depth: int) -> bool:
         """Whether the tanks alone let a chain from ``plan`` into ``order[k]`` end in a whole join (no
         stop is searched): the cheap test before :meth:`chain`."""
@@ -395,6 +431,7 @@ class _Walker:
                 return True
         return False
 
+    @_closed_is_infeasible
     def chain(self, cur: _Cycle, k: int, depth: int) -> tuple[list[_Cycle], _Cycle, int] | None:
         """``cur`` flies on into the first trails of ``order[k]``, whose rest flies on into the next
         sub-area and so on, until a rest joins a sub-area whole (within ``depth`` sub-areas): the
@@ -458,6 +495,7 @@ class _Walker:
         return out
 
 
+@_closed_is_infeasible
 def _better_stop(graph, mine: _Cycle, move: str, node: int, fleet: Fleet, car: CarSpec, comp: int) -> _Cycle | None:
     """``mine`` with its landing stop moved towards road node ``node`` (where the car goes next), or its
     take-off stop moved towards it (where the car comes from), when the car can get there while the

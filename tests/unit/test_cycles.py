@@ -113,3 +113,20 @@ def test_needed_is_never_slower_than_subarea(farm, seed, acceleration):
     assert needed.timeline.mission_s <= paper.timeline.mission_s + 1e-6
     assert needed.check.ok and _flown(needed) == _flown(paper)
     assert len(needed.timeline.subareas) <= len(paper.timeline.subareas)
+
+
+def test_a_hop_the_no_fly_areas_close_is_no_join_and_no_error():
+    """The second paddy lies in a clearing of a wood (NO_FLY) that a forest track crosses: the car drives
+    through, but no UAV may fly from one paddy to the other. Joining them must be refused as infeasible,
+    not stop the plan (it did: "no way ... keeps CLEARANCE ... they close every way between", the
+    Bayreuth fields with the OSM woods)."""
+    fields, roads, depot = _two_small_fields()
+    x, y = 500_000.0, 4_180_000.0
+    clearing = box(x + 800, y - 120, x + 1050, y + 170)
+    wood = clearing.buffer(60, join_style="mitre").difference(clearing)
+    s = replace(FAST, cycle="needed")
+    res = plan_mission(fields, [], roads, depot, crs=CRS, settings=s, no_fly=[(1, wood)])
+    assert res.check.ok
+    assert len(res.timeline.subareas) == 2 and res.cycles.joined == 0
+    paper = plan_mission(fields, [], roads, depot, crs=CRS, settings=replace(s, cycle="subarea"), no_fly=[(1, wood)])
+    assert res.timeline.mission_s <= paper.timeline.mission_s + 1e-6
