@@ -8,10 +8,6 @@
             <translation>入力の進入点より良い進入点がありません（SCIP: {status}）</translation>
         </message>
         <message>
-            <source>the new access points break a limit: {problems}</source>
-            <translation>新しい進入点は制限を超えます: {problems}</translation>
-        </message>
-        <message>
             <source>kept the GA plan: the refined plan failed its check ({problems})</source>
             <translation>GA の計画を維持: 改良した計画がチェックに通りませんでした（{problems}）</translation>
         </message>
@@ -32,20 +28,16 @@
             <translation>objective は 'squared' か 'euclidean' でなければなりません（入力値: {value!r}）。</translation>
         </message>
         <message>
+            <source>the NO_FLY areas close a hop between the new access points</source>
+            <translation>新しいアクセス点の間の移動が飛行禁止区域でふさがれます</translation>
+        </message>
+        <message>
+            <source>the new access points break a limit: {problems}</source>
+            <translation>新しい進入点は制限を超えます: {problems}</translation>
+        </message>
+        <message>
             <source>new access points on {kept} of {n} sorties: total flight {change}</source>
             <translation>{n} 回の飛行のうち {kept} 回で新しい進入点を採用: 総飛行 {change}</translation>
-        </message>
-        <message>
-            <source>the real flight would not get shorter ({new} vs {old}): the squared-distance objective is only a proxy</source>
-            <translation>実際の飛行は短くなりません（{new} と {old}）: 距離の二乗の目的関数は近似にすぎません</translation>
-        </message>
-        <message>
-            <source>the real flight would not get quicker ({new} vs {old}): the squared-distance objective is only a proxy</source>
-            <translation>実際の飛行は速くなりません（{new} と {old}）: 距離の二乗の目的関数は近似にすぎません</translation>
-        </message>
-        <message>
-            <source>the new sortie fails its check: {problems}</source>
-            <translation>新しい飛行はチェックに通りません: {problems}</translation>
         </message>
         <message>
             <source>UAV {uav}: {reason}</source>
@@ -66,6 +58,18 @@
         <message>
             <source>sub-area {sid}: the plan flies trail {trail}, which is not given.</source>
             <translation>作業区画 {sid}: 計画が散布経路 {trail} を飛びますが、その経路は与えられていません。</translation>
+        </message>
+        <message>
+            <source>the real flight would not get shorter ({new} vs {old}): the squared-distance objective is only a proxy</source>
+            <translation>実際の飛行は短くなりません（{new} と {old}）: 距離の二乗の目的関数は近似にすぎません</translation>
+        </message>
+        <message>
+            <source>the real flight would not get quicker ({new} vs {old}): the squared-distance objective is only a proxy</source>
+            <translation>実際の飛行は速くなりません（{new} と {old}）: 距離の二乗の目的関数は近似にすぎません</translation>
+        </message>
+        <message>
+            <source>the new sortie fails its check: {problems}</source>
+            <translation>新しい飛行はチェックに通りません: {problems}</translation>
         </message>
         <message>
             <source>UAV {uav} kept its GA access points: {reason}</source>

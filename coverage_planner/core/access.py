@@ -13,7 +13,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .errors import InputError, MissingDependency, coded, in_subarea, joined
+from .errors import InfeasibleError, InputError, MissingDependency, coded, in_subarea, joined
 from .model import LENGTH_TOL, Fleet, Point, Sortie, Trail, UavPlan
 from .progress import Progress, check_canceled
 from .sorties import check_sorties, visit_at, visit_for
@@ -1005,8 +1005,13 @@ def _window_better(new: Sortie, old: Sortie, fleet: Fleet | None) -> bool:
 
 
 def _transit_length(s: Sortie, fleet: Fleet) -> float:
-    return float(sum(sum(math.dist(p, q) for p, q in zip(path, path[1:]))
-                     for path in (fleet.transit(a, b) for a, b in _legs(s))))
+    """The sortie's transit flown round the no-fly areas; infinite when they close one of its legs (new
+    access points whose hop no way round joins)."""
+    try:
+        return float(sum(sum(math.dist(p, q) for p, q in zip(path, path[1:]))
+                         for path in (fleet.transit(a, b) for a, b in _legs(s))))
+    except InfeasibleError:
+        return math.inf
 
 
 def _refine_one(s: Sortie, tmap: dict[int, Trail], fleet: Fleet, *, scip_params: dict, window: int,
@@ -1029,10 +1034,16 @@ def _refine_one(s: Sortie, tmap: dict[int, Trail], fleet: Fleet, *, scip_params:
         common["objective_start"] = min(obj_before, f["obj_start"])
         return s, SortieRefine(s.uav, status, f["gap"], f["n_bin"], obj_before, obj_before, s.length,
                                s.length, False, why, **common), f["n_pruned"]
-    obj_after = squared_objective(new, fleet)
     why: str = ""
-    viol = fleet.sortie_problems(new)
-    if viol:
+    try:
+        obj_after = squared_objective(new, fleet)
+        viol = fleet.sortie_problems(new)
+    except InfeasibleError:  # a hop between the new access points that the NO_FLY areas close
+        obj_after, viol = math.inf, []
+        why = coded("MIQP_CLOSED", "the NO_FLY areas close a hop between the new access points")
+    if why:
+        pass  # kept as it was
+    elif viol:
         why = coded("MIQP_BREAKS_LIMIT", "the new access points break a limit: {problems}",
                     problems=joined("; ", viol))
     elif fleet.flown_m(new) >= fleet.flown_m(s) - LENGTH_TOL:

@@ -359,7 +359,10 @@ class _StopSearch:
         graph, fleet = self.graph, self.fleet
         tp, lp = graph.point(int(self.cand[i])), graph.point(int(self.cand[j]))
         sorties = [_sortie_at(f.sortie, tp, lp) for f in self.flights]
-        if any(fleet.sortie_problems(s) for s in sorties):
+        try:
+            if any(fleet.sortie_problems(s) for s in sorties):
+                return math.inf, 0.0, (), sorties
+        except InfeasibleError:  # the NO_FLY areas close the way between a stop and the trails
             return math.inf, 0.0, (), sorties
         if i == j:
             path: tuple[Point, ...] = (tp,)
