@@ -1039,10 +1039,9 @@ def _refine_one(s: Sortie, tmap: dict[int, Trail], fleet: Fleet, *, scip_params:
         obj_after = squared_objective(new, fleet)
         viol = fleet.sortie_problems(new)
     except InfeasibleError:  # a hop between the new access points that the NO_FLY areas close
-        obj_after, viol = math.inf, []
+        obj_after, viol = math.inf, None
+    if viol is None:
         why = coded("MIQP_CLOSED", "the NO_FLY areas close a hop between the new access points")
-    if why:
-        pass  # kept as it was
     elif viol:
         why = coded("MIQP_BREAKS_LIMIT", "the new access points break a limit: {problems}",
                     problems=joined("; ", viol))

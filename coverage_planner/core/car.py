@@ -30,6 +30,7 @@ from .model import (
     UavPlan,
     polyline_length,
 )
+from .parallel import chunk_cuts
 from .progress import Progress, SubProgress, check_canceled
 from .roads import RoadGraph, check_reachable, path_from_predecessors
 from .timeline import car_trajectory, max_separation, sortie_trajectory
@@ -480,7 +481,7 @@ def stops_near(
         ok, lo, hi, _ = search.window(fixed)
     for m in near[:tries]:
         m = int(m)
-        if int(search.cand[m]) in (stops.landing.node if move == "landing" else stops.takeoff.node,):
+        if int(search.cand[m]) == (stops.landing.node if move == "landing" else stops.takeoff.node):
             continue
         if move == "landing":
             i, j = fixed, m
@@ -619,10 +620,9 @@ def choose_all_stops(
     if workers is not None and workers.size > 1 and len(plans) > 1:
         # in chunks, one per worker (the road graph is sent once per chunk); each sub-area's stops
         # depend on its plan alone, so the result is the same as here
-        cuts = np.linspace(0, len(plans), min(workers.size, len(plans)) + 1).round().astype(int)
         tasks = [_StopsChunk(graph, tuple(plans[a:b]), fleet, car, tuple((witnesses or {}).get(p.subarea_id)
                                                                          for p in plans[a:b]), comp, max_checks,
-                             radio_margin) for a, b in zip(cuts[:-1], cuts[1:])]
+                             radio_margin) for a, b in chunk_cuts(len(plans), workers.size)]
         got = [r for chunk in workers.map(_stops_chunk, tasks, progress) for r in chunk]
     else:
         got = None

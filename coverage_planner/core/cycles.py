@@ -35,15 +35,13 @@ from typing import Mapping, Sequence
 import numpy as np
 import shapely
 
-from .errors import InfeasibleError, RoadError, coded
-from .model import CYCLES as _CYCLES
-from .model import DEFAULT_CYCLE as _DEFAULT_CYCLE
-from .model import CarSpec, Fleet, MissionSettings, Point, Sortie, SubArea, SubAreaStops, UavPlan
+from .errors import InfeasibleError, InputError, RoadError, coded
+from .model import CYCLES, DEFAULT_CYCLE, CarSpec, Fleet, MissionSettings, Point, Sortie, SubArea, SubAreaStops, UavPlan
+from .parallel import chunk_cuts
 from .progress import Progress, SubProgress, check_canceled
 
-#: CYCLE's values: a swap when a battery or tank needs it, or the paper's one sub-area per cycle.
-CYCLES = _CYCLES
-DEFAULT_CYCLE = _DEFAULT_CYCLE
+__all__ = ["CYCLES", "DEFAULT_CYCLE", "Cycles", "MissionBound", "check_cycle", "describe", "join_cycles",
+           "joined_refine", "mission_bound", "paper_cycles"]
 
 #: Exact radio checks a join's stop search may spend (the sub-areas' own search may spend 3,000).
 JOIN_MAX_CHECKS = 60
@@ -53,8 +51,6 @@ def check_cycle(value: str) -> str:
     """The CYCLE value, or an error naming the choices."""
     v = str(value).strip().lower()
     if v not in CYCLES:
-        from .errors import InputError
-
         raise InputError.coded("CYCLE_UNKNOWN", "CYCLE must be one of {choices}; got {value!r}.",
                                choices=", ".join(CYCLES), value=value)
     return v
@@ -240,8 +236,6 @@ def _closed_is_infeasible(fn):
 def _try_join(graph, cur_plan: UavPlan, cur_st: SubAreaStops, nxt_plan: UavPlan, nxt_st: SubAreaStops,
               fleet: Fleet, car: CarSpec, comp: int, between_m: float) -> tuple[UavPlan, SubAreaStops] | None:
     """``cur`` and ``nxt`` flown as one cycle, or None when that is not feasible or not quicker."""
-    from .car import apply_stops, choose_stops
-
     sid = cur_plan.subarea_id
     sep = (_span_s(cur_plan, cur_st, fleet, car) + car.service_time * 60.0 + between_m / car.car_speed
            + _span_s(nxt_plan, nxt_st, fleet, car))
@@ -256,14 +250,10 @@ def _try_join(graph, cur_plan: UavPlan, cur_st: SubAreaStops, nxt_plan: UavPlan,
         inner = [replace(s, takeoff=s.visits[0].entry, landing=s.visits[-1].exit) for s in sorties if s.visits]
         if any(fleet.flown_m(s) > fleet.flight_length + 1e-6 for s in inner):
             continue
-        plan = UavPlan(sid, tuple(sorties), dict(cur_plan.stats))
-        try:
-            st = choose_stops(graph, plan, fleet, car, witness=None, component=comp, max_checks=JOIN_MAX_CHECKS)
-        except (RoadError, InfeasibleError):
+        got = _stopped(graph, UavPlan(sid, tuple(sorties), dict(cur_plan.stats)), fleet, car, comp)
+        if got is None:
             continue
-        stopped = apply_stops(plan, st)
-        if any(fleet.sortie_problems(s) for s in stopped.sorties):
-            continue
+        stopped, st = got
         span = _span_s(stopped, st, fleet, car)
         if span < sep - 1e-6 and (best is None or span < best[0]):
             best = (span, stopped, st)
@@ -272,6 +262,12 @@ def _try_join(graph, cur_plan: UavPlan, cur_st: SubAreaStops, nxt_plan: UavPlan,
 
 def _relabel(plan: UavPlan, sid: int) -> UavPlan:
     return UavPlan(sid, tuple(replace(s, subarea_id=sid) for s in plan.sorties), plan.stats)
+
+
+def _join(graph, cur, nxt, between_m: float, fleet: Fleet, car: CarSpec, comp: int):
+    """:func:`_try_join` of two cycles (:class:`_Cycle`): the joined cycle, or None."""
+    got = _try_join(graph, cur.plan, cur.st, _relabel(nxt.plan, cur.cid), nxt.st, fleet, car, comp, between_m)
+    return None if got is None else _Cycle(cur.cid, got[0], got[1], cur.parts + nxt.parts)
 
 
 @_closed_is_infeasible
@@ -410,10 +406,8 @@ class _Walker:
         if key not in self.memo:
             nxt = self.own(sid)
             self.tried += 1
-            between = self.road_s(cur, nxt) * self.car.car_speed
-            got = _try_join(self.graph, cur.plan, cur.st, _relabel(nxt.plan, cur.cid), nxt.st, self.fleet, self.car,
-                            self.comp, between)
-            self.memo[key] = None if got is None else _Cycle(cur.cid, got[0], got[1], cur.parts + [sid])
+            self.memo[key] = _join(self.graph, cur, nxt, self.road_s(cur, nxt) * self.car.car_speed, self.fleet,
+                                   self.car, self.comp)
         return self.memo[key]
 
     @_closed_is_infeasible
@@ -544,10 +538,7 @@ def _batch_task(task: _Batch) -> list:
         if item[0] == "move":
             out.append(_better_stop(task.graph, item[1], item[2], item[3], task.fleet, task.car, task.comp))
         else:
-            cur, nxt, between = item[1], item[2], item[3]
-            got = _try_join(task.graph, cur.plan, cur.st, _relabel(nxt.plan, cur.cid), nxt.st, task.fleet, task.car,
-                            task.comp, between)
-            out.append(None if got is None else _Cycle(cur.cid, got[0], got[1], cur.parts + nxt.parts))
+            out.append(_join(task.graph, item[1], item[2], item[3], task.fleet, task.car, task.comp))
     return out
 
 
@@ -557,8 +548,7 @@ def _run_batches(graph, items: Sequence[tuple], fleet: Fleet, car: CarSpec, comp
     else here; the results are the same, in item order."""
     if workers is None or workers.size <= 1 or len(items) <= 1:
         return _batch_task(_Batch(graph, fleet, car, comp, tuple(items)))
-    cuts = np.linspace(0, len(items), min(workers.size, len(items)) + 1).round().astype(int)
-    tasks = [_Batch(graph, fleet, car, comp, tuple(items[a:b])) for a, b in zip(cuts[:-1], cuts[1:])]
+    tasks = [_Batch(graph, fleet, car, comp, tuple(items[a:b])) for a, b in chunk_cuts(len(items), workers.size)]
     return [r for got in workers.map(_batch_task, tasks, progress) for r in got]
 
 
@@ -726,10 +716,6 @@ def joined_refine(refine: Mapping[int, object], cycles: Cycles) -> dict[int, obj
 def paper_cycles(order: Sequence[int]) -> Cycles:
     """CYCLE=subarea: one cycle per sub-area."""
     return Cycles(tuple((sid,) for sid in order), "subarea", len(order))
-
-
-def cycle_info(cycles: Cycles) -> Mapping[str, object]:
-    return {"CYCLE_COUNT": len(cycles.groups), "SWAPS_SAVED": cycles.joined}
 
 
 def describe(cycles: Cycles) -> str:

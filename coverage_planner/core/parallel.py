@@ -108,6 +108,15 @@ class Outcome:
     error: PlanningError | None = None
 
 
+def chunk_cuts(n: int, parts: int) -> list[tuple[int, int]]:
+    """``n`` items in at most ``parts`` runs of near-equal length, as (start, stop) pairs in order: one
+    task per worker, so what every item needs (a road graph, samples) is sent once per worker."""
+    k = max(1, min(parts, n))
+    step = n / k  # as numpy.linspace(0, n, k + 1).round(), without numpy (the dialogs import this module)
+    cuts = [round(i * step) for i in range(k)] + [n]
+    return list(zip(cuts[:-1], cuts[1:]))
+
+
 def default_workers(workers: int) -> int:
     """WORKERS as given (0 = every core this process may use)."""
     if workers > 0:

@@ -22,6 +22,7 @@ from shapely.geometry.base import BaseGeometry
 from .errors import InfeasibleError, InputError, Text, coded, in_subarea, joined
 from .geometry import MIN_PART_AREA, hull_points, min_enclosing_circle, polygon_parts
 from .model import LENGTH_TOL, NARROW_MODES, RATIO_TOL, Fleet, Point, Sortie, SubArea, Trail
+from .parallel import chunk_cuts
 from .progress import Progress, SubProgress, check_canceled
 
 FieldId = Any  # int | str: the FIELDS feature id a field part comes from
@@ -580,9 +581,8 @@ def _population_stats(
     parts = workers.size if workers is not None else 1
     if parts <= 1 or len(pop) < 2 * parts:
         return _cell_stats(smp, pop, progress)
-    cuts = np.linspace(0, len(pop), parts + 1).round().astype(int)
     shared = _samples_file(smp)  # what the figures read (the prepared geometry stays here)
-    got = workers.map(_cell_stats_task, [(shared, pop[a:b]) for a, b in zip(cuts[:-1], cuts[1:])], progress)
+    got = workers.map(_cell_stats_task, [(shared, pop[a:b]) for a, b in chunk_cuts(len(pop), parts)], progress)
     return tuple(np.concatenate([g[k] for g in got]) for k in range(3))  # type: ignore[return-value]
 
 
